@@ -1,0 +1,1 @@
+"""tireshell: pneumatic tire mechanics from the cylindrical-shell analog."""

@@ -1,0 +1,114 @@
+"""Input checks shared by every public function.
+
+Each check raises :class:`ParameterError` naming the parameter, the offending value and the
+valid range, so that a bad input never surfaces as a NumPy warning, a NaN or a wrong number.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+
+class ParameterError(ValueError):
+    """A parameter is outside its valid range; the message names it, its value and the range."""
+
+    def __init__(self, name: str, value: Any, valid: str) -> None:
+        self.name = name
+        self.value = value
+        self.valid = valid
+        super().__init__(f"{name} = {_describe(value)} is invalid: must be {valid}")
+
+
+def _describe(value: Any) -> str:
+    try:
+        arr = np.asarray(value)
+    except Exception:
+        return repr(value)
+    if arr.ndim == 0:
+        return repr(arr.item())
+    return f"array of shape {arr.shape}"
+
+
+def _bad_element(name: str, arr: NDArray[np.float64], bad: NDArray[np.bool_], valid: str) -> None:
+    if np.any(bad):
+        value = arr if arr.ndim == 0 else arr[bad].ravel()[0]
+        where = "" if arr.ndim == 0 else f" (element {int(np.flatnonzero(bad.ravel())[0])})"
+        raise ParameterError(f"{name}{where}", float(value), valid)
+
+
+def as_float_array(name: str, value: ArrayLike) -> NDArray[np.float64]:
+    """Convert to a float array, rejecting non-numeric input and NaN or infinite values."""
+    try:
+        arr = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise ParameterError(name, value, "a real number or an array of real numbers") from None
+    _bad_element(name, arr, ~np.isfinite(arr), "finite (not NaN or infinite)")
+    return arr
+
+
+def check_positive(name: str, value: ArrayLike) -> NDArray[np.float64]:
+    """Return ``value`` as a float array after checking it is finite and > 0."""
+    arr = as_float_array(name, value)
+    _bad_element(name, arr, arr <= 0, "> 0")
+    return arr
+
+
+def check_nonnegative(name: str, value: ArrayLike) -> NDArray[np.float64]:
+    """Return ``value`` as a float array after checking it is finite and >= 0."""
+    arr = as_float_array(name, value)
+    _bad_element(name, arr, arr < 0, ">= 0")
+    return arr
+
+
+def check_range(
+    name: str,
+    value: ArrayLike,
+    low: float,
+    high: float,
+    *,
+    low_open: bool = False,
+    high_open: bool = False,
+) -> NDArray[np.float64]:
+    """Return ``value`` as a float array after checking ``low <= value <= high``.
+
+    ``low_open`` / ``high_open`` make the corresponding bound strict.
+    """
+    arr = as_float_array(name, value)
+    below = arr <= low if low_open else arr < low
+    above = arr >= high if high_open else arr > high
+    left = "(" if low_open else "["
+    right = ")" if high_open else "]"
+    _bad_element(name, arr, below | above, f"in {left}{low:g}, {high:g}{right}")
+    return arr
+
+
+def check_scalar_positive(name: str, value: float) -> float:
+    """Scalar version of :func:`check_positive` returning a Python float."""
+    arr = check_positive(name, value)
+    if arr.ndim != 0:
+        raise ParameterError(name, value, "a single number, not an array")
+    return float(arr)
+
+
+def check_scalar_nonnegative(name: str, value: float) -> float:
+    """Scalar version of :func:`check_nonnegative` returning a Python float."""
+    arr = check_nonnegative(name, value)
+    if arr.ndim != 0:
+        raise ParameterError(name, value, "a single number, not an array")
+    return float(arr)
+
+
+def check_deflection(name: str, deflection: ArrayLike, radius: ArrayLike) -> NDArray[np.float64]:
+    """Check ``0 <= deflection < radius`` element-wise (broadcasting with ``radius``)."""
+    h = check_nonnegative(name, deflection)
+    a = np.broadcast_to(
+        np.asarray(radius, dtype=float), np.broadcast_shapes(h.shape, np.shape(radius))
+    )
+    bad = np.broadcast_to(h, a.shape) >= a
+    if np.any(bad):
+        bound = float(a.ravel()[np.flatnonzero(bad.ravel())[0]])
+        _bad_element(name, np.broadcast_to(h, a.shape), bad, f"in [0, radius) = [0, {bound:g})")
+    return h

@@ -1,0 +1,282 @@
+"""Calibration of the foundation ratio ``K = kbar/alpha^2`` from measured footprints.
+
+The report (Section V) characterises a tire statically by ``K`` alone and fixes it from one
+measured pair (deflection, patch length).  Eq. (16) with the patch end ``theta_e`` known is
+linear in ``K``, so a single pair gives ``K`` in closed form: with ``r = H/a``,
+``c0 = 1 - r``, ``v = sec(theta_e) - 1`` and ``tan(theta_e) = L / (2 a c0)``,
+
+    K = (8 c0 - 1 + c0 R(v)) / (r - c0 v),
+    R(v) = 72 v + 192 v^2 + 224 v^3 + 120 v^4 + 24 v^5,
+
+which requires the patch to be shorter than the geometric chord (``r > c0 v``).  Many pairs are
+fitted by least squares on the patch length, with the derivative ``dL/dK`` from implicit
+differentiation of Eq. (16).
+
+References
+----------
+.. [1] "An Analog for the Static Loading of a Pneumatic Tire", Section V.
+.. [2] Smiley, R. F. and Horne, W. B., NACA TN 4110 (1958).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+from scipy import optimize
+
+from ._validation import (
+    ParameterError,
+    check_deflection,
+    check_nonnegative,
+    check_positive,
+    check_range,
+)
+from .geometry import geometric_length
+from .patch import K_MAX, _q_poly, check_K, report_patch_end
+
+FloatArray = NDArray[np.float64]
+
+
+def _value(x: FloatArray) -> float | FloatArray:
+    return float(x) if np.ndim(x) == 0 else x
+
+
+def _sec_minus_one(tan_theta: FloatArray) -> FloatArray:
+    # sec - 1 = tan^2 / (sec + 1), exact at small angles
+    return tan_theta**2 / (np.sqrt(1.0 + tan_theta**2) + 1.0)
+
+
+def calibrate_K(
+    deflection: ArrayLike, patch_length: ArrayLike, radius: ArrayLike
+) -> float | FloatArray:
+    """``K`` that makes Eq. (16) reproduce one measured (deflection, patch length) pair [-].
+
+    Parameters
+    ----------
+    deflection : array_like
+        Measured deflection ``H`` [m], ``0 < H < a``.
+    patch_length : array_like
+        Measured contact patch length ``L`` [m], ``0 <= L < 2 sqrt(H (2a - H))``.
+    radius : array_like
+        Band radius ``a`` [m].
+
+    Raises
+    ------
+    ParameterError
+        If the patch is not shorter than the geometric chord, or no positive ``K`` fits.
+
+    Examples
+    --------
+    The report's 8:00-14 tire (1.0 in deflection, 8.0 in patch), with a radius of 14.0 in:
+
+    >>> round(calibrate_K(1.0, 8.0, 14.0), 1)
+    348.6
+    """
+    a = check_positive("radius", radius)
+    h = check_deflection("deflection", deflection, a)
+    if np.any(h == 0):
+        raise ParameterError("deflection", 0.0, "> 0 for a calibration")
+    length = check_nonnegative("patch_length", patch_length)
+    chord = np.asarray(geometric_length(h, a))
+    too_long = length >= chord
+    if np.any(too_long):
+        i = np.flatnonzero(np.broadcast_to(too_long, np.broadcast_shapes(too_long.shape)))[0]
+        raise ParameterError(
+            "patch_length",
+            float(np.broadcast_to(length, too_long.shape).ravel()[i]),
+            f"< the geometric chord 2*sqrt(H*(2a-H)) = {float(chord.ravel()[i]):g}",
+        )
+    r = h / a
+    c0 = 1.0 - r
+    v = _sec_minus_one(length / (2.0 * a * c0))
+    q, _ = _q_poly(v, np.zeros_like(v))  # R(v): Q(v) without the K v term
+    K = (8.0 * c0 - 1.0 + c0 * q) / (r - c0 * v)
+    if np.any(K <= 0):
+        raise ParameterError(
+            "patch_length",
+            float(np.ravel(length)[0]),
+            "such that a positive K reproduces it (Eq. 16)",
+        )
+    return _value(K)
+
+
+@dataclass(frozen=True)
+class KFit:
+    """Least-squares calibration of ``K`` from many footprints.
+
+    Attributes
+    ----------
+    K : float
+        Best-fit foundation ratio [-].
+    K_stderr : float
+        Standard error of ``K`` from the residual variance and the Jacobian [-].
+    rms_residual : float
+        Root-mean-square patch-length residual [m].
+    n_points : int
+        Number of (deflection, patch length) pairs used.
+    """
+
+    K: float
+    K_stderr: float
+    rms_residual: float
+    n_points: int
+
+
+def _length_and_slope(h: FloatArray, a: float, K: float) -> tuple[FloatArray, FloatArray]:
+    """Eq. (16) patch length and its derivative ``dL/dK`` (implicit differentiation)."""
+    end = report_patch_end(h / a, K)
+    half = np.asarray(end.half_angle)
+    r = h / a
+    c0 = 1.0 - r
+    v = 1.0 / np.cos(half) - 1.0
+    length = 2.0 * a * c0 * np.tan(half)
+    _, dq = _q_poly(v, np.full_like(v, K))
+    dv_dK = (r / c0 - v) / dq
+    with np.errstate(divide="ignore", invalid="ignore"):
+        dL_dv = np.where(v > 0, 2.0 * a * c0 * (1.0 + v) / np.sqrt(v * (2.0 + v)), 0.0)
+    return length, np.where(np.asarray(end.has_patch), dL_dv * dv_dK, 0.0)
+
+
+def fit_K(deflections: ArrayLike, patch_lengths: ArrayLike, radius: float) -> KFit:
+    """Least-squares ``K`` from measured (deflection, patch length) pairs, with standard error.
+
+    Minimises the sum of squared patch-length residuals of Eq. (16).
+
+    Parameters
+    ----------
+    deflections : array_like
+        Measured deflections ``H`` [m] (at least two).
+    patch_lengths : array_like
+        Measured patch lengths ``L`` [m], same length.
+    radius : float
+        Band radius ``a`` [m].
+
+    Examples
+    --------
+    Data generated from ``K = 300`` are fitted back exactly:
+
+    >>> from tireshell.patch import report_patch_length
+    >>> H = np.array([0.02, 0.025, 0.03])
+    >>> fit = fit_K(H, report_patch_length(H, 0.35, 300.0), 0.35)
+    >>> round(fit.K, 6), fit.n_points
+    (300.0, 3)
+    """
+    a = float(check_positive("radius", radius))
+    h = np.atleast_1d(check_deflection("deflections", deflections, a))
+    length = np.atleast_1d(check_nonnegative("patch_lengths", patch_lengths))
+    if h.shape != length.shape or h.ndim != 1:
+        raise ParameterError(
+            "patch_lengths",
+            f"shape {length.shape}",
+            f"a 1-D array of the same length as deflections ({h.shape})",
+        )
+    if h.size < 2:
+        raise ParameterError(
+            "deflections",
+            f"{h.size} point(s)",
+            "at least 2 points for a fit with a standard error (use calibrate_K for one pair)",
+        )
+    start = _starting_K(h, length, a)
+
+    def residuals(x: FloatArray) -> FloatArray:
+        return _length_and_slope(h, a, float(np.exp(x[0])))[0] - length
+
+    def jacobian(x: FloatArray) -> FloatArray:
+        K = float(np.exp(x[0]))
+        return (_length_and_slope(h, a, K)[1] * K)[:, None]
+
+    # Fit log K: keeps K positive and the problem well scaled over decades of K.
+    sol = optimize.least_squares(
+        residuals,
+        [np.log(start)],
+        jac=jacobian,
+        bounds=([-20.0], [np.log(K_MAX)]),
+        xtol=1e-14,
+        ftol=1e-14,
+    )
+    K = float(np.exp(sol.x[0]))
+    res, slope = _length_and_slope(h, a, K)
+    res = res - length
+    information = float(np.sum(slope**2))
+    if information == 0.0:
+        raise ParameterError(
+            "deflections",
+            "all below the Eq. (16) threshold",
+            "such that at least one has a patch at the fitted K",
+        )
+    dof = h.size - 1
+    sigma2 = float(np.sum(res**2)) / dof
+    return KFit(
+        K=K,
+        K_stderr=float(np.sqrt(sigma2 / information)),
+        rms_residual=float(np.sqrt(np.mean(res**2))),
+        n_points=int(h.size),
+    )
+
+
+def _starting_K(h: FloatArray, length: FloatArray, a: float) -> float:
+    """Median of the single-pair calibrations that are valid; 300 when none is."""
+    values = []
+    for hi, li in zip(h, length, strict=True):
+        try:
+            values.append(float(calibrate_K(hi, li, a)))
+        except ParameterError:
+            continue
+    return float(np.median(values)) if values else 300.0
+
+
+def radius_for_K(K: float, deflection: float, patch_length: float) -> float:
+    """Radius [m] for which one measured pair calibrates to a given ``K``.
+
+    The report quotes ``K = 336`` for the 8:00-14 tire without the radius it used; this inverts
+    :func:`calibrate_K` in the radius.  ``K`` decreases monotonically with the radius assumed.
+
+    Examples
+    --------
+    >>> round(radius_for_K(336.0, 1.0, 8.0), 3)
+    14.43
+    """
+    target = float(check_K(K))
+    h = float(check_positive("deflection", deflection))
+    length = float(check_positive("patch_length", patch_length))
+    # smallest radius whose chord exceeds the patch: 2 sqrt(h (2a - h)) = L
+    a_low = (length**2 / 4.0 + h**2) / (2.0 * h) * (1.0 + 1e-12)
+
+    def mismatch(a: float) -> float:
+        try:
+            return float(calibrate_K(h, length, a)) - target
+        except ParameterError:
+            return -target  # K not positive at this radius: treated as below any target
+
+    a_high = 2.0 * a_low
+    while mismatch(a_high) > 0.0:
+        a_high *= 2.0
+        if a_high > 1e6 * a_low:
+            raise ParameterError("K", target, "reachable by some radius for this pair")
+    if mismatch(a_low) < 0.0:
+        raise ParameterError("K", target, "reachable by some radius for this pair")
+    return float(optimize.brentq(mismatch, a_low, a_high, xtol=1e-14 * a_low, rtol=1e-14))
+
+
+def footprint_length_parameter(
+    deflection_ratio_diameter: ArrayLike, K: ArrayLike
+) -> float | FloatArray:
+    """Footprint length over tire diameter, ``L/(2a)``, by Eq. (16) (Smiley and Horne's axes).
+
+    Parameters
+    ----------
+    deflection_ratio_diameter : array_like
+        Vertical-deflection parameter ``H/(2a)`` [-], in ``[0, 0.5)``.
+    K : array_like
+        Foundation ratio (Eq. 17) [-].
+
+    Examples
+    --------
+    >>> round(footprint_length_parameter(0.06, 284.0), 4)
+    0.3709
+    """
+    d = check_range("deflection_parameter", deflection_ratio_diameter, 0.0, 0.5, high_open=True)
+    end = report_patch_end(2.0 * d, K)
+    return end.patch_length(0.5)
