@@ -1,0 +1,145 @@
+"""The report's results recomputed: the content of ``tireshell reproduce``.
+
+:func:`reproduce_report` returns plain data (SI and dimensionless numbers) that the CLI prints
+and the tests check; nothing here formats or writes.
+
+References
+----------
+.. [1] "An Analog for the Static Loading of a Pneumatic Tire", Sections V-VI, Figs. 5, 7, 8.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from . import reference as ref
+from .calibration import calibrate_K, footprint_length_parameter
+from .geometry import geometric_length, theta0_from_deflection
+from .patch import min_deflection, report_patch_end, report_patch_length
+from .stresses import (
+    critical_pressure,
+    deflection_ratio_for_parameter,
+    max_critical_pressure_parameter,
+)
+
+#: Radii [in] of the K-versus-radius table of the 8:00-14 calibration.
+RADIUS_TABLE_IN = (13.5, 13.8, 14.0, 14.2, 14.35, 14.43, 14.6, 15.0)
+#: Deflections [in] of the patch-length table of the 8:00-14 tire.
+DEFLECTIONS_IN = (0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0)
+#: Deflection ratios H/a of the critical-pressure table.
+DEFLECTION_RATIOS = (0.0, 0.02, 0.05, 0.1, 0.15, 0.2, 0.233, 0.3, 0.4)
+
+
+def auto_calibration() -> dict[str, Any]:
+    """The 8:00-14 calibration: radius reproducing K = 336, and K against the radius assumed."""
+    a = ref.auto_radius()
+    radii = np.array(RADIUS_TABLE_IN) * ref.INCH
+    return {
+        "deflection_m": ref.AUTO_DEFLECTION,
+        "patch_length_m": ref.AUTO_PATCH_LENGTH,
+        "K_report": ref.AUTO_K,
+        "radius_for_report_K_m": a,
+        "diameter_for_report_K_m": 2.0 * a,
+        "published_diameter_range_m": list(ref.AUTO_DIAMETER_RANGE),
+        "K_at_published_diameters": [
+            float(calibrate_K(ref.AUTO_DEFLECTION, ref.AUTO_PATCH_LENGTH, d / 2.0))
+            for d in ref.AUTO_DIAMETER_RANGE
+        ],
+        "radius_table": [
+            {
+                "radius_m": float(r),
+                "K": float(calibrate_K(ref.AUTO_DEFLECTION, ref.AUTO_PATCH_LENGTH, r)),
+            }
+            for r in radii
+        ],
+    }
+
+
+def aircraft_calibration() -> dict[str, Any]:
+    """Footprint-length parameter of the aircraft tire at H/D = 0.06 with K = 284."""
+    d = ref.AIRCRAFT_DEFLECTION_PARAMETER
+    return {
+        "K_report": ref.AIRCRAFT_K,
+        "deflection_parameter": d,
+        "footprint_length_parameter": float(footprint_length_parameter(d, ref.AIRCRAFT_K)),
+        "geometric_length_parameter": float(2.0 * np.sqrt(d * (1.0 - d))),
+    }
+
+
+def auto_patch_table() -> dict[str, Any]:
+    """Patch length against deflection for the 8:00-14 (Fig. 5), K = 336."""
+    a = ref.auto_radius()
+    h = np.array(DEFLECTIONS_IN) * ref.INCH
+    end = report_patch_end(h / a, ref.AUTO_K)
+    return {
+        "radius_m": a,
+        "K": ref.AUTO_K,
+        "min_deflection_m": float(min_deflection(a, ref.AUTO_K)),
+        "rows": [
+            {
+                "deflection_m": float(hi),
+                "has_patch": bool(has),
+                "half_angle_rad": float(half),
+                "patch_length_m": float(length),
+                "geometric_length_m": float(chord),
+            }
+            for hi, has, half, length, chord in zip(
+                h,
+                np.atleast_1d(end.has_patch),
+                np.atleast_1d(end.half_angle),
+                np.atleast_1d(report_patch_length(h, a, ref.AUTO_K)),
+                np.atleast_1d(geometric_length(h, a)),
+                strict=True,
+            )
+        ],
+    }
+
+
+def critical_pressure_table() -> dict[str, Any]:
+    """Eq. (25) against deflection (Fig. 8), the 0.5-1.2 range and the worked example."""
+    ratios = np.array(DEFLECTION_RATIOS)
+    theta0 = np.asarray(theta0_from_deflection(ratios, 1.0))
+    example_theta0 = float(np.arccos(np.sqrt(2.0 / (2.0 * ref.STRESS_EXAMPLE_PARAMETER + 1.0))))
+    a, e = ref.STRESS_EXAMPLE_RADIUS_IN, ref.STRESS_EXAMPLE_MODULUS_PSI
+    return {
+        "rows": [
+            {
+                "deflection_ratio": float(r),
+                "theta0_rad": float(t),
+                "critical_pressure_parameter": float(max_critical_pressure_parameter(t)),
+            }
+            for r, t in zip(ratios, theta0, strict=True)
+        ],
+        "parameter_range": [0.5, 1.2],
+        "deflection_ratio_at_1_2": float(deflection_ratio_for_parameter(1.2)),
+        "example": [
+            {
+                "radius_in": a,
+                "h2_in2": h2,
+                "modulus_psi": e,
+                "critical_pressure_psi": float(
+                    critical_pressure(example_theta0, a, e, np.sqrt(h2))
+                ),
+            }
+            for h2 in ref.STRESS_EXAMPLE_H2_IN2
+        ],
+    }
+
+
+def reproduce_report() -> dict[str, Any]:
+    """All the report's numerical results, recomputed.
+
+    Examples
+    --------
+    >>> out = reproduce_report()
+    >>> [round(x["critical_pressure_psi"], 9) for x in out["stresses"]["example"]]
+    [100.0, 10.0]
+    """
+    return {
+        "automotive_calibration": auto_calibration(),
+        "aircraft_calibration": aircraft_calibration(),
+        "automotive_patch_lengths": auto_patch_table(),
+        "stresses": critical_pressure_table(),
+    }

@@ -1,0 +1,174 @@
+"""CSV tables whose header names each column's unit in brackets.
+
+Every CSV that tireshell reads or writes follows one convention: the header row names the
+columns with their unit in brackets, ``deflection [in],patch_length [in]``; ``[-]`` or no
+bracket means dimensionless.  Reading converts every column to SI; writing converts from SI and
+is atomic (a temporary file in the same folder, then a rename), so a file is complete or absent.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import math
+import os
+import re
+import tempfile
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from ._validation import ParameterError
+from .units import si_factor
+
+FloatArray = NDArray[np.float64]
+
+_HEADER = re.compile(r"^\s*([A-Za-z_][A-Za-z0-9_ ]*?)\s*(?:\[([^\]]*)\])?\s*$")
+
+
+def parse_header(cell: str, where: str) -> tuple[str, str]:
+    """Split ``"patch_length [in]"`` into ``("patch_length", "in")``.
+
+    Examples
+    --------
+    >>> parse_header("deflection [in]", "data.csv")
+    ('deflection', 'in')
+    >>> parse_header("K", "data.csv")
+    ('K', '')
+    """
+    match = _HEADER.match(cell)
+    if not match:
+        raise ParameterError(f"{where}: header", cell, "a column name with an optional [unit]")
+    return match.group(1).strip(), (match.group(2) or "").strip()
+
+
+def read_table(path: str | os.PathLike[str], kinds: Mapping[str, str]) -> dict[str, FloatArray]:
+    """Read the columns named in ``kinds`` from a CSV with units in its header, in SI.
+
+    Parameters
+    ----------
+    path : path-like
+        The CSV file.
+    kinds : mapping
+        Required column name -> physical kind (see :data:`tireshell.units.KINDS`).  A
+        dimensional column must state its unit.  Other columns are ignored.
+
+    Returns
+    -------
+    dict
+        Column name -> float array in SI.
+
+    Raises
+    ------
+    ParameterError
+        Missing file or column, missing or wrong unit, a non-numeric or non-finite cell,
+        ragged rows or an empty table; the message names the file, line and column.
+    """
+    name = str(path)
+    try:
+        text = Path(path).read_text(encoding="utf-8-sig")
+    except OSError as exc:
+        raise ParameterError("data file", name, f"a readable file ({exc.strerror})") from None
+    rows = [row for row in csv.reader(io.StringIO(text)) if any(c.strip() for c in row)]
+    if len(rows) < 2:
+        raise ParameterError(name, f"{len(rows)} row(s)", "a header row and at least one data row")
+    header = [parse_header(cell, name) for cell in rows[0]]
+    columns = {col: (i, unit) for i, (col, unit) in enumerate(header)}
+    out: dict[str, FloatArray] = {}
+    for col, kind in kinds.items():
+        if col not in columns:
+            raise ParameterError(
+                f"{name}: columns",
+                [c for c, _ in header],
+                f"to include '{col}' (header like '{col} [in]')",
+            )
+        index, unit = columns[col]
+        if kind != "dimensionless" and not unit:
+            raise ParameterError(
+                f"{name}: column '{col}'", "no unit", f"a unit in brackets, e.g. '{col} [in]'"
+            )
+        factor = si_factor(unit, kind, f"{name}: unit of column '{col}'")
+        out[col] = factor * _column(rows, index, col, name)
+    return out
+
+
+def _column(rows: Sequence[Sequence[str]], index: int, col: str, name: str) -> FloatArray:
+    values = []
+    width = len(rows[0])
+    for line, row in enumerate(rows[1:], start=2):
+        if len(row) != width:
+            raise ParameterError(
+                f"{name}: line {line}", f"{len(row)} cells", f"{width} cells, as in the header"
+            )
+        try:
+            value = float(row[index])
+        except ValueError:
+            raise ParameterError(
+                f"{name}: line {line}, column '{col}'", row[index], "a number"
+            ) from None
+        if not math.isfinite(value):
+            raise ParameterError(
+                f"{name}: line {line}, column '{col}'", row[index], "a finite number"
+            )
+        values.append(value)
+    return np.asarray(values, dtype=float)
+
+
+def write_table(
+    path: str | os.PathLike[str],
+    columns: Mapping[str, tuple[str, ArrayLike]],
+    *,
+    precision: int = 10,
+) -> Path:
+    """Write SI columns to a CSV in the units named, atomically.
+
+    Parameters
+    ----------
+    path : path-like
+        Target file; its folder must exist.
+    columns : mapping
+        Column name -> (unit, SI values).  Use ``""`` or ``"-"`` for dimensionless.
+    precision : int
+        Significant digits written.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> p = write_table(folder / "t.csv", {"deflection": ("in", [0.0254])})
+    >>> p.read_text().splitlines()
+    ['deflection [in]', '1']
+    """
+    target = Path(path)
+    names = list(columns)
+    data = [np.atleast_1d(np.asarray(columns[n][1], dtype=float)) for n in names]
+    if len({d.size for d in data}) > 1:
+        raise ParameterError("columns", [d.size for d in data], "all of the same length")
+    scaled = [
+        d / si_factor(columns[n][0], None, f"unit of column '{n}'")
+        for n, d in zip(names, data, strict=True)
+    ]
+    buffer = io.StringIO()
+    writer = csv.writer(buffer, lineterminator="\n")
+    writer.writerow([f"{n} [{columns[n][0] or '-'}]" for n in names])
+    for row in zip(*scaled, strict=True):
+        writer.writerow([f"{v:.{precision}g}" for v in row])
+    write_atomic(target, buffer.getvalue().encode())
+    return target
+
+
+def write_atomic(target: Path, payload: bytes) -> None:
+    """Write ``payload`` to ``target`` through a temporary file and a rename."""
+    folder = target.parent if str(target.parent) else Path(".")
+    if not folder.is_dir():
+        raise ParameterError("output", str(target), "in an existing folder")
+    fd, tmp = tempfile.mkstemp(dir=folder, prefix=f".{target.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as handle:
+            handle.write(payload)
+        os.replace(tmp, target)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise

@@ -1,0 +1,216 @@
+"""The command line: JSON keys and values, units at the boundary, one-line errors."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from tireshell import calibrate_K, report_patch_end
+from tireshell.cli import main
+from tireshell.reference import INCH, PSI
+
+
+def run(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, dict, str]:
+    code = main(list(argv))
+    out, err = capsys.readouterr()
+    payload = json.loads(out) if "--json" in argv and code == 0 else {}
+    return code, payload, err
+
+
+def test_patch_json_keys_and_values(capsys):
+    code, out, _ = run(
+        capsys, "patch", "--radius", "14.43in", "--deflection", "1in", "--K", "336", "--json"
+    )
+    assert code == 0
+    for key in (
+        "theta0_rad",
+        "half_angle_rad",
+        "patch_length_m",
+        "geometric_length_m",
+        "has_patch",
+        "min_deflection_m",
+    ):
+        assert key in out
+    a = 14.43 * INCH
+    end = report_patch_end(INCH / a, 336.0)
+    assert out["half_angle_rad"] == pytest.approx(end.half_angle, rel=1e-14)
+    assert out["patch_length_m"] == pytest.approx(8.0 * INCH, rel=2e-4)
+    assert out["min_deflection_m"] == pytest.approx(7 * a / 344, rel=1e-14)
+    assert out["has_patch"] is True
+
+
+def test_units_are_equivalent(capsys):
+    _, inch, _ = run(
+        capsys, "patch", "--radius", "14.43in", "--deflection", "25.4mm", "--K", "336", "--json"
+    )
+    _, si, _ = run(
+        capsys,
+        "patch",
+        "--radius",
+        str(14.43 * INCH),
+        "--deflection",
+        "0.0254",
+        "--K",
+        "336",
+        "--json",
+    )
+    assert inch["patch_length_m"] == pytest.approx(si["patch_length_m"], rel=1e-12)
+
+
+def test_patch_below_threshold_reports_no_patch(capsys):
+    code, out, _ = run(
+        capsys, "patch", "--radius", "14in", "--deflection", "0.2in", "--K", "336", "--json"
+    )
+    assert code == 0
+    assert out["has_patch"] is False
+    assert out["patch_length_m"] == 0.0
+    assert out["min_deflection_m"] > 0.2 * INCH
+
+
+def test_calibrate_single_and_data(capsys, tmp_path):
+    code, out, _ = run(
+        capsys,
+        "calibrate",
+        "--radius",
+        "14in",
+        "--deflection",
+        "1in",
+        "--patch-length",
+        "8in",
+        "--json",
+    )
+    assert code == 0
+    assert out["K"] == pytest.approx(calibrate_K(INCH, 8 * INCH, 14 * INCH), rel=1e-12)
+    data = tmp_path / "fp.csv"
+    data.write_text("deflection [in],patch_length [in]\n0.75,6.5\n1.0,8.0\n1.25,9.2\n1.5,10.3\n")
+    code, out, _ = run(capsys, "calibrate", "--radius", "14.43in", "--data", str(data), "--json")
+    assert code == 0
+    assert 300 < out["K"] < 380
+    assert 0 < out["K_stderr"] < 20
+
+
+def test_stress_json(capsys):
+    # the report's worked example, parameter 1 <=> cos^2(theta0) = 2/3
+    a = 10.0
+    h_defl = a * (1 - np.sqrt(2 / 3))
+    code, out, _ = run(
+        capsys,
+        "stress",
+        "--radius",
+        "10in",
+        "--thickness",
+        f"{np.sqrt(0.1)}in",
+        "--modulus",
+        "1e5psi",
+        "--deflection",
+        f"{h_defl}in",
+        "--pressure",
+        "100psi",
+        "--json",
+    )
+    assert code == 0
+    assert out["critical_pressure_parameter"] == pytest.approx(1.0, rel=1e-12)
+    assert out["critical_pressure_Pa"] == pytest.approx(100 * PSI, rel=1e-12)
+    assert out["tension_margin_Pa"] == pytest.approx(0.0, abs=1e-6 * 100 * PSI * a / 0.3)
+
+
+@pytest.mark.parametrize(
+    ("argv", "name"),
+    [
+        (["patch", "--radius", "14in", "--deflection", "-1in", "--K", "336"], "--deflection"),
+        (["patch", "--radius", "14in", "--deflection", "15in", "--K", "336"], "--deflection"),
+        (["patch", "--radius", "14foo", "--deflection", "1in", "--K", "336"], "--radius"),
+        (["patch", "--radius", "14psi", "--deflection", "1in", "--K", "336"], "--radius"),
+        (["patch", "--radius", "14in", "--deflection", "1in", "--K", "-3"], "K"),
+        (
+            ["calibrate", "--radius", "14in", "--deflection", "1in", "--patch-length", "12in"],
+            "patch_length",
+        ),
+        (
+            [
+                "stress",
+                "--radius",
+                "10in",
+                "--thickness",
+                "11in",
+                "--modulus",
+                "1e5psi",
+                "--deflection",
+                "1in",
+            ],
+            "--thickness",
+        ),
+    ],
+)
+def test_bad_input_one_line(capsys, argv, name):
+    assert exit_code(argv) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1
+    assert name in err
+    assert "Traceback" not in err
+
+
+def exit_code(argv: list[str]) -> int:
+    """Status of ``main``: argparse exits through SystemExit, the commands return it."""
+    try:
+        return main(argv)
+    except SystemExit as exc:
+        return int(exc.code or 0)
+
+
+@pytest.mark.parametrize(
+    "content",
+    [
+        "deflection,patch_length\n1,8\n2,12\n",  # no units
+        "deflection [in],patch_length [in]\n1,8\n2,abc\n",  # non-numeric
+        "deflection [in],patch_length [in]\n1,8\n2\n",  # ragged
+        "deflection [in],patch [in]\n1,8\n2,12\n",  # wrong column
+        "deflection [psi],patch_length [in]\n1,8\n2,12\n",  # wrong kind of unit
+        "deflection [in],patch_length [in]\n",  # no data
+    ],
+)
+def test_malformed_csv(capsys, tmp_path, content):
+    data = tmp_path / "bad.csv"
+    data.write_text(content)
+    code = main(["calibrate", "--radius", "14in", "--data", str(data)])
+    err = capsys.readouterr().err.strip()
+    assert code == 2
+    assert len(err.splitlines()) == 1
+    assert "bad.csv" in err
+
+
+def test_console_script_runs_as_module():
+    proc = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "tireshell.cli",
+            "patch",
+            "--radius",
+            "14in",
+            "--deflection",
+            "1in",
+            "--K",
+            "336",
+            "--json",
+        ],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    assert json.loads(proc.stdout)["has_patch"] is True
+
+
+def test_reproduce_prints_report_and_writes_figures(capsys, tmp_path):
+    pytest.importorskip("matplotlib")
+    code = main(["reproduce", "--out", str(tmp_path / "figs")])
+    out = capsys.readouterr().out
+    assert code == 0
+    assert "K = 336" in out and "14.430" in out and "100 psi" in out and "10 psi" in out
+    written = sorted(p.name for p in (tmp_path / "figs").iterdir())
+    assert len([n for n in written if n.endswith(".png")]) == 3
+    assert len([n for n in written if n.endswith(".svg")]) == 3
