@@ -197,8 +197,8 @@ def _write_figures(out: Path) -> list[Path]:
 
 
 def cmd_reproduce(args: argparse.Namespace) -> None:
-    from .report_text import format_report
     from .report import reproduce_report
+    from .report_text import format_report
 
     results = reproduce_report()
     figures: list[str] = []

@@ -47,8 +47,8 @@ def _aircraft(c: dict[str, Any]) -> str:
     return "\n".join(
         [
             f"2. Aircraft tire (Smiley and Horne, Fig. 7), K = {c['K_report']:g}",
-            f"   at deflection/diameter H/D = {c['deflection_parameter']:g}: footprint length/diameter"
-            f" L/D = {c['footprint_length_parameter']:.4f}",
+            f"   at deflection/diameter H/D = {c['deflection_parameter']:g}: "
+            f"footprint length/diameter L/D = {c['footprint_length_parameter']:.4f}",
             f"   (geometric intersection: {c['geometric_length_parameter']:.4f})",
         ]
     )
