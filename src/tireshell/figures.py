@@ -1,0 +1,561 @@
+"""Figures 5, 7 and 8 of the report, redrawn from the model.
+
+The report's figures are lost (only their captions survive in the transcription), and so are the
+measurements of Figs. 5 and 7: what is drawn here is what the model predicts, with the one
+calibration point of each tire that the text does give.
+
+matplotlib is optional (``pip install "tireshell[plot]"``) and is imported only when a figure is
+drawn.  The figures are built on :class:`matplotlib.figure.Figure` with the Agg canvas, without
+pyplot, so that nothing global (backend, rcParams, open-figure registry) changes.
+
+References
+----------
+.. [1] "An Analog for the Static Loading of a Pneumatic Tire", Sections IV-VI, Figs. 5, 7 and 8,
+   Eqs. (14), (16) and (25).
+.. [2] Smiley, R. F. and Horne, W. B., NACA TN 4110 (1958).
+"""
+
+from __future__ import annotations
+
+import os
+import secrets
+from collections.abc import Callable, Sequence
+from pathlib import Path
+from typing import TYPE_CHECKING, Any, Literal
+
+import numpy as np
+
+from . import calibration, geometry, patch, reference, stresses
+from ._validation import ParameterError
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
+    from numpy.typing import NDArray
+
+__all__ = [
+    "REPORT_FIGURES",
+    "figure5",
+    "figure7",
+    "figure8",
+    "write_report_figures",
+]
+
+_MISSING_MATPLOTLIB = 'plots need matplotlib: pip install "tireshell[plot]"'
+
+#: File stem of each report figure written by :func:`write_report_figures`.
+REPORT_FIGURES: dict[str, str] = {
+    "figure5": "fig5_patch_length",
+    "figure7": "fig7_footprint_length",
+    "figure8": "fig8_critical_pressure",
+}
+
+_FIGSIZE = (6.4, 4.6)  # [in]
+_DPI = 200
+
+# Colour-blind-safe palette (Okabe-Ito).
+_BLUE = "#0072B2"
+_VERMILLION = "#D55E00"
+_GREY = "#555555"
+_GREEN = "#009E73"
+_YELLOW = "#E69F00"
+
+#: Upper end of the deflection axis of Fig. 5 [in].
+FIG5_MAX_DEFLECTION_IN = 2.0
+#: Upper end of the deflection-parameter axis of Fig. 7, ``H/D`` [-].
+FIG7_MAX_DEFLECTION_PARAMETER = 0.3
+#: Upper end of the deflection-parameter axis of Fig. 8, ``H/a`` [-].
+FIG8_MAX_DEFLECTION_RATIO = 0.4
+#: Band of the critical pressure parameter quoted in Section VI, below Eq. (25) [-].
+FIG8_BAND = (0.5, 1.2)
+
+
+def _require_matplotlib() -> None:
+    """Import matplotlib or raise an ImportError that says how to install it."""
+    try:
+        import matplotlib
+        import matplotlib.backends.backend_agg
+        import matplotlib.figure  # noqa: F401
+    except ImportError as exc:
+        raise ImportError(_MISSING_MATPLOTLIB) from exc
+
+
+def _new_figure(title: str) -> tuple[Figure, Axes]:
+    """A Figure on an Agg canvas with one styled Axes (no pyplot, no global state)."""
+    _require_matplotlib()
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=_FIGSIZE, dpi=_DPI, layout="constrained")
+    FigureCanvasAgg(fig)
+    ax = fig.add_subplot()
+    ax.set_title(title, fontsize=11, loc="left")
+    ax.grid(True, which="major", color="0.85", linewidth=0.7)
+    ax.grid(True, which="minor", color="0.93", linewidth=0.5)
+    ax.minorticks_on()
+    ax.set_axisbelow(True)
+    ax.tick_params(which="both", direction="in", top=True, right=True)
+    ax.tick_params(labelsize=9)
+    for side in ("top", "right"):
+        ax.spines[side].set_color("0.4")
+    return fig, ax
+
+
+def _legend(ax: Axes, loc: Literal["upper left", "lower right"] = "upper left") -> None:
+    ax.legend(loc=loc, fontsize=8.5, frameon=True, framealpha=0.95, edgecolor="0.8")
+
+
+def _grid_with(
+    lo: float, hi: float, n: int, *extra: float, dense_above: float | None = None
+) -> NDArray[np.float64]:
+    """Uniform grid on ``[lo, hi]`` that contains the ``extra`` points exactly.
+
+    With ``dense_above``, points crowd geometrically just above that value, where a curve with a
+    square-root onset (the Eq. (16) patch near its threshold) needs them.
+    """
+    parts = [np.linspace(lo, hi, n), np.asarray(extra, dtype=float)]
+    if dense_above is not None and lo <= dense_above < hi:
+        span = hi - dense_above
+        parts.append(dense_above + span * np.geomspace(1e-6, 1.0, n // 2))
+        parts.append(np.array([dense_above]))
+    x = np.unique(np.concatenate(parts))
+    return x[(x >= lo) & (x <= hi)]
+
+
+def figure5(radius: float | None = None, K: float = reference.AUTO_K) -> Figure:
+    """Fig. 5: contact patch length vs. vertical deflection of the 8:00-14 tire.
+
+    Draws the Eq. (16) "calculation" curve for the foundation ratio ``K``, the geometric
+    intersection ``2 sqrt(H (2a - H))`` of the undeformed circle with the road (Eq. 14), the
+    calibration point of Section V (1.0 in deflection, 8.0 in patch) and the Eq. (16) threshold
+    deflection ``7a/(K + 8)`` below which the criterion gives no patch.  The report's
+    measurements (15, 24 and 30 psi) are not in the text and are not drawn.
+
+    Parameters
+    ----------
+    radius : float, optional
+        Band radius ``a`` [m], above 2 in (0.0508 m).  Default
+        :func:`tireshell.reference.auto_radius`, the radius (about 14.43 in) with which the
+        calibration pair gives the report's ``K = 336``; the report does not state its radius.
+    K : float
+        Foundation ratio ``kbar/alpha^2`` (Eq. 17) [-].  Default 336 (Section V).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One Axes; its lines carry the gids ``"calculation"``, ``"geometric"``,
+        ``"calibration"`` and ``"threshold"``, with data in inches.
+
+    Raises
+    ------
+    ImportError
+        If matplotlib is not installed.
+    tireshell.ParameterError
+        If ``radius`` or ``K`` is out of range.
+
+    References
+    ----------
+    .. [1] "An Analog for the Static Loading of a Pneumatic Tire", Section V, Fig. 5;
+       Eqs. (14), (16) and (17).
+
+    Examples
+    --------
+    >>> fig = figure5()
+    >>> sorted(line.get_gid() for line in fig.axes[0].get_lines())
+    ['calculation', 'calibration', 'geometric', 'threshold']
+    """
+    a = reference.auto_radius() if radius is None else radius
+    inch = reference.INCH
+    k = float(patch.check_K(K))
+    h_min = float(patch.min_deflection(a, k))
+    h_cal = reference.AUTO_DEFLECTION
+    h_max = FIG5_MAX_DEFLECTION_IN * inch
+    h = _grid_with(0.0, h_max, 401, h_cal, dense_above=h_min)
+    length = np.asarray(patch.report_patch_length(h, a, k))
+    chord = np.asarray(geometry.geometric_length(h, a))
+
+    fig, ax = _new_figure(
+        f"Fig. 5  Contact patch length, 8:00-14 tire  ($a$ = {a / inch:.2f} in, $K$ = {k:g})"
+    )
+    ax.plot(
+        h / inch,
+        chord / inch,
+        color=_GREY,
+        linestyle="--",
+        linewidth=1.6,
+        label=r"Geometric intersection $2\sqrt{H(2a-H)}$",
+        gid="geometric",
+    )
+    ax.plot(
+        h / inch,
+        length / inch,
+        color=_BLUE,
+        linewidth=2.0,
+        label=rf"Calculation, Eq. (16), $K = \bar{{k}}/\alpha^2$ = {k:g}",
+        gid="calculation",
+    )
+    ax.plot(
+        [h_cal / inch],
+        [reference.AUTO_PATCH_LENGTH / inch],
+        linestyle="none",
+        marker="o",
+        markersize=7,
+        markerfacecolor=_VERMILLION,
+        markeredgecolor="black",
+        markeredgewidth=0.8,
+        zorder=5,
+        label="Calibration point (1.0 in, 8.0 in), Section V",
+        gid="calibration",
+    )
+    ax.axvline(
+        h_min / inch,
+        color=_GREEN,
+        linestyle=":",
+        linewidth=1.6,
+        label=rf"Eq. (16) threshold $7a/(K+8)$ = {h_min / inch:.3f} in",
+        gid="threshold",
+    )
+    ax.annotate(
+        "Eq. (16): no patch (point contact)",
+        xy=(h_min / inch, 0.97),
+        xycoords=("data", "axes fraction"),
+        xytext=(-4, 0),
+        textcoords="offset points",
+        rotation=90,
+        ha="right",
+        va="top",
+        fontsize=7.5,
+        color=_GREEN,
+    )
+    ax.set_xlim(0.0, FIG5_MAX_DEFLECTION_IN)
+    ax.set_ylim(0.0, None)
+    ax.set_xlabel("Vertical tire deflection $H$ [in]")
+    ax.set_ylabel("Contact patch length $L$ [in]")
+    _legend(ax, loc="lower right")
+    return fig
+
+
+def figure7(K: float = reference.AIRCRAFT_K) -> Figure:
+    """Fig. 7: footprint-length parameter ``L/D`` vs. vertical-deflection parameter ``H/D``.
+
+    The axes of Smiley and Horne (``D = 2a`` the tire diameter), for the aircraft tire of
+    Section V: the Eq. (16) curve from
+    :func:`tireshell.calibration.footprint_length_parameter`, the geometric intersection
+    ``L/D = 2 sqrt(d (1 - d))`` with ``d = H/D`` (the chord ``2 sqrt(H (2a - H))`` over ``2a``),
+    the calibration deflection ``H/D = 0.06`` at which the report fixed ``K = 284``, and the
+    Eq. (16) threshold ``H/D = 3.5/(K + 8)``.  Smiley and Horne's data are not in the text and are
+    not drawn; the calibration marker therefore sits on the curve.
+
+    Eq. (16) itself makes ``L/D`` peak near ``H/D = 0.22`` (about 0.58 for ``K = 284``) and fall
+    beyond it, well outside the small-deflection range of the linear theory.
+
+    Parameters
+    ----------
+    K : float
+        Foundation ratio ``kbar/alpha^2`` (Eq. 17) [-].  Default 284 (Section V).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One Axes; its lines carry the gids ``"calculation"``, ``"geometric"``,
+        ``"calibration"`` and ``"threshold"``, with dimensionless data.
+
+    Raises
+    ------
+    ImportError
+        If matplotlib is not installed.
+    tireshell.ParameterError
+        If ``K`` is out of range.
+
+    References
+    ----------
+    .. [1] "An Analog for the Static Loading of a Pneumatic Tire", Section V, Fig. 7;
+       Eqs. (14) and (16).
+    .. [2] Smiley, R. F. and Horne, W. B., NACA TN 4110 (1958).
+
+    Examples
+    --------
+    >>> fig = figure7()
+    >>> fig.axes[0].get_xlabel()
+    'Vertical-deflection parameter $H/D$ [-]'
+    """
+    k = float(patch.check_K(K))
+    d_cal = reference.AIRCRAFT_DEFLECTION_PARAMETER
+    d_min = 0.5 * float(patch.min_deflection_ratio(k))
+    d = _grid_with(0.0, FIG7_MAX_DEFLECTION_PARAMETER, 401, d_cal, dense_above=d_min)
+    length = np.asarray(calibration.footprint_length_parameter(d, k))
+    # chord 2 sqrt(H (2a - H)) over D = 2a, with d = H/(2a): 2 sqrt(d (1 - d))
+    chord = np.asarray(geometry.geometric_length(d, 0.5))
+    l_cal = float(calibration.footprint_length_parameter(d_cal, k))
+
+    fig, ax = _new_figure(f"Fig. 7  Footprint length, aircraft tire  ($K$ = {k:g})")
+    ax.plot(
+        d,
+        chord,
+        color=_GREY,
+        linestyle="--",
+        linewidth=1.6,
+        label=r"Geometric intersection $2\sqrt{(H/D)(1-H/D)}$",
+        gid="geometric",
+    )
+    ax.plot(
+        d,
+        length,
+        color=_BLUE,
+        linewidth=2.0,
+        label=rf"Calculation, Eq. (16), $K = \bar{{k}}/\alpha^2$ = {k:g}",
+        gid="calculation",
+    )
+    ax.plot(
+        [d_cal],
+        [l_cal],
+        linestyle="none",
+        marker="o",
+        markersize=7,
+        markerfacecolor=_VERMILLION,
+        markeredgecolor="black",
+        markeredgewidth=0.8,
+        zorder=5,
+        label=f"Calibration deflection $H/D$ = {d_cal:g} ($L/D$ = {l_cal:.3f})",
+        gid="calibration",
+    )
+    ax.axvline(
+        d_min,
+        color=_GREEN,
+        linestyle=":",
+        linewidth=1.6,
+        label=rf"Eq. (16) threshold $H/D = 3.5/(K+8)$ = {d_min:.4f}",
+        gid="threshold",
+    )
+    ax.set_xlim(0.0, FIG7_MAX_DEFLECTION_PARAMETER)
+    ax.set_ylim(0.0, None)
+    ax.set_xlabel("Vertical-deflection parameter $H/D$ [-]")
+    ax.set_ylabel("Footprint-length parameter $L/D$ [-]")
+    _legend(ax, loc="lower right")
+    return fig
+
+
+def figure8() -> Figure:
+    """Fig. 8: critical pressure parameter ``p_i a^2/(E h^2)`` vs. deflection ``H/a``.
+
+    Draws Eq. (25), ``(2/cos^2(theta0) - 1)/2`` with ``H/a = 1 - cos(theta0)`` (Eq. 14), the
+    least inflation pressure that keeps the whole running band in tension.  The band 0.5-1.2
+    that Section VI quotes "for most values of deflection" is shaded, with the deflection where
+    the curve leaves it (:func:`tireshell.stresses.deflection_ratio_for_parameter` of 1.2) and
+    the Section VI worked example (parameter 1) marked.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One Axes; its lines carry the gids ``"critical_pressure"``, ``"band_limit"`` (the
+        point where the curve reaches 1.2), ``"band_limit_line"`` and ``"example"``; the shaded
+        band has the gid ``"band"``.
+
+    Raises
+    ------
+    ImportError
+        If matplotlib is not installed.
+
+    References
+    ----------
+    .. [1] "An Analog for the Static Loading of a Pneumatic Tire", Section VI, Fig. 8;
+       Eqs. (14), (24) and (25).
+
+    Examples
+    --------
+    >>> fig = figure8()
+    >>> fig.axes[0].get_ylabel()
+    'Critical pressure parameter $p_i a^2/(E h^2)$ [-]'
+    """
+    lo, hi = FIG8_BAND
+    r_hi = float(stresses.deflection_ratio_for_parameter(hi))
+    r_ex = float(stresses.deflection_ratio_for_parameter(reference.STRESS_EXAMPLE_PARAMETER))
+    r = _grid_with(0.0, FIG8_MAX_DEFLECTION_RATIO, 401, r_hi, r_ex)
+    theta0 = np.asarray(geometry.theta0_from_deflection(r, 1.0))
+    parameter = np.asarray(stresses.max_critical_pressure_parameter(theta0))
+
+    fig, ax = _new_figure("Fig. 8  Critical pressure to keep the running band in tension")
+    ax.axhspan(
+        lo,
+        hi,
+        color=_YELLOW,
+        alpha=0.18,
+        linewidth=0,
+        label=f"Range {lo:g}–{hi:g} quoted in Section VI",
+        gid="band",
+    )
+    ax.plot(
+        r,
+        parameter,
+        color=_BLUE,
+        linewidth=2.0,
+        label=r"Eq. (25): $\frac{1}{2}\left(\frac{2}{\cos^2\theta_0} - 1\right)$",
+        gid="critical_pressure",
+    )
+    ax.plot(
+        [r_hi, r_hi],
+        [0.0, hi],
+        color=_VERMILLION,
+        linestyle=":",
+        linewidth=1.4,
+        gid="band_limit_line",
+    )
+    ax.plot(
+        [r_hi],
+        [hi],
+        linestyle="none",
+        marker="o",
+        markersize=7,
+        markerfacecolor=_VERMILLION,
+        markeredgecolor="black",
+        markeredgewidth=0.8,
+        zorder=5,
+        label=f"Reaches {hi:g} at $H/a$ = {r_hi:.3f}",
+        gid="band_limit",
+    )
+    ax.plot(
+        [r_ex],
+        [reference.STRESS_EXAMPLE_PARAMETER],
+        linestyle="none",
+        marker="s",
+        markersize=6,
+        markerfacecolor="white",
+        markeredgecolor=_BLUE,
+        markeredgewidth=1.4,
+        zorder=5,
+        label=(
+            f"Section VI example: parameter {reference.STRESS_EXAMPLE_PARAMETER:g}"
+            f" at $H/a$ = {r_ex:.3f}"
+        ),
+        gid="example",
+    )
+    ax.annotate(
+        f"$H/a$ = {r_hi:.3f}",
+        xy=(r_hi, 0.0),
+        xytext=(4, 6),
+        textcoords="offset points",
+        ha="left",
+        va="bottom",
+        fontsize=8,
+        color=_VERMILLION,
+    )
+    ax.set_xlim(0.0, FIG8_MAX_DEFLECTION_RATIO)
+    ax.set_ylim(0.0, None)
+    ax.set_xlabel(r"Deflection parameter $H/a = 1 - \cos\theta_0$ [-]")
+    ax.set_ylabel("Critical pressure parameter $p_i a^2/(E h^2)$ [-]")
+    _legend(ax, loc="upper left")
+    return fig
+
+
+def _normalise_formats(formats: Sequence[str]) -> list[str]:
+    if isinstance(formats, str):
+        formats = (formats,)
+    out: list[str] = []
+    for f in formats:
+        name = str(f).lower().lstrip(".")
+        if name not in out:
+            out.append(name)
+    if not out:
+        raise ParameterError("formats", tuple(formats), "a non-empty sequence of file formats")
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    supported = FigureCanvasAgg.get_supported_filetypes()
+    for name in out:
+        if name not in supported:
+            raise ParameterError("formats", name, f"one of {sorted(supported)}")
+    return out
+
+
+def _save_atomically(fig: Figure, path: Path, fmt: str) -> None:
+    """Render into a temporary file next to ``path``, then rename it over ``path``.
+
+    The temporary file is opened with mode 0o666 (less the umask), like an ordinary new file,
+    so the final file gets the usual permissions.
+    """
+    from matplotlib import rc_context
+
+    while True:
+        tmp = path.with_name(f".{path.name}.{secrets.token_hex(6)}.tmp")
+        try:
+            fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666)
+        except FileExistsError:
+            continue
+        break
+    try:
+        # A fixed SVG id salt (set only for this call) makes the ids, hence the file, repeatable.
+        with os.fdopen(fd, "wb") as handle, rc_context({"svg.hashsalt": "tireshell"}):
+            fig.savefig(handle, format=fmt, metadata=_REPRODUCIBLE_METADATA.get(fmt))
+        os.replace(tmp, path)
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise
+
+
+#: Metadata that drops creation dates, so that re-running gives identical files.
+_REPRODUCIBLE_METADATA: dict[str, dict[str, Any]] = {
+    "svg": {"Date": None},
+    "pdf": {"CreationDate": None},
+}
+
+
+def write_report_figures(
+    out_dir: str | os.PathLike[str], formats: Sequence[str] = ("png", "svg")
+) -> list[Path]:
+    """Write Figs. 5, 7 and 8 of the report in each format.
+
+    The files are ``out_dir/fig5_patch_length.<fmt>``, ``fig7_footprint_length.<fmt>`` and
+    ``fig8_critical_pressure.<fmt>`` (see :data:`REPORT_FIGURES`).  ``out_dir`` is created if
+    needed.  Each file is rendered to a temporary file in ``out_dir`` and renamed over the target
+    (:func:`os.replace`), so a failure leaves no partial file: a target is either absent, its
+    previous version, or complete.
+
+    Parameters
+    ----------
+    out_dir : str or os.PathLike
+        Output directory.
+    formats : sequence of str
+        matplotlib file formats (extensions), e.g. ``("png", "svg", "pdf")``.
+
+    Returns
+    -------
+    list of pathlib.Path
+        The files written, figure by figure, each in the order of ``formats``.
+
+    Raises
+    ------
+    ImportError
+        If matplotlib is not installed.
+    tireshell.ParameterError
+        If ``formats`` is empty or names a format matplotlib cannot write (nothing is written).
+    OSError
+        If the directory or a file cannot be written.
+
+    References
+    ----------
+    .. [1] "An Analog for the Static Loading of a Pneumatic Tire", Figs. 5, 7 and 8;
+       Eqs. (16) and (25).
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     [p.name for p in write_report_figures(tmp, formats=["svg"])]
+    ['fig5_patch_length.svg', 'fig7_footprint_length.svg', 'fig8_critical_pressure.svg']
+    """
+    _require_matplotlib()
+    fmts = _normalise_formats(formats)
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    makers: dict[str, Callable[[], Figure]] = {
+        "figure5": figure5,
+        "figure7": figure7,
+        "figure8": figure8,
+    }
+    written: list[Path] = []
+    for key, stem in REPORT_FIGURES.items():
+        fig = makers[key]()
+        for fmt in fmts:
+            path = out / f"{stem}.{fmt}"
+            _save_atomically(fig, path, fmt)
+            written.append(path)
+    return written
