@@ -111,7 +111,10 @@ def test_fig5_threshold(fig5: Figure) -> None:
     label = _line(fig5, "threshold").get_label()
     assert "7a/(K+8)" in label and f"{h_min:.3f}" in label
     x, y = _lines(fig5)["calculation"]
-    assert np.all(y[x <= h_min] == 0.0)
+    # h_min here is computed in inches, the library's in metres: they agree to rounding, and
+    # the square-root onset turns a 1e-14 relative excess into a patch of ~1e-7 in
+    assert np.all(y[x <= h_min * (1 - 1e-12)] == 0.0)
+    assert np.all(y[x <= h_min * (1 + 1e-12)] < 1e-6)
     assert np.all(y[x > h_min * (1 + 1e-9)] > 0.0)
     # the square-root onset is resolved: points crowd just above the threshold
     assert np.count_nonzero((x > h_min) & (x < h_min + 0.01)) >= 50

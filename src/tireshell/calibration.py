@@ -20,6 +20,7 @@ References
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -41,6 +42,16 @@ FloatArray = NDArray[np.float64]
 
 def _value(x: FloatArray) -> float | FloatArray:
     return float(x) if np.ndim(x) == 0 else x
+
+
+def _reject_first(
+    bad: NDArray[np.bool_], name: str, values: FloatArray, valid: Callable[[int], str]
+) -> None:
+    """Raise for the first element flagged ``bad``, naming its value and index."""
+    if np.any(bad):
+        i = int(np.flatnonzero(bad.ravel())[0])
+        where = f"{name} (element {i})" if values.ndim else name
+        raise ParameterError(where, float(values.ravel()[i]), valid(i))
 
 
 def _sec_minus_one(tan_theta: FloatArray) -> FloatArray:
@@ -74,31 +85,41 @@ def calibrate_K(
     >>> round(calibrate_K(1.0, 8.0, 14.0), 1)
     348.6
     """
-    a = check_positive("radius", radius)
-    h = check_deflection("deflection", deflection, a)
-    if np.any(h == 0):
-        raise ParameterError("deflection", 0.0, "> 0 for a calibration")
-    length = check_nonnegative("patch_length", patch_length)
+    a0 = check_positive("radius", radius)
+    h0 = check_deflection("deflection", deflection, a0)
+    l0 = check_nonnegative("patch_length", patch_length)
+    h, length, a = (np.array(x, dtype=float) for x in np.broadcast_arrays(h0, l0, a0))
+    _reject_first(h == 0, "deflection", h, lambda i: "> 0 for a calibration")
     chord = np.asarray(geometric_length(h, a))
-    too_long = length >= chord
-    if np.any(too_long):
-        i = np.flatnonzero(np.broadcast_to(too_long, np.broadcast_shapes(too_long.shape)))[0]
-        raise ParameterError(
-            "patch_length",
-            float(np.broadcast_to(length, too_long.shape).ravel()[i]),
-            f"< the geometric chord 2*sqrt(H*(2a-H)) = {float(chord.ravel()[i]):g}",
-        )
+    _reject_first(
+        length >= chord,
+        "patch_length",
+        length,
+        lambda i: f"< the geometric chord 2*sqrt(H*(2a-H)) = {chord.ravel()[i]:g}",
+    )
     r = h / a
     c0 = 1.0 - r
     v = _sec_minus_one(length / (2.0 * a * c0))
     q, _ = _q_poly(v, np.zeros_like(v))  # R(v): Q(v) without the K v term
-    K = (8.0 * c0 - 1.0 + c0 * q) / (r - c0 * v)
-    if np.any(K <= 0):
-        raise ParameterError(
-            "patch_length",
-            float(np.ravel(length)[0]),
-            "such that a positive K reproduces it (Eq. 16)",
-        )
+    numerator = 8.0 * c0 - 1.0 + c0 * q
+    denominator = r - c0 * v  # > 0 when the patch is shorter than the chord, up to rounding
+    _reject_first(
+        numerator <= 0.0,
+        "patch_length",
+        length,
+        lambda i: "such that a positive K reproduces it (Eq. 16)",
+    )
+    # K <= K_MAX  <=>  numerator <= K_MAX * denominator; no division when the patch is
+    # within rounding of the chord
+    _reject_first(
+        ~(numerator <= K_MAX * denominator),
+        "patch_length",
+        length,
+        lambda i: (
+            f"shorter than the chord by enough that K <= {K_MAX:g} (chord {chord.ravel()[i]:g})"
+        ),
+    )
+    K = numerator / denominator
     return _value(K)
 
 
@@ -228,10 +249,13 @@ def _starting_K(h: FloatArray, length: FloatArray, a: float) -> float:
 
 
 def radius_for_K(K: float, deflection: float, patch_length: float) -> float:
-    """Radius [m] for which one measured pair calibrates to a given ``K``.
+    """Radius for which one measured pair calibrates to a given ``K`` (units of the inputs).
 
     The report quotes ``K = 336`` for the 8:00-14 tire without the radius it used; this inverts
-    :func:`calibrate_K` in the radius.  ``K`` decreases monotonically with the radius assumed.
+    :func:`calibrate_K` in the radius.  For a fixed pair, ``K`` grows without bound as the
+    radius falls to the one whose chord equals the patch, decreases to a minimum, and grows
+    again (roughly as ``7a/H``) at large radii, where the pair nears the Eq. (16) threshold.
+    The smaller root, on the branch through realistic radii, is returned.
 
     Examples
     --------
@@ -242,22 +266,33 @@ def radius_for_K(K: float, deflection: float, patch_length: float) -> float:
     h = float(check_positive("deflection", deflection))
     length = float(check_positive("patch_length", patch_length))
     # smallest radius whose chord exceeds the patch: 2 sqrt(h (2a - h)) = L
-    a_low = (length**2 / 4.0 + h**2) / (2.0 * h) * (1.0 + 1e-12)
+    a_chord = max((length**2 / 4.0 + h**2) / (2.0 * h), h)
 
-    def mismatch(a: float) -> float:
+    def k_of(a: float) -> float:
         try:
-            return float(calibrate_K(h, length, a)) - target
+            return float(calibrate_K(h, length, a))
         except ParameterError:
-            return -target  # K not positive at this radius: treated as below any target
+            return np.inf  # only next to a_chord, where K exceeds K_MAX
 
-    a_high = 2.0 * a_low
-    while mismatch(a_high) > 0.0:
-        a_high *= 2.0
-        if a_high > 1e6 * a_low:
-            raise ParameterError("K", target, "reachable by some radius for this pair")
-    if mismatch(a_low) < 0.0:
-        raise ParameterError("K", target, "reachable by some radius for this pair")
-    return float(optimize.brentq(mismatch, a_low, a_high, xtol=1e-14 * a_low, rtol=1e-14))
+    found = optimize.minimize_scalar(
+        lambda log_a: k_of(float(np.exp(log_a))),
+        bounds=(np.log(a_chord * (1.0 + 1e-9)), np.log(a_chord * 1e4)),
+        method="bounded",
+        options={"xatol": 1e-12},
+    )
+    a_min = float(np.exp(found.x))
+    if k_of(a_min) > target:
+        raise ParameterError(
+            "K", target, f">= {k_of(a_min):.6g}, the least K any radius gives for this pair"
+        )
+    gap = 1e-3 * (a_min - a_chord)
+    while k_of(a_chord + gap) < target:
+        gap *= 0.1
+    return float(
+        optimize.brentq(
+            lambda a: k_of(a) - target, a_chord + gap, a_min, xtol=1e-14 * a_chord, rtol=1e-14
+        )
+    )
 
 
 def footprint_length_parameter(
@@ -277,6 +312,8 @@ def footprint_length_parameter(
     >>> round(footprint_length_parameter(0.06, 284.0), 4)
     0.3709
     """
-    d = check_range("deflection_parameter", deflection_ratio_diameter, 0.0, 0.5, high_open=True)
+    d = check_range(
+        "deflection_ratio_diameter", deflection_ratio_diameter, 0.0, 0.5, high_open=True
+    )
     end = report_patch_end(2.0 * d, K)
     return end.patch_length(0.5)

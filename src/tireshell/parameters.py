@@ -64,6 +64,7 @@ def kbar(
     a = check_positive("radius", radius)
     e = check_positive("modulus", modulus)
     h = check_positive("thickness", thickness)
+    _check_thin(a, h)
     return _value(k * a / (e * h))
 
 
@@ -83,6 +84,7 @@ def pbar(
     a = check_positive("radius", radius)
     e = check_positive("modulus", modulus)
     h = check_positive("thickness", thickness)
+    _check_thin(a, h)
     return _value(p * a / (e * h))
 
 
@@ -197,12 +199,15 @@ class BandParameters:
                 raise ParameterError(
                     "K", self.K_given, "given alone or derived from foundation_modulus, not both"
                 )
-        elif None in (self.radius, self.thickness, self.modulus, self.foundation_modulus):
-            raise ParameterError(
-                "BandParameters",
-                "incomplete",
-                "made with radius, thickness, modulus and foundation_modulus, or from K alone",
-            )
+        else:
+            for name in ("radius", "thickness", "modulus", "foundation_modulus"):
+                if getattr(self, name) is None:
+                    raise ParameterError(
+                        name,
+                        None,
+                        "given (radius, thickness, modulus and foundation_modulus are needed, "
+                        "or make the parameters from K alone with BandParameters.from_K)",
+                    )
 
     @classmethod
     def from_K(cls, K: float, **dimensions: float) -> BandParameters:

@@ -1,0 +1,387 @@
+"""The report's patch-end criterion on the flat road, Eq. (16)."""
+
+from __future__ import annotations
+
+import math
+from fractions import Fraction
+
+import mpmath
+import numpy as np
+import pytest
+from scipy import optimize
+
+from tireshell._validation import ParameterError
+from tireshell.geometry import contact_shape, theta0_from_deflection
+from tireshell.patch import (
+    K_MAX,
+    interior_pressure,
+    min_deflection,
+    min_deflection_ratio,
+    report_patch_end,
+    report_patch_length,
+)
+
+# --------------------------------------------------------------------------------------------
+# Independent reference: Eq. (16) exactly as printed, solved by bisection in 40 digits
+# --------------------------------------------------------------------------------------------
+
+
+def _eq16_mp(theta: mpmath.mpf, c0: mpmath.mpf, K: mpmath.mpf) -> mpmath.mpf:
+    """Right-hand side minus left-hand side of the printed Eq. (16).
+
+    (cos theta0/cos theta) [1 + K + 2(1 + sin^2)/cos^2 + (5 + 18 sin^2 + sin^4)/cos^4] - (1 + K)
+    """
+    s2 = mpmath.sin(theta) ** 2
+    c = mpmath.cos(theta)
+    c2 = c * c
+    bracket = 1 + K + 2 * (1 + s2) / c2 + (5 + 18 * s2 + s2 * s2) / (c2 * c2)
+    return c0 / c * bracket - (1 + K)
+
+
+def reference_half_angle(ratio: float, K: float, iterations: int = 72) -> float:
+    """Root of the printed Eq. (16) in (0, theta0) for the exact binary values of H/a and K.
+
+    Returns 0.0 where the residual does not change sign on [0, theta0] (no root).
+    """
+    with mpmath.workdps(40):
+        r, k = mpmath.mpf(ratio), mpmath.mpf(K)
+        c0 = 1 - r  # Eq. (14): cos(theta0) = 1 - H/a
+        lo, hi = mpmath.mpf(0), mpmath.acos(c0)
+        f_lo = _eq16_mp(lo, c0, k)
+        if f_lo >= 0:  # RHS already >= LHS at the centre: no root inside
+            return 0.0
+        assert _eq16_mp(hi, c0, k) > 0
+        for _ in range(iterations):
+            mid = (lo + hi) / 2
+            if _eq16_mp(mid, c0, k) < 0:
+                lo = mid
+            else:
+                hi = mid
+        return float((lo + hi) / 2)
+
+
+def _threshold(K: float) -> float:
+    return 7.0 / (K + 8.0)
+
+
+def _reference_cases() -> list[tuple[float, float]]:
+    cases: list[tuple[float, float]] = []
+    Ks = [0.1, 0.5, 1.0, 3.0, 10.0, 50.0, 284.0, 336.0, 1.0e3, 1.0e4, 1.0e5, 1.0e6]
+    for K in Ks:
+        rmin = _threshold(K)
+        cases.append((rmin + 1e-10, K))  # 1e-10 above the threshold
+        cases.append((rmin * (1 + 1e-6), K))
+        for r in np.linspace(rmin, 0.95, 9)[1:]:
+            cases.append((float(r), K))
+    rng = np.random.default_rng(1616)
+    for _ in range(80):
+        K = float(10 ** rng.uniform(-1, 6))
+        r = float(rng.uniform(_threshold(K), 0.95))
+        cases.append((r, K))
+    return cases
+
+
+REFERENCE_CASES = _reference_cases()
+
+
+def test_reference_against_known_value() -> None:
+    # sanity of the reference itself: the docstring value for H/a = 1/14, K = 336
+    assert reference_half_angle(1.0 / 14.0, 336.0) == pytest.approx(0.2956641974, abs=1e-10)
+    assert reference_half_angle(0.01, 336.0) == 0.0
+
+
+def test_report_patch_end_against_mpmath_eq16() -> None:
+    r = np.array([c[0] for c in REFERENCE_CASES])
+    K = np.array([c[1] for c in REFERENCE_CASES])
+    end = report_patch_end(r, K)
+    ref = np.array([reference_half_angle(ri, ki) for ri, ki in REFERENCE_CASES])
+    assert np.all(np.asarray(end.has_patch))
+    assert np.all(ref > 0)
+    err = np.abs(np.asarray(end.half_angle) - ref)
+    assert err.max() < 1e-12, (err.max(), REFERENCE_CASES[int(err.argmax())])
+    # scalar path too
+    for ri, ki, t in zip(r[:30], K[:30], ref[:30], strict=True):
+        half = report_patch_end(float(ri), float(ki)).half_angle
+        assert isinstance(half, float)
+        assert abs(half - t) < 1e-12
+
+
+def test_report_patch_end_relative_accuracy_near_threshold() -> None:
+    """Just above the threshold the angle is tiny; it is still right to many digits."""
+    for K in (1.0, 336.0, 1e4):
+        for excess in (1e-12, 1e-10, 1e-8):
+            r = _threshold(K) + excess
+            half = report_patch_end(r, K).half_angle
+            ref = reference_half_angle(r, K, iterations=120)
+            assert half == pytest.approx(ref, rel=1e-9)
+
+
+def test_patch_end_inside_geometric_intersection() -> None:
+    r = np.array([c[0] for c in REFERENCE_CASES])
+    K = np.array([c[1] for c in REFERENCE_CASES])
+    end = report_patch_end(r, K)
+    theta0 = np.arccos(1 - r)
+    half = np.asarray(end.half_angle)
+    assert np.all(half > 0)
+    assert np.all(half < theta0)
+    np.testing.assert_allclose(np.asarray(end.theta0), theta0, rtol=1e-12)
+
+
+def test_patch_length_against_mpmath() -> None:
+    a = 16.0  # a power of two, so that (ratio * a) / a == ratio exactly
+    for ratio, K in REFERENCE_CASES[::7]:
+        t = reference_half_angle(ratio, K)
+        expected = 2 * a * (1 - ratio) * math.tan(t)  # road coordinate a cos(theta0) tan(theta)
+        assert report_patch_length(ratio * a, a, K) == pytest.approx(expected, rel=1e-11)
+        chord = 2 * math.sqrt(ratio * a * (2 * a - ratio * a))
+        assert report_patch_length(ratio * a, a, K) < chord
+
+
+def test_brentq_on_interior_pressure_agrees() -> None:
+    rng = np.random.default_rng(77)
+    for _ in range(60):
+        K = float(10 ** rng.uniform(-1, 6))
+        r = float(rng.uniform(1.5 * _threshold(K), 0.95)) if _threshold(K) < 0.6 else 0.95
+        theta0 = math.acos(1 - r)
+        root = optimize.brentq(
+            lambda t, t0=theta0, k=K: interior_pressure(t, t0, k), 0.0, theta0, xtol=1e-15
+        )
+        assert abs(report_patch_end(r, K).half_angle - root) < 1e-10
+
+
+def test_interior_pressure_is_eq12_on_the_road_shape() -> None:
+    """q = zeta'''' + 2 zeta'' + (1 + K) zeta with the sympy-checked shape (13), (15) by hand."""
+    rng = np.random.default_rng(12)
+    theta0 = rng.uniform(0, 1.3, 200)
+    theta = rng.uniform(-1, 1, 200) * theta0
+    K = 10 ** rng.uniform(-1, 6, 200)
+    s, c, c0 = np.sin(theta), np.cos(theta), np.cos(theta0)
+    z4 = -c0 / c**5 * (5 + 18 * s**2 + s**4)
+    z2 = -c0 / c**3 * (1 + s**2)
+    z0 = np.asarray(contact_shape(theta, theta0))
+    q = np.asarray(interior_pressure(theta, theta0, K))
+    assert np.all(np.abs(q - (z4 + 2 * z2 + (1 + K) * z0)) <= 1e-12 * (1 + K + np.abs(q)))
+    # the printed Eq. (16) is q = 0 rearranged: (1 + K) - q equals its right-hand side
+    rhs = c0 / c * (1 + K + 2 * (1 + s**2) / c**2 + (5 + 18 * s**2 + s**4) / c**4)
+    np.testing.assert_allclose((1 + K) - q, rhs, rtol=1e-12)
+
+
+# --------------------------------------------------------------------------------------------
+# Threshold H/a = 7/(K + 8)
+# --------------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("K", [0.1, 1.0, 6.0, 100.0, 336.0, 1.0e4, 1.0e6])
+def test_centre_pressure_vanishes_at_threshold(K: float) -> None:
+    rmin = _threshold(K)
+    q0 = interior_pressure(0.0, math.acos(1 - rmin), K)
+    assert abs(q0) < 1e-13 * (K + 8)
+    # centre pressure of Eq. (12) by hand: (1 + K)(1 - cos theta0) - 7 cos theta0
+    for factor in (1 - 1e-6, 1 + 1e-6):
+        r = rmin * factor
+        t0 = float(theta0_from_deflection(r, 1.0))
+        assert interior_pressure(0.0, t0, K) == pytest.approx((1 + K) * r - 7 * (1 - r), rel=1e-6)
+    below = interior_pressure(0.0, math.acos(1 - rmin * (1 - 1e-6)), K)
+    above = interior_pressure(0.0, math.acos(1 - rmin * (1 + 1e-6)), K)
+    assert below < 0 < above
+
+
+@pytest.mark.parametrize("K", [0.1, 2.0, 336.0, 1.0e6])
+def test_no_patch_below_threshold(K: float) -> None:
+    rmin = _threshold(K)
+    r = np.concatenate([[0.0], rmin * np.array([1e-9, 0.1, 0.5, 0.9, 1 - 1e-9])])
+    end = report_patch_end(r, K)
+    assert not np.any(np.asarray(end.has_patch))
+    assert np.all(np.asarray(end.half_angle) == 0.0)
+    # the whole band shape (13) needs a negative (outward) pressure there: no contact force
+    theta0 = np.arccos(1 - r[-1])
+    theta = np.linspace(-theta0, theta0, 101)
+    assert np.all(np.asarray(interior_pressure(theta, theta0, K)) < 0)
+    assert np.all(np.asarray(report_patch_length(r * 3.0, 3.0, K)) == 0.0)
+
+
+@pytest.mark.parametrize("K", [6.0, 20.0, 48.0, 104.0, 440.0, 888.0, 56.0 - 8.0])
+def test_at_exact_threshold_no_patch(K: float) -> None:
+    """K + 8 = 7 * 2^n makes 7/(K + 8) exactly representable: exactly at the threshold."""
+    rmin = _threshold(K)
+    assert Fraction(rmin) * (Fraction(K) + 8) == 7  # exactly the threshold
+    end = report_patch_end(rmin, K)
+    assert end.has_patch is False or end.has_patch == np.False_
+    assert end.half_angle == 0.0
+    nxt = float(np.nextafter(rmin, 1.0))
+    assert bool(report_patch_end(nxt, K).has_patch)
+    assert report_patch_end(nxt, K).half_angle > 0.0
+    assert report_patch_end(float(np.nextafter(rmin, 0.0)), K).half_angle == 0.0
+
+
+def test_has_patch_is_the_exact_sign_of_the_threshold_excess() -> None:
+    """Within a few ulps of the threshold, has_patch is the exact rational sign of (8+K) r - 7."""
+    rng = np.random.default_rng(8)
+    Ks = np.concatenate([rng.uniform(0.1, 1e3, 300), 10 ** rng.uniform(-3, 12, 300)])
+    for K in Ks:
+        rmin = _threshold(float(K))
+        rs = [rmin]
+        for direction in (0.0, 1.0):
+            r = rmin
+            for _ in range(3):
+                r = float(np.nextafter(r, direction))
+                rs.append(r)
+        rs = [r for r in rs if r < 1.0]
+        end = report_patch_end(np.array(rs), K)
+        expected = [(Fraction(float(K)) + 8) * Fraction(r) > 7 for r in rs]
+        assert list(np.asarray(end.has_patch)) == expected
+        half = np.asarray(end.half_angle)
+        assert np.all((half > 0) == np.array(expected))
+
+
+def test_min_deflection() -> None:
+    assert min_deflection_ratio(336.0) == pytest.approx(7 / 344, rel=1e-15)
+    assert min_deflection(0.35, 336.0) == pytest.approx(0.35 * 7 / 344, rel=1e-15)
+    assert report_patch_end(0.1, 336.0).min_deflection_ratio == pytest.approx(7 / 344)
+    np.testing.assert_allclose(
+        np.asarray(min_deflection_ratio(np.array([1.0, 6.0]))), [7 / 9, 0.5], rtol=1e-15
+    )
+
+
+# --------------------------------------------------------------------------------------------
+# Robustness, broadcasting, shape of q
+# --------------------------------------------------------------------------------------------
+
+
+def test_no_nan_for_random_valid_inputs() -> None:
+    rng = np.random.default_rng(100_000)
+    n = 100_000
+    r = rng.random(n)  # [0, 1)
+    r[:10] = [0.0, 1e-300, 1e-16, 0.5, 0.9, 0.99, 0.999999, 1 - 2**-52, 0.2, 0.3]
+    K = 10 ** rng.uniform(-4, 12, n)
+    K[:10] = [K_MAX, 1e-300, 1e-12, K_MAX, 1e-3, 1.0, 1e12, 0.5, 336.0, 284.0]
+    end = report_patch_end(r, K)
+    half = np.asarray(end.half_angle)
+    theta0 = np.asarray(end.theta0)
+    for value in (half, theta0, end.deflection_ratio, end.K):
+        assert np.all(np.isfinite(value))
+    assert np.all(half >= 0)
+    assert np.all(half <= theta0)
+    has = np.asarray(end.has_patch)
+    np.testing.assert_array_equal(has, half > 0)
+    np.testing.assert_array_equal(has, (K + 8) * r - 7 > 0)  # no ties at random points
+    length = np.asarray(end.patch_length(1.0))
+    assert np.all(np.isfinite(length))
+    assert np.all(length <= np.asarray(end.geometric_length(1.0)))
+
+
+def test_broadcasting_shapes() -> None:
+    r = np.linspace(0.05, 0.5, 3)[:, None]
+    K = np.array([10.0, 100.0, 336.0, 1e4])
+    end = report_patch_end(r, K)
+    for value in (end.half_angle, end.theta0, end.has_patch, end.deflection_ratio, end.K):
+        assert np.shape(value) == (3, 4)
+    np.testing.assert_array_equal(
+        np.asarray(end.half_angle)[1, 2], report_patch_end(float(r[1, 0]), 336.0).half_angle
+    )
+    assert np.shape(report_patch_length(r * 0.3, 0.3, K)) == (3, 4)
+    assert np.shape(end.patch_length(np.array([0.3, 0.4, 0.5, 0.6]))) == (3, 4)
+    theta = np.linspace(-0.1, 0.1, 5)[:, None, None]
+    assert np.shape(interior_pressure(theta, np.array([0.1, 0.2]), np.array([[1.0], [2.0]]))) == (
+        5,
+        2,
+        2,
+    )
+    scalar = report_patch_end(0.1, 336.0)
+    assert isinstance(scalar.half_angle, float)
+    assert isinstance(scalar.theta0, float)
+
+
+def test_interior_pressure_symmetric_in_theta() -> None:
+    rng = np.random.default_rng(3)
+    theta0 = rng.uniform(0, 1.4, 1000)
+    theta = rng.uniform(-1, 1, 1000) * 1.05 * theta0
+    K = 10 ** rng.uniform(-1, 6, 1000)
+    np.testing.assert_array_equal(
+        np.asarray(interior_pressure(theta, theta0, K)),
+        np.asarray(interior_pressure(-theta, theta0, K)),
+    )
+
+
+@pytest.mark.parametrize("K", [0.1, 10.0, 336.0, 1e6])
+@pytest.mark.parametrize("fraction", [0.01, 0.5, 1.0])
+def test_interior_pressure_negative_at_theta0_and_decreasing(K: float, fraction: float) -> None:
+    rmin = _threshold(K)
+    r = min(0.95, rmin + fraction * (0.95 - rmin))
+    theta0 = math.acos(1 - r)
+    # at theta0 zeta = 0 and q = zeta'''' + 2 zeta'' < 0
+    q_end = interior_pressure(theta0, theta0, K)
+    assert q_end < 0
+    s2 = math.sin(theta0) ** 2
+    c = math.cos(theta0)
+    assert q_end == pytest.approx(-(5 + 18 * s2 + s2**2) / c**4 - 2 * (1 + s2) / c**2, rel=1e-9)
+    theta = np.linspace(0, theta0, 400)[1:]
+    q = np.asarray(interior_pressure(theta, theta0, K))
+    assert np.all(np.diff(q) < 0)
+    assert interior_pressure(0.0, theta0, K) > q[0]
+    # the single sign change is at the patch end
+    half = report_patch_end(r, K).half_angle
+    assert np.all(q[theta < half * (1 - 1e-9)] > 0)
+    assert np.all(q[theta > half * (1 + 1e-9)] < 0)
+
+
+def test_rigid_foundation_limit() -> None:
+    """K -> infinity: the patch end tends to the geometric intersection theta0, like 1/K."""
+    for r in (0.01, 1.0 / 14.0, 0.3, 0.9):
+        theta0 = math.acos(1 - r)
+        Ks = np.array([1e4, 1e6, 1e8, 1e10, 1e12])
+        gaps = theta0 - np.asarray(report_patch_end(r, Ks).half_angle)
+        assert np.all(gaps > 0)
+        assert np.all(np.diff(gaps) < 0)
+        assert gaps[-1] < 1e-7
+        # linearising the printed Eq. (16) about theta0 (where cos(theta0)/cos(theta) = 1):
+        # (1 + K) tan(theta0) (theta0 - theta) ~ B(theta0), B = 2(1+s^2)/c^2 + (5+18s^2+s^4)/c^4
+        s2, c2 = math.sin(theta0) ** 2, math.cos(theta0) ** 2
+        bracket = 2 * (1 + s2) / c2 + (5 + 18 * s2 + s2 * s2) / c2**2
+        assert Ks[-1] * gaps[-1] == pytest.approx(bracket / math.tan(theta0), rel=1e-5)
+
+
+def test_patch_grows_with_deflection_and_K() -> None:
+    r = np.linspace(0.03, 0.9, 200)
+    half = np.asarray(report_patch_end(r, 336.0).half_angle)
+    assert np.all(np.diff(half) > 0)
+    K = np.geomspace(0.1, 1e9, 200)
+    half_k = np.asarray(report_patch_end(0.9, K).half_angle)
+    assert np.all(np.diff(half_k) > 0)
+
+
+# --------------------------------------------------------------------------------------------
+# Invalid inputs
+# --------------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("call", "name"),
+    [
+        (lambda: report_patch_end(0.1, 0.0), "K"),
+        (lambda: report_patch_end(0.1, -5.0), "K"),
+        (lambda: report_patch_end(0.1, math.nan), "K"),
+        (lambda: report_patch_end(0.1, math.inf), "K"),
+        (lambda: report_patch_end(0.1, 2 * K_MAX), "K"),
+        (lambda: report_patch_end(0.1, np.array([1.0, 336.0, -1.0])), "K"),
+        (lambda: report_patch_end(1.0, 336.0), "deflection_ratio"),
+        (lambda: report_patch_end(1.5, 336.0), "deflection_ratio"),
+        (lambda: report_patch_end(-0.01, 336.0), "deflection_ratio"),
+        (lambda: report_patch_end(math.nan, 336.0), "deflection_ratio"),
+        (lambda: report_patch_end(np.array([0.1, 1.0]), 336.0), "deflection_ratio"),
+        (lambda: interior_pressure(0.1, 0.2, 0.0), "K"),
+        (lambda: interior_pressure(0.1, 0.2, math.nan), "K"),
+        (lambda: interior_pressure(2.0, 0.2, 336.0), "theta"),
+        (lambda: interior_pressure(0.1, -0.2, 336.0), "theta0"),
+        (lambda: min_deflection_ratio(-1.0), "K"),
+        (lambda: report_patch_length(0.4, 0.35, 336.0), "deflection"),
+        (lambda: report_patch_length(-0.1, 0.35, 336.0), "deflection"),
+        (lambda: report_patch_length(0.01, 0.0, 336.0), "radius"),
+        (lambda: report_patch_length(0.01, 0.35, math.nan), "K"),
+    ],
+)
+def test_invalid_inputs(call, name: str) -> None:
+    with pytest.raises(ParameterError) as info:
+        call()
+    assert info.value.name.split(" ")[0] == name
+    assert name in str(info.value)
