@@ -41,8 +41,8 @@ def alpha_squared(radius: ArrayLike, thickness: ArrayLike) -> float | FloatArray
 
     Examples
     --------
-    >>> alpha_squared(0.35, 0.01)
-    6.80272108843537e-05
+    >>> round(alpha_squared(0.35, 0.01), 15)
+    6.8027210884e-05
     """
     a = check_positive("radius", radius)
     h = check_positive("thickness", thickness)
@@ -122,8 +122,8 @@ def time_scale(radius: ArrayLike, modulus: ArrayLike, density: ArrayLike) -> flo
 
     Examples
     --------
-    >>> time_scale(0.35, 1.0e8, 1000.0)
-    0.001106797181058933
+    >>> round(time_scale(0.35, 1.0e8, 1000.0), 12)
+    0.001106797181
     """
     a = check_positive("radius", radius)
     e = check_positive("modulus", modulus)

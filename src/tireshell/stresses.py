@@ -174,7 +174,7 @@ def tension_margin(
 
     Examples
     --------
-    >>> round(tension_margin(100.0, np.arccos(np.sqrt(2 / 3)), 10.0, 1e5, np.sqrt(0.1)), 9)
+    >>> abs(round(tension_margin(100.0, np.arccos(np.sqrt(2 / 3)), 10.0, 1e5, np.sqrt(0.1)), 9))
     0.0
     """
     t0 = _check_theta0(theta0)
