@@ -122,7 +122,7 @@ def goodier_mcivor_first(
     """
     p, eps = as_float_array("pbar", pbar), f.membrane_strain()
     quadratic = f.z2 * eps - f.zeta**2 + f.z1 * f.p2 - 0.5 * f.z1**2
-    r_a = zeta_tt + alpha2 * f.bending() - eps - quadratic - p
+    r_a = as_float_array("zeta_tt", zeta_tt) + alpha2 * f.bending() - eps - quadratic - p
     return r_a, _tangential_nonlinear(f, p, psi_tt)
 
 
@@ -141,12 +141,17 @@ def goodier_mcivor_second(
     """
     p, eps = as_float_array("pbar", pbar), f.membrane_strain()
     quadratic = f.z2 * eps + f.p1**2 - 2.0 * f.zeta * f.p1 + f.z1 * f.p2 - 0.5 * f.z1**2
-    r_a = zeta_tt + alpha2 * f.bending() - eps - quadratic - p
+    r_a = as_float_array("zeta_tt", zeta_tt) + alpha2 * f.bending() - eps - quadratic - p
     return r_a, _tangential_nonlinear(f, p, psi_tt)
 
 
 def _tangential_nonlinear(f: BandFields, p: FloatArray, psi_tt: ArrayLike) -> FloatArray:
-    return psi_tt - (f.p2 - f.z1) - (f.z1 * f.z2 - 2.0 * f.z1 * f.p1) + f.z1 * p
+    return (
+        as_float_array("psi_tt", psi_tt)
+        - (f.p2 - f.z1)
+        - (f.z1 * f.z2 - 2.0 * f.z1 * f.p1)
+        + f.z1 * p
+    )
 
 
 def linear_shell(
@@ -162,8 +167,8 @@ def linear_shell(
     (6b) ``psi_tt - (psi'' - zeta') + zeta' pbar``.
     """
     p = as_float_array("pbar", pbar)
-    r_a = zeta_tt + alpha2 * f.bending() - f.membrane_strain() - p
-    r_b = psi_tt - (f.p2 - f.z1) + f.z1 * p
+    r_a = as_float_array("zeta_tt", zeta_tt) + alpha2 * f.bending() - f.membrane_strain() - p
+    r_b = as_float_array("psi_tt", psi_tt) - (f.p2 - f.z1) + f.z1 * p
     return r_a, r_b
 
 
@@ -190,8 +195,8 @@ def tire_band(
     check_nonnegative("spin", spin)
     p = as_float_array("pbar", pbar)
     return (
-        zeta_tt
-        + damping * np.asarray(zeta_t)
+        as_float_array("zeta_tt", zeta_tt)
+        + damping * as_float_array("zeta_t", zeta_t)
         + kbar * f.zeta
         + alpha2 * f.bending()
         + spin * (1.0 - f.zeta)

@@ -257,7 +257,7 @@ def report_patch_end(deflection_ratio: ArrayLike, K: ArrayLike) -> PatchEnd:
         K=_value(k),
         theta0=_value(theta0),
         half_angle=_value(half_angle),
-        has_patch=_value(has_patch),
+        has_patch=bool(has_patch) if has_patch.ndim == 0 else has_patch,
     )
 
 

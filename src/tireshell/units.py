@@ -35,7 +35,7 @@ def registry() -> Any:
     """The shared pint registry (created on first use)."""
     import pint
 
-    ureg = pint.UnitRegistry()
+    ureg: Any = pint.UnitRegistry()
     ureg.formatter.default_format = "~P"
     return ureg
 
