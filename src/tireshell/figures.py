@@ -122,6 +122,52 @@ def _grid_with(
     return x[(x >= lo) & (x <= hi)]
 
 
+def _point(ax: Axes, x: float, y: float, label: str, gid: str, **style: Any) -> None:
+    """One marked point (calibration points, worked examples)."""
+    ax.plot([x], [y], linestyle="none", **{**_POINT_STYLE, **style}, label=label, gid=gid)
+
+
+_POINT_STYLE: dict[str, Any] = {
+    "marker": "o",
+    "markersize": 7,
+    "markerfacecolor": _VERMILLION,
+    "markeredgecolor": "black",
+    "markeredgewidth": 0.8,
+    "zorder": 5,
+}
+
+
+def _patch_curves(
+    ax: Axes,
+    x: NDArray[np.float64],
+    chord: NDArray[np.float64],
+    length: NDArray[np.float64],
+    labels: dict[str, str],
+    calibration_point: tuple[float, float],
+    threshold: float,
+) -> None:
+    """The common content of Figs. 5 and 7: chord, Eq. (16) curve, calibration, threshold."""
+    ax.plot(
+        x,
+        chord,
+        color=_GREY,
+        linestyle="--",
+        linewidth=1.6,
+        label=labels["geometric"],
+        gid="geometric",
+    )
+    ax.plot(x, length, color=_BLUE, linewidth=2.0, label=labels["calculation"], gid="calculation")
+    _point(ax, *calibration_point, label=labels["calibration"], gid="calibration")
+    ax.axvline(
+        threshold,
+        color=_GREEN,
+        linestyle=":",
+        linewidth=1.6,
+        label=labels["threshold"],
+        gid="threshold",
+    )
+
+
 def figure5(radius: float | None = None, K: float = reference.AUTO_K) -> Figure:
     """Fig. 5: contact patch length vs. vertical deflection of the 8:00-14 tire.
 
@@ -177,43 +223,19 @@ def figure5(radius: float | None = None, K: float = reference.AUTO_K) -> Figure:
     fig, ax = _new_figure(
         f"Fig. 5  Contact patch length, 8:00-14 tire  ($a$ = {a / inch:.2f} in, $K$ = {k:g})"
     )
-    ax.plot(
+    _patch_curves(
+        ax,
         h / inch,
         chord / inch,
-        color=_GREY,
-        linestyle="--",
-        linewidth=1.6,
-        label=r"Geometric intersection $2\sqrt{H(2a-H)}$",
-        gid="geometric",
-    )
-    ax.plot(
-        h / inch,
         length / inch,
-        color=_BLUE,
-        linewidth=2.0,
-        label=rf"Calculation, Eq. (16), $K = \bar{{k}}/\alpha^2$ = {k:g}",
-        gid="calculation",
-    )
-    ax.plot(
-        [h_cal / inch],
-        [reference.AUTO_PATCH_LENGTH / inch],
-        linestyle="none",
-        marker="o",
-        markersize=7,
-        markerfacecolor=_VERMILLION,
-        markeredgecolor="black",
-        markeredgewidth=0.8,
-        zorder=5,
-        label="Calibration point (1.0 in, 8.0 in), Section V",
-        gid="calibration",
-    )
-    ax.axvline(
+        {
+            "geometric": r"Geometric intersection $2\sqrt{H(2a-H)}$",
+            "calculation": rf"Calculation, Eq. (16), $K = \bar{{k}}/\alpha^2$ = {k:g}",
+            "calibration": "Calibration point (1.0 in, 8.0 in), Section V",
+            "threshold": rf"Eq. (16) threshold $7a/(K+8)$ = {h_min / inch:.3f} in",
+        },
+        (h_cal / inch, reference.AUTO_PATCH_LENGTH / inch),
         h_min / inch,
-        color=_GREEN,
-        linestyle=":",
-        linewidth=1.6,
-        label=rf"Eq. (16) threshold $7a/(K+8)$ = {h_min / inch:.3f} in",
-        gid="threshold",
     )
     ax.annotate(
         "Eq. (16): no patch (point contact)",
@@ -289,43 +311,19 @@ def figure7(K: float = reference.AIRCRAFT_K) -> Figure:
     l_cal = float(calibration.footprint_length_parameter(d_cal, k))
 
     fig, ax = _new_figure(f"Fig. 7  Footprint length, aircraft tire  ($K$ = {k:g})")
-    ax.plot(
+    _patch_curves(
+        ax,
         d,
         chord,
-        color=_GREY,
-        linestyle="--",
-        linewidth=1.6,
-        label=r"Geometric intersection $2\sqrt{(H/D)(1-H/D)}$",
-        gid="geometric",
-    )
-    ax.plot(
-        d,
         length,
-        color=_BLUE,
-        linewidth=2.0,
-        label=rf"Calculation, Eq. (16), $K = \bar{{k}}/\alpha^2$ = {k:g}",
-        gid="calculation",
-    )
-    ax.plot(
-        [d_cal],
-        [l_cal],
-        linestyle="none",
-        marker="o",
-        markersize=7,
-        markerfacecolor=_VERMILLION,
-        markeredgecolor="black",
-        markeredgewidth=0.8,
-        zorder=5,
-        label=f"Calibration deflection $H/D$ = {d_cal:g} ($L/D$ = {l_cal:.3f})",
-        gid="calibration",
-    )
-    ax.axvline(
+        {
+            "geometric": r"Geometric intersection $2\sqrt{(H/D)(1-H/D)}$",
+            "calculation": rf"Calculation, Eq. (16), $K = \bar{{k}}/\alpha^2$ = {k:g}",
+            "calibration": f"Calibration deflection $H/D$ = {d_cal:g} ($L/D$ = {l_cal:.3f})",
+            "threshold": rf"Eq. (16) threshold $H/D = 3.5/(K+8)$ = {d_min:.4f}",
+        },
+        (d_cal, l_cal),
         d_min,
-        color=_GREEN,
-        linestyle=":",
-        linewidth=1.6,
-        label=rf"Eq. (16) threshold $H/D = 3.5/(K+8)$ = {d_min:.4f}",
-        gid="threshold",
     )
     ax.set_xlim(0.0, FIG7_MAX_DEFLECTION_PARAMETER)
     ax.set_ylim(0.0, None)
@@ -400,34 +398,21 @@ def figure8() -> Figure:
         linewidth=1.4,
         gid="band_limit_line",
     )
-    ax.plot(
-        [r_hi],
-        [hi],
-        linestyle="none",
-        marker="o",
-        markersize=7,
-        markerfacecolor=_VERMILLION,
-        markeredgecolor="black",
-        markeredgewidth=0.8,
-        zorder=5,
-        label=f"Reaches {hi:g} at $H/a$ = {r_hi:.3f}",
-        gid="band_limit",
-    )
-    ax.plot(
-        [r_ex],
-        [reference.STRESS_EXAMPLE_PARAMETER],
-        linestyle="none",
-        marker="s",
-        markersize=6,
-        markerfacecolor="white",
-        markeredgecolor=_BLUE,
-        markeredgewidth=1.4,
-        zorder=5,
+    _point(ax, r_hi, hi, label=f"Reaches {hi:g} at $H/a$ = {r_hi:.3f}", gid="band_limit")
+    _point(
+        ax,
+        r_ex,
+        reference.STRESS_EXAMPLE_PARAMETER,
         label=(
             f"Section VI example: parameter {reference.STRESS_EXAMPLE_PARAMETER:g}"
             f" at $H/a$ = {r_ex:.3f}"
         ),
         gid="example",
+        marker="s",
+        markersize=6,
+        markerfacecolor="white",
+        markeredgecolor=_BLUE,
+        markeredgewidth=1.4,
     )
     ax.annotate(
         f"$H/a$ = {r_hi:.3f}",
