@@ -120,10 +120,8 @@ def goodier_mcivor_first(
     - [zeta''(psi' - zeta) - zeta^2 + zeta' psi'' - zeta'^2/2] - pbar``;
     (4b) ``psi_tt - (psi'' - zeta') - (zeta' zeta'' - 2 zeta' psi') + zeta' pbar``.
     """
-    p, eps = as_float_array("pbar", pbar), f.membrane_strain()
-    quadratic = f.z2 * eps - f.zeta**2 + f.z1 * f.p2 - 0.5 * f.z1**2
-    r_a = as_float_array("zeta_tt", zeta_tt) + alpha2 * f.bending() - eps - quadratic - p
-    return r_a, _tangential_nonlinear(f, p, psi_tt)
+    quadratic = f.z2 * f.membrane_strain() - f.zeta**2 + f.z1 * f.p2 - 0.5 * f.z1**2
+    return _shell_residuals(f, alpha2, pbar, zeta_tt, psi_tt, quadratic, _tangential_quadratic(f))
 
 
 def goodier_mcivor_second(
@@ -139,19 +137,10 @@ def goodier_mcivor_second(
     - [zeta''(psi' - zeta) + psi'^2 - 2 zeta psi' + zeta' psi'' - zeta'^2/2] - pbar``;
     (5b) is (4b).
     """
-    p, eps = as_float_array("pbar", pbar), f.membrane_strain()
-    quadratic = f.z2 * eps + f.p1**2 - 2.0 * f.zeta * f.p1 + f.z1 * f.p2 - 0.5 * f.z1**2
-    r_a = as_float_array("zeta_tt", zeta_tt) + alpha2 * f.bending() - eps - quadratic - p
-    return r_a, _tangential_nonlinear(f, p, psi_tt)
-
-
-def _tangential_nonlinear(f: BandFields, p: FloatArray, psi_tt: ArrayLike) -> FloatArray:
-    return (
-        as_float_array("psi_tt", psi_tt)
-        - (f.p2 - f.z1)
-        - (f.z1 * f.z2 - 2.0 * f.z1 * f.p1)
-        + f.z1 * p
+    quadratic = (
+        f.z2 * f.membrane_strain() + f.p1**2 - 2.0 * f.zeta * f.p1 + f.z1 * f.p2 - 0.5 * f.z1**2
     )
+    return _shell_residuals(f, alpha2, pbar, zeta_tt, psi_tt, quadratic, _tangential_quadratic(f))
 
 
 def linear_shell(
@@ -164,11 +153,31 @@ def linear_shell(
     """Residuals of the linearised shell, Eqs. (6a) and (6b).
 
     (6a) ``zeta_tt + alpha^2 (zeta'''' + 2 zeta'' + zeta) - (psi' - zeta) - pbar``;
-    (6b) ``psi_tt - (psi'' - zeta') + zeta' pbar``.
+    (6b) ``psi_tt - (psi'' - zeta') + zeta' pbar``: Eqs. (4) and (5) without their products of
+    displacements.
     """
+    return _shell_residuals(f, alpha2, pbar, zeta_tt, psi_tt, 0.0, 0.0)
+
+
+def _tangential_quadratic(f: BandFields) -> FloatArray:
+    """The bracket ``zeta' zeta'' - 2 zeta' psi'`` of (4b) and (5b)."""
+    return f.z1 * f.z2 - 2.0 * f.z1 * f.p1
+
+
+def _shell_residuals(
+    f: BandFields,
+    alpha2: float,
+    pbar: ArrayLike,
+    zeta_tt: ArrayLike,
+    psi_tt: ArrayLike,
+    radial_quadratic: FloatArray | float,
+    tangential_quadratic: FloatArray | float,
+) -> tuple[FloatArray, FloatArray]:
+    """Radial and tangential residuals shared by Eqs. (4), (5) and (6)."""
     p = as_float_array("pbar", pbar)
-    r_a = as_float_array("zeta_tt", zeta_tt) + alpha2 * f.bending() - f.membrane_strain() - p
-    r_b = as_float_array("psi_tt", psi_tt) - (f.p2 - f.z1) + f.z1 * p
+    eps = f.membrane_strain()
+    r_a = as_float_array("zeta_tt", zeta_tt) + alpha2 * f.bending() - eps - radial_quadratic - p
+    r_b = as_float_array("psi_tt", psi_tt) - (f.p2 - f.z1) - tangential_quadratic + f.z1 * p
     return r_a, r_b
 
 
