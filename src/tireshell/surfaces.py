@@ -1,0 +1,370 @@
+"""Rigid surfaces the band can touch, described by one gap function.
+
+A band point at angle ``theta`` (from the downward vertical through the axle, positive forward)
+moves along its ray; the surface crosses that ray at distance ``s(theta)`` from the axle.  The band
+cannot pass through it, so ``zeta >= g(theta) = 1 - s(theta)/a``.  ``g = -inf`` where the ray
+misses the surface.  Geometry is in the axle frame: ``x`` forward along the road, ``y`` up, axle at
+the origin; the level road lies at ``y = -(a - H)``, so ``H`` is always the deflection against the
+level road.
+
+Surfaces:
+
+* :class:`FlatRoad`: ``g = 1 - cos(theta0)/cos(theta)`` (Eq. 13 of the report).
+* :class:`Drum`: a convex test wheel of radius ``R_d`` under the tire.
+* :class:`Cleat`: a rectangular or rounded bar across a flat road.
+* :class:`Profile`: a measured road profile (elevation against ``x``), linear between points.
+
+References
+----------
+.. [1] "An Analog for the Static Loading of a Pneumatic Tire", Eqs. (12)-(14) and Section V
+   ("the tire running on a large test wheel", "surfaces other than the flat plane").
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from abc import ABC, abstractmethod
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from ._validation import ParameterError, as_float_array, check_positive
+
+FloatArray = NDArray[np.float64]
+
+
+def _check_setting(radius: float, deflection: float) -> tuple[float, float]:
+    a = float(check_positive("radius", radius))
+    h = float(as_float_array("deflection", deflection))
+    if not 0.0 <= h < a:
+        raise ParameterError("deflection", h, f"in [0, radius) = [0, {a:g})")
+    return a, h
+
+
+class Surface(ABC):
+    """A rigid surface under the tire: the gap function ``g(theta) = 1 - s(theta)/a``."""
+
+    #: True for surfaces symmetric about ``theta = 0`` with smooth ``g`` (semi-analytic solver).
+    symmetric_smooth: bool = False
+
+    @abstractmethod
+    def distance(self, theta: FloatArray, radius: float, deflection: float) -> FloatArray:
+        """Distance ``s`` [m] from the axle to the surface along each ray; ``inf`` if missed."""
+
+    def gap(self, theta: ArrayLike, radius: float, deflection: float) -> FloatArray:
+        """Gap function ``g = 1 - s/a`` [-]; ``-inf`` where the ray misses the surface.
+
+        Examples
+        --------
+        >>> float(FlatRoad().gap(0.0, 0.35, 0.02) * 0.35)
+        0.02
+        """
+        a, h = _check_setting(radius, deflection)
+        self.validate(a, h)
+        return self._gap(as_float_array("theta", theta), a, h)
+
+    def _gap(self, theta: FloatArray, radius: float, deflection: float) -> FloatArray:
+        """:meth:`gap` without the checks (solvers call it on validated input)."""
+        return 1.0 - self.distance(theta, radius, deflection) / radius
+
+    def validate(self, radius: float, deflection: float) -> None:  # noqa: B027 (optional hook)
+        """Raise :class:`ParameterError` when the surface does not fit the tire."""
+
+    def elevation(self, x: ArrayLike) -> FloatArray:
+        """Surface height above the level road at road position ``x`` [m] (for plots)."""
+        return np.zeros_like(as_float_array("x", x))
+
+    def jet(self, theta: FloatArray, radius: float, deflection: float, order: int) -> FloatArray:
+        """``g`` and its ``theta``-derivatives up to ``order``, shape ``(order + 1, *theta)``.
+
+        Only for :attr:`symmetric_smooth` surfaces.
+        """
+        raise ParameterError("surface", type(self).__name__, "a flat road or a drum for this")
+
+
+# ----------------------------------------------------------------------------- Taylor jets
+#
+# A jet holds the Taylor coefficients c_k (k = 0..n) of a function at a point; arithmetic on
+# jets gives exact derivatives g^(k) = k! c_k.  Enough for the closed-form surfaces.
+
+
+def _jet_mul(x: FloatArray, y: FloatArray) -> FloatArray:
+    out = np.zeros(np.broadcast_shapes(x.shape, y.shape))
+    for k in range(out.shape[0]):
+        out[k] = sum(x[j] * y[k - j] for j in range(k + 1))
+    return out
+
+
+def _jet_sqrt(x: FloatArray) -> FloatArray:
+    y = np.zeros_like(x)
+    y[0] = np.sqrt(x[0])
+    for k in range(1, x.shape[0]):
+        y[k] = (x[k] - sum(y[j] * y[k - j] for j in range(1, k))) / (2.0 * y[0])
+    return y
+
+
+def _jet_div(x: FloatArray, y: FloatArray) -> FloatArray:
+    z = np.zeros(np.broadcast_shapes(x.shape, y.shape))
+    for k in range(z.shape[0]):
+        z[k] = (x[k] - sum(z[j] * y[k - j] for j in range(k))) / y[0]
+    return z
+
+
+def _jet_cos_sin(theta: FloatArray, order: int) -> tuple[FloatArray, FloatArray]:
+    c, s = np.cos(theta), np.sin(theta)
+    cycle_c = [c, -s, -c, s]
+    cycle_s = [s, c, -s, -c]
+    fact = [math.factorial(k) for k in range(order + 1)]
+    jc = np.stack([cycle_c[k % 4] / fact[k] for k in range(order + 1)])
+    js = np.stack([cycle_s[k % 4] / fact[k] for k in range(order + 1)])
+    return jc, js
+
+
+def _jet_to_derivatives(jet: FloatArray) -> FloatArray:
+    fact = np.array([math.factorial(k) for k in range(jet.shape[0])], dtype=float)
+    return jet * fact.reshape((-1,) + (1,) * (jet.ndim - 1))
+
+
+# ----------------------------------------------------------------------------- surfaces
+
+
+@dataclass(frozen=True)
+class FlatRoad(Surface):
+    """The level road: ``g = 1 - cos(theta0)/cos(theta)``, Eq. (13), for ``|theta| < pi/2``.
+
+    Examples
+    --------
+    >>> g = FlatRoad().gap([0.0, 0.1, 2.0], 1.0, 0.1)
+    >>> [round(float(v), 6) for v in g[:2]], bool(np.isneginf(g[2]))
+    ([0.1, 0.095481], True)
+    """
+
+    symmetric_smooth = True
+
+    def _gap(self, theta: FloatArray, radius: float, deflection: float) -> FloatArray:
+        # ((1 - c0) - (1 - cos)) / cos with 1 - cos = 2 sin^2(theta/2): no cancellation
+        c = np.cos(theta)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            g = (deflection / radius - 2.0 * np.sin(0.5 * theta) ** 2) / c
+        return np.where(c > 0.0, g, -np.inf)
+
+    def distance(self, theta: FloatArray, radius: float, deflection: float) -> FloatArray:
+        c = np.cos(theta)
+        with np.errstate(divide="ignore"):
+            return np.where(c > 0.0, (radius - deflection) / np.where(c > 0, c, 1.0), np.inf)
+
+    def jet(self, theta: FloatArray, radius: float, deflection: float, order: int) -> FloatArray:
+        c0 = 1.0 - deflection / radius
+        jc, _ = _jet_cos_sin(np.asarray(theta, dtype=float), order)
+        one = np.zeros_like(jc)
+        one[0] = 1.0
+        jet = -c0 * _jet_div(one, jc)
+        jet[0] += 1.0
+        return _jet_to_derivatives(jet)
+
+
+@dataclass(frozen=True)
+class Drum(Surface):
+    """A convex test wheel (drum) of radius ``radius`` [m] centred below the axle.
+
+    The tire's deflection ``H`` is measured as against a level road: the drum's top is at
+    ``a - H`` below the axle, its centre at ``a - H + R_d``.
+
+    Examples
+    --------
+    >>> round(float(Drum(1.0).gap(0.0, 0.3, 0.01)[()]), 12)
+    0.033333333333
+    """
+
+    radius: float
+    symmetric_smooth = True
+
+    def __post_init__(self) -> None:
+        check_positive("drum_radius", self.radius)
+
+    def distance(self, theta: FloatArray, radius: float, deflection: float) -> FloatArray:
+        d = radius - deflection + self.radius  # axle to drum centre
+        sin_t = np.sin(theta)
+        disc = self.radius**2 - (d * sin_t) ** 2
+        hit = (disc >= 0.0) & (np.cos(theta) > 0.0)
+        s = d * np.cos(theta) - np.sqrt(np.where(hit, disc, 0.0))
+        return np.where(hit, s, np.inf)
+
+    def jet(self, theta: FloatArray, radius: float, deflection: float, order: int) -> FloatArray:
+        d = radius - deflection + self.radius
+        jc, js = _jet_cos_sin(np.asarray(theta, dtype=float), order)
+        inner = -_jet_mul(d * js, d * js)
+        inner[0] += self.radius**2
+        s = d * jc - _jet_sqrt(inner)
+        jet = -s / radius
+        jet[0] += 1.0
+        return _jet_to_derivatives(jet)
+
+
+def _ray_polyline_distance(theta: FloatArray, px: FloatArray, py: FloatArray) -> FloatArray:
+    """Nearest distance along rays ``(sin t, -cos t)`` to a polyline; ``inf`` if missed."""
+    dx, dy = np.sin(theta)[..., None], -np.cos(theta)[..., None]
+    x1, y1 = px[:-1], py[:-1]
+    ex, ey = px[1:] - x1, py[1:] - y1
+    # s d = P1 + t E  =>  [d, -E] [s, t]^T = P1
+    det = dx * (-ey) - dy * (-ex)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        s = (x1 * (-ey) - y1 * (-ex)) / det
+        t = (dx * y1 - dy * x1) / det
+    ok = (np.abs(det) > 0.0) & (t >= 0.0) & (t <= 1.0) & (s > 0.0)
+    return np.where(ok, s, np.inf).min(axis=-1)
+
+
+@dataclass(frozen=True)
+class Cleat(Surface):
+    """A bar of height ``height`` and width ``width`` across a flat road [m].
+
+    ``position`` is the horizontal distance of its centre ahead of the axle [m].  ``shape``
+    ``"rect"`` has vertical walls and a flat top; ``"round"`` is a circular segment of that chord
+    and height.
+
+    Examples
+    --------
+    >>> cleat = Cleat(height=0.01, width=0.02, position=0.0)
+    >>> round(float(cleat.gap(0.0, 0.3, 0.0)[()]), 12)
+    0.033333333333
+    """
+
+    height: float
+    width: float
+    position: float = 0.0
+    shape: str = "rect"
+
+    def __post_init__(self) -> None:
+        check_positive("cleat_height", self.height)
+        check_positive("cleat_width", self.width)
+        as_float_array("cleat_position", self.position)
+        if self.shape not in ("rect", "round"):
+            raise ParameterError("cleat_shape", self.shape, "'rect' or 'round'")
+
+    def validate(self, radius: float, deflection: float) -> None:
+        if self.height >= radius - deflection:
+            raise ParameterError(
+                "cleat_height",
+                self.height,
+                f"< radius - deflection = {radius - deflection:g} (below the axle)",
+            )
+        if abs(self.position) + 0.5 * self.width >= radius:
+            raise ParameterError(
+                "cleat_width",
+                self.width,
+                f"< 2 (radius - |position|) = {2 * (radius - abs(self.position)):g}"
+                ": the band reaches no further than one radius from the axle",
+            )
+
+    def elevation(self, x: ArrayLike) -> FloatArray:
+        u = as_float_array("x", x) - self.position
+        half = 0.5 * self.width
+        if self.shape == "rect":
+            return np.where(np.abs(u) <= half, self.height, 0.0)
+        rho = (half**2 + self.height**2) / (2.0 * self.height)
+        inside = np.abs(u) <= half
+        return np.where(inside, np.sqrt(np.maximum(rho**2 - u**2, 0.0)) - (rho - self.height), 0.0)
+
+    def distance(self, theta: FloatArray, radius: float, deflection: float) -> FloatArray:
+        road = FlatRoad().distance(theta, radius, deflection)
+        base = -(radius - deflection)
+        half = 0.5 * self.width
+        if self.shape == "rect":
+            px = self.position + np.array([-half, -half, half, half])
+            py = base + np.array([0.0, self.height, self.height, 0.0])
+            bump = _ray_polyline_distance(theta, px, py)
+        else:
+            bump = self._arc_distance(theta, base)
+        return np.minimum(road, bump)
+
+    def _arc_distance(self, theta: FloatArray, base: float) -> FloatArray:
+        half = 0.5 * self.width
+        rho = (half**2 + self.height**2) / (2.0 * self.height)
+        cx, cy = self.position, base + self.height - rho
+        dx, dy = np.sin(theta), -np.cos(theta)
+        b = dx * cx + dy * cy
+        disc = b**2 - (cx**2 + cy**2 - rho**2)
+        s = b - np.sqrt(np.where(disc >= 0.0, disc, 0.0))
+        y = s * dy
+        hit = (disc >= 0.0) & (s > 0.0) & (y >= base)
+        return np.where(hit, s, np.inf)
+
+
+class Profile(Surface):
+    """A measured road profile: ``elevation`` [m] above the level road at positions ``x`` [m].
+
+    ``x`` is measured along the road from below the axle and must increase strictly; the profile
+    is linear between points and must cover the region where the band can touch.
+
+    Examples
+    --------
+    >>> p = Profile([-0.5, 0.5], [0.0, 0.0])
+    >>> bool(np.isclose(p.gap(0.0, 0.3, 0.01)[()], FlatRoad().gap(0.0, 0.3, 0.01)[()]))
+    True
+    """
+
+    def __init__(self, x: ArrayLike, elevation: ArrayLike) -> None:
+        xs = as_float_array("profile x", x)
+        es = as_float_array("profile elevation", elevation)
+        if xs.ndim != 1 or xs.shape != es.shape or xs.size < 2:
+            raise ParameterError(
+                "profile",
+                f"{xs.size} x and {es.size} elevation values",
+                "two 1-D arrays of the same length, at least 2 points",
+            )
+        bad = np.flatnonzero(np.diff(xs) <= 0.0)
+        if bad.size:
+            raise ParameterError(
+                f"profile x (point {int(bad[0]) + 1})",
+                float(xs[bad[0] + 1]),
+                f"> the previous x = {xs[bad[0]]:g} (strictly increasing)",
+            )
+        self.x = xs
+        self.elevation_m = es
+
+    def __repr__(self) -> str:
+        return f"Profile({self.x.size} points, x in [{self.x[0]:g}, {self.x[-1]:g}] m)"
+
+    @classmethod
+    def from_csv(cls, path: str | os.PathLike[str]) -> Profile:
+        """Read a profile CSV with columns ``x [unit]`` and ``elevation [unit]``."""
+        from .tables import read_table
+
+        cols = read_table(path, {"x": "length", "elevation": "length"})
+        return cls(cols["x"], cols["elevation"])
+
+    def validate(self, radius: float, deflection: float) -> None:
+        top = float(self.elevation_m.max())
+        if top >= radius - deflection:
+            raise ParameterError(
+                "profile elevation", top, f"< radius - deflection = {radius - deflection:g}"
+            )
+        # the undeformed circle dips below the highest point for |x| < sqrt(a^2 - depth^2); the
+        # band bulges a little beyond, hence the 10 % margin
+        depth = radius - deflection - top
+        need = min(1.1 * math.sqrt(max(radius**2 - depth**2, 0.0)), radius)
+        if self.x[0] > -need or self.x[-1] < need:
+            raise ParameterError(
+                "profile x range",
+                f"[{self.x[0]:g}, {self.x[-1]:g}]",
+                f"covering the contact region [-{need:g}, {need:g}]",
+            )
+
+    def elevation(self, x: ArrayLike) -> FloatArray:
+        return np.interp(as_float_array("x", x), self.x, self.elevation_m)
+
+    def distance(self, theta: FloatArray, radius: float, deflection: float) -> FloatArray:
+        base = -(radius - deflection)
+        return _ray_polyline_distance(theta, self.x, base + self.elevation_m)
+
+
+def surface_point(
+    surface: Surface, theta: ArrayLike, radius: float, deflection: float
+) -> tuple[FloatArray, FloatArray]:
+    """Road position ``x`` [m] and height above the level road [m] where each ray meets it."""
+    t = as_float_array("theta", theta)
+    s = surface.distance(t, radius, deflection)
+    return s * np.sin(t), -s * np.cos(t) + (radius - deflection)
