@@ -130,8 +130,9 @@ class ContactSolution:
     def edge_line_load(self) -> float:
         """Line load at each edge of a single patch (mean of the two) [-]."""
         if self.regime != "patch" or len(self.line_loads) != 2:
-            raise ParameterError("edge_line_load", self.regime,
-                                 "defined for a single patch with two edge loads")
+            raise ParameterError(
+                "edge_line_load", self.regime, "defined for a single patch with two edge loads"
+            )
         return 0.5 * (self.line_loads[0].magnitude + self.line_loads[1].magnitude)
 
     def load(self, load_scale: float) -> float:
@@ -276,32 +277,48 @@ def solve_report(surface: Surface, a: float, h: float, K: float, nodes: int) -> 
         zones = [(-beta, beta)] if beta > 0.0 else []
         q_theta = np.linspace(-beta, beta, 401) if zones else np.zeros(0)
         q_vals = _holding_pressure(surface, q_theta, a, h, K)
-        force = np.where(np.abs(theta) < beta,
-                         _holding_pressure(surface, np.where(np.abs(theta) < beta, theta, 0.0),
-                                           a, h, K), 0.0) * dtheta
+        force = (
+            np.where(
+                np.abs(theta) < beta,
+                _holding_pressure(surface, np.where(np.abs(theta) < beta, theta, 0.0), a, h, K),
+                0.0,
+            )
+            * dtheta
+        )
         x, w = np.polynomial.legendre.leggauss(64)
-        fv = float(beta * np.sum(w * _holding_pressure(surface, beta * x, a, h, K)
-                                 * np.cos(beta * x)))
+        fv = float(
+            beta * np.sum(w * _holding_pressure(surface, beta * x, a, h, K) * np.cos(beta * x))
+        )
         fh = 0.0
     else:
         g = surface._gap(theta, a, h)
         needed = _fd_operator(g, K, dtheta)
         holding = np.isfinite(g) & (g > 0.0) & (needed > 0.0)
         chunks = runs(holding)
-        zones = [(float(theta[r[0]] - 0.5 * dtheta), float(theta[r[-1]] + 0.5 * dtheta))
-                 for r in chunks]
+        zones = [
+            (float(theta[r[0]] - 0.5 * dtheta), float(theta[r[-1]] + 0.5 * dtheta)) for r in chunks
+        ]
         force = np.where(holding, needed, 0.0) * dtheta
         q_theta, q_vals = theta[holding], needed[holding]
         fv, fh = loads(theta, force)
     from .ring import fd_symbol
 
     return ContactSolution(
-        method="report", regime=classify(zones, [False] * len(zones)), zones=zones,
-        zones_road=road_zones(surface, zones, a, h), line_loads=[],
-        pressure_theta=q_theta, pressure=q_vals,
-        theta=theta, zeta=apply_compliance(force, fd_symbol(nodes, K)),
-        load_parameter=fv, horizontal_load_parameter=fh,
-        radius=a, deflection=h, K=K, nodes=nodes,
+        method="report",
+        regime=classify(zones, [False] * len(zones)),
+        zones=zones,
+        zones_road=road_zones(surface, zones, a, h),
+        line_loads=[],
+        pressure_theta=q_theta,
+        pressure=q_vals,
+        theta=theta,
+        zeta=apply_compliance(force, fd_symbol(nodes, K)),
+        load_parameter=fv,
+        horizontal_load_parameter=fh,
+        radius=a,
+        deflection=h,
+        K=K,
+        nodes=nodes,
     )
 
 
@@ -320,13 +337,24 @@ def _report_half_angle(surface: Surface, a: float, h: float, K: float) -> float:
     if h == 0.0 or _holding_pressure(surface, np.array(0.0), a, h, K) <= 0.0:
         return 0.0
     edge = intersection_half_angle(surface, a, h)
-    return float(brentq(lambda t: float(_holding_pressure(surface, np.array(t), a, h, K)),
-                        0.0, edge, xtol=1e-15, rtol=4 * np.finfo(float).eps))
+    return float(
+        brentq(
+            lambda t: float(_holding_pressure(surface, np.array(t), a, h, K)),
+            0.0,
+            edge,
+            xtol=1e-15,
+            rtol=4 * np.finfo(float).eps,
+        )
+    )
 
 
 def intersection_half_angle(surface: Surface, a: float, h: float) -> float:
     """Half-angle where the undeformed circle leaves a symmetric surface (``g = 0``) [rad]."""
     from scipy.optimize import brentq
+
+    known = surface.intersection_half_angle(a, h)
+    if known is not None:
+        return known
 
     def g(t: float) -> float:
         value = float(surface._gap(np.array(t), a, h))
@@ -343,8 +371,9 @@ def _fd_operator(g: FloatArray, K: float, dtheta: float) -> FloatArray:
     out = np.full(g.shape, -np.inf)
     gg = np.where(np.isfinite(g), g, np.nan)
     d2 = (np.roll(gg, -1) - 2.0 * gg + np.roll(gg, 1)) / dtheta**2
-    d4 = (np.roll(gg, -2) - 4.0 * np.roll(gg, -1) + 6.0 * gg - 4.0 * np.roll(gg, 1)
-          + np.roll(gg, 2)) / dtheta**4
+    d4 = (
+        np.roll(gg, -2) - 4.0 * np.roll(gg, -1) + 6.0 * gg - 4.0 * np.roll(gg, 1) + np.roll(gg, 2)
+    ) / dtheta**4
     value = d4 + 2.0 * d2 + (1.0 + K) * gg
     ok = np.isfinite(value)
     out[ok] = value[ok]

@@ -163,13 +163,16 @@ def solve_lcp_nnls(g: FloatArray, K: float) -> tuple[FloatArray, FloatArray, int
 
 def _refine(active: NDArray[np.bool_], ratio: int) -> IntArray:
     """Fine nodes spanning each run of coarse contact nodes (the fine grid contains the coarse)."""
-    spans = [np.arange(run[0] * ratio, run[0] * ratio + (run.size - 1) * ratio + 1)
-             for run in runs(active)]
+    spans = [
+        np.arange(run[0] * ratio, run[0] * ratio + (run.size - 1) * ratio + 1)
+        for run in runs(active)
+    ]
     return np.mod(np.concatenate(spans), active.size * ratio) if spans else np.zeros(0, np.intp)
 
 
-def solve_nested(surface: Surface, a: float, h: float, K: float, nodes: int
-                 ) -> tuple[FloatArray, FloatArray, FloatArray, int]:
+def solve_nested(
+    surface: Surface, a: float, h: float, K: float, nodes: int
+) -> tuple[FloatArray, FloatArray, FloatArray, int]:
     """Solve on ``nodes`` points, starting each grid from the next coarser one.
 
     The coarsest grid (at most 256 nodes) is solved by NNLS; each finer grid (twice as many
@@ -212,13 +215,21 @@ def solve_discrete(surface: Surface, a: float, h: float, K: float, nodes: int) -
     zones = [zones[i] for i in order]
     flags = [flags[i] for i in order]
     return ContactSolution(
-        method="discrete", regime=classify(zones, flags), zones=zones,
+        method="discrete",
+        regime=classify(zones, flags),
+        zones=zones,
         zones_road=road_zones(surface, zones, a, h),
         line_loads=sorted(line_loads, key=lambda p: p.theta),
         pressure_theta=np.concatenate(q_theta) if q_theta else np.zeros(0),
         pressure=np.concatenate(q_vals) if q_vals else np.zeros(0),
-        theta=theta, zeta=zeta, load_parameter=fv, horizontal_load_parameter=fh,
-        radius=a, deflection=h, K=K, nodes=nodes,
+        theta=theta,
+        zeta=zeta,
+        load_parameter=fv,
+        horizontal_load_parameter=fh,
+        radius=a,
+        deflection=h,
+        K=K,
+        nodes=nodes,
         diagnostics={"iterations": float(iterations), "min_gap": float(np.min(w[np.isfinite(w)]))},
     )
 
@@ -228,16 +239,22 @@ def _unwrap(theta: FloatArray, run: IntArray) -> FloatArray:
     return np.concatenate(([t[0]], t[0] + np.cumsum(np.mod(np.diff(t), 2.0 * np.pi))))
 
 
-def _zone(theta: FloatArray, force: FloatArray, run: IntArray, dtheta: float
-          ) -> tuple[tuple[float, float], bool, list[LineLoad], FloatArray, FloatArray]:
+def _zone(
+    theta: FloatArray, force: FloatArray, run: IntArray, dtheta: float
+) -> tuple[tuple[float, float], bool, list[LineLoad], FloatArray, FloatArray]:
     """Zone ends, line loads and distributed pressure of one run of loaded nodes."""
     t = _unwrap(theta, run)
     f = force[run]
     if run.size <= POINT_NODES or run.size < 6:
         centre = float(np.sum(f * t) / np.sum(f))
         centre = float(np.angle(np.exp(1j * centre)))
-        return (centre, centre), run.size <= POINT_NODES, [LineLoad(centre, float(f.sum()))], \
-            np.zeros(0), np.zeros(0)
+        return (
+            (centre, centre),
+            run.size <= POINT_NODES,
+            [LineLoad(centre, float(f.sum()))],
+            np.zeros(0),
+            np.zeros(0),
+        )
     q = f / dtheta
     ends = []
     for side in (slice(0, 2), slice(-2, None)):

@@ -44,28 +44,37 @@ _PRESSURE_POINTS = 401
 _QUADRATURE = np.polynomial.legendre.leggauss(64)
 
 
-def _edge_jet(surface: Surface, beta: float, a: float, h: float) -> FloatArray:
-    return surface.jet(np.array(beta), a, h, 4)
+def _matched_arc(
+    surface: Surface, beta: FloatArray, a: float, h: float, K: float
+) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """Surface jets at ``beta``, and constants and lengths of the free arcs matched there.
 
-
-def _free_constants(beta: float, g: FloatArray, K: float) -> tuple[FloatArray, float]:
-    """Constants of the free arc matched to ``g, g'`` at ``beta``, and the arc length."""
+    The free arc (``L[zeta] = 0`` on ``beta <= theta <= 2 pi - beta``) is fitted to ``g`` and
+    ``g'`` at ``beta`` by Cramer's rule; vectorised over ``beta``.
+    """
+    g = surface.jet(beta, a, h, 4)
     length = 2.0 * (np.pi - beta)
-    m = np.array([free_arc_basis(0.0, length, K, 0), free_arc_basis(0.0, length, K, 1)])
-    return np.linalg.solve(m, g[:2]), length
+    v1, v2 = free_arc_basis(0.0, length, K, 0)
+    s1, s2 = free_arc_basis(0.0, length, K, 1)
+    det = v1 * s2 - v2 * s1
+    c = np.stack([(g[0] * s2 - v2 * g[1]) / det, (v1 * g[1] - g[0] * s1) / det])
+    return g, c, length
 
 
-def _free_derivative(c: FloatArray, length: float, K: float, x: FloatArray | float,
-                     order: int) -> FloatArray:
-    f1, f2 = free_arc_basis(x, length, K, order)
+def _free_derivative(
+    c: FloatArray, length: FloatArray | float, K: float, x: FloatArray | float, order: int
+) -> FloatArray:
+    f1, f2 = free_arc_basis(x, length, K, order)  # type: ignore[arg-type]
     return c[0] * f1 + c[1] * f2
 
 
-def curvature_mismatch(surface: Surface, beta: float, a: float, h: float, K: float) -> float:
+def curvature_mismatch(
+    surface: Surface, beta: FloatArray | float, a: float, h: float, K: float
+) -> FloatArray:
     """``zeta''(beta+) - g''(beta)`` of the free arc matched in value and slope at ``beta``."""
-    g = _edge_jet(surface, beta, a, h)
-    c, length = _free_constants(beta, g, K)
-    return float(_free_derivative(c, length, K, 0.0, 2)) - float(g[2])
+    b = np.asarray(beta, dtype=float)
+    g, c, length = _matched_arc(surface, b, a, h, K)
+    return _free_derivative(c, length, K, 0.0, 2) - g[2]
 
 
 def solve_semianalytic(surface: Surface, a: float, h: float, K: float) -> ContactSolution:
@@ -86,69 +95,114 @@ def solve_semianalytic(surface: Surface, a: float, h: float, K: float) -> Contac
 def _edge_angle(surface: Surface, a: float, h: float, K: float) -> float:
     """Patch half-angle: first root of the curvature mismatch inside the intersection."""
     edge = intersection_half_angle(surface, a, h)
-    betas = edge * np.linspace(0.0, 1.0, 33)[1:]
-    mismatch = [curvature_mismatch(surface, b, a, h, K) for b in betas]
-    for lo, hi, m_lo, m_hi in zip(betas[:-1], betas[1:], mismatch[:-1], mismatch[1:], strict=True):
-        if m_lo < 0.0 <= m_hi:
-            return float(brentq(lambda b: curvature_mismatch(surface, b, a, h, K), lo, hi,
-                                xtol=1e-15, rtol=4 * np.finfo(float).eps))
-    if mismatch[0] >= 0.0:  # the root lies below the first sample
-        return float(brentq(lambda b: curvature_mismatch(surface, b, a, h, K),
-                            1e-12 * edge, betas[0], xtol=1e-16, rtol=4 * np.finfo(float).eps))
-    raise ContactSolverError("no patch edge satisfies the matching conditions")
+    betas = edge * np.concatenate(([1e-9], np.linspace(0.0, 1.0, 65)[1:]))
+    mismatch = curvature_mismatch(surface, betas, a, h, K)
+    crossing = np.flatnonzero((mismatch[:-1] < 0.0) & (mismatch[1:] >= 0.0))
+    if crossing.size == 0:
+        raise ContactSolverError("no patch edge satisfies the matching conditions")
+    lo, hi = betas[crossing[0]], betas[crossing[0] + 1]
+    # one more vectorised pass narrows the bracket 64-fold before Brent's method
+    fine = np.linspace(lo, hi, 65)
+    mismatch = curvature_mismatch(surface, fine, a, h, K)
+    i = int(np.flatnonzero((mismatch[:-1] < 0.0) & (mismatch[1:] >= 0.0))[0])
+    lo, hi = fine[i], fine[i + 1]
+    return float(
+        brentq(
+            lambda b: float(curvature_mismatch(surface, b, a, h, K)),
+            lo,
+            hi,
+            xtol=1e-14,
+            rtol=4 * np.finfo(float).eps,
+        )
+    )
 
 
-def _band(surface: Surface, a: float, h: float, K: float, theta: FloatArray, beta: float,
-          c: FloatArray, length: float) -> FloatArray:
+def _band(
+    gap: FloatArray, K: float, theta: FloatArray, beta: float, c: FloatArray, length: float
+) -> FloatArray:
     inside = np.abs(theta) <= beta
     zeta = np.empty_like(theta)
-    zeta[inside] = surface._gap(theta[inside], a, h)
+    zeta[inside] = gap[inside]
     x = np.mod(theta[~inside] - beta, 2.0 * np.pi)
     zeta[~inside] = _free_derivative(c, length, K, x, 0)
     return zeta
 
 
-def _patch(surface: Surface, a: float, h: float, K: float, theta: FloatArray,
-           beta: float) -> ContactSolution:
-    g = _edge_jet(surface, beta, a, h)
-    c, length = _free_constants(beta, g, K)
+def _patch(
+    surface: Surface, a: float, h: float, K: float, theta: FloatArray, beta: float
+) -> ContactSolution:
+    g, c, length = _matched_arc(surface, np.asarray(beta), a, h, K)
     edge_load = float(_free_derivative(c, length, K, 0.0, 3)) - float(g[3])
     q_theta = np.linspace(-beta, beta, _PRESSURE_POINTS)
     q = _holding(surface, q_theta, a, h, K)
     x, w = _QUADRATURE
     distributed = beta * float(np.sum(w * _holding(surface, beta * x, a, h, K) * np.cos(beta * x)))
     load = distributed + 2.0 * edge_load * np.cos(beta)
-    zeta = _band(surface, a, h, K, theta, beta, c, length)
-    _check(surface, a, h, theta, zeta, min(edge_load, float(q.min())), "patch")
+    gap = surface._gap(theta, a, h)
+    zeta = _band(gap, K, theta, beta, c, length)
+    _check(gap, zeta, min(edge_load, float(q.min())), "patch")
     zones = [(-beta, beta)]
     return ContactSolution(
-        method="exact", regime="patch", zones=zones, zones_road=road_zones(surface, zones, a, h),
+        method="exact",
+        regime="patch",
+        zones=zones,
+        zones_road=road_zones(surface, zones, a, h),
         line_loads=[LineLoad(-beta, edge_load), LineLoad(beta, edge_load)],
-        pressure_theta=q_theta, pressure=q, theta=theta, zeta=zeta, load_parameter=float(load),
-        horizontal_load_parameter=0.0, radius=a, deflection=h, K=K,
+        pressure_theta=q_theta,
+        pressure=q,
+        theta=theta,
+        zeta=zeta,
+        load_parameter=float(load),
+        horizontal_load_parameter=0.0,
+        radius=a,
+        deflection=h,
+        K=K,
         diagnostics={"distributed_load": distributed, "edge_line_load": edge_load},
     )
 
 
-def _point(surface: Surface, a: float, h: float, K: float, theta: FloatArray,
-           load: float) -> ContactSolution:
+def _point(
+    surface: Surface, a: float, h: float, K: float, theta: FloatArray, load: float
+) -> ContactSolution:
     zeta = load * green_function(theta, K)
-    _check(surface, a, h, theta, zeta, load, "point")
+    _check(surface._gap(theta, a, h), zeta, load, "point")
     zones = [(0.0, 0.0)]
     return ContactSolution(
-        method="exact", regime="point", zones=zones, zones_road=road_zones(surface, zones, a, h),
-        line_loads=[LineLoad(0.0, load)], pressure_theta=np.zeros(0), pressure=np.zeros(0),
-        theta=theta, zeta=zeta, load_parameter=load, horizontal_load_parameter=0.0,
-        radius=a, deflection=h, K=K,
+        method="exact",
+        regime="point",
+        zones=zones,
+        zones_road=road_zones(surface, zones, a, h),
+        line_loads=[LineLoad(0.0, load)],
+        pressure_theta=np.zeros(0),
+        pressure=np.zeros(0),
+        theta=theta,
+        zeta=zeta,
+        load_parameter=load,
+        horizontal_load_parameter=0.0,
+        radius=a,
+        deflection=h,
+        K=K,
     )
 
 
-def _no_contact(surface: Surface, a: float, h: float, K: float,
-                theta: FloatArray) -> ContactSolution:
+def _no_contact(
+    surface: Surface, a: float, h: float, K: float, theta: FloatArray
+) -> ContactSolution:
     return ContactSolution(
-        method="exact", regime="none", zones=[], zones_road=[], line_loads=[],
-        pressure_theta=np.zeros(0), pressure=np.zeros(0), theta=theta, zeta=np.zeros_like(theta),
-        load_parameter=0.0, horizontal_load_parameter=0.0, radius=a, deflection=h, K=K,
+        method="exact",
+        regime="none",
+        zones=[],
+        zones_road=[],
+        line_loads=[],
+        pressure_theta=np.zeros(0),
+        pressure=np.zeros(0),
+        theta=theta,
+        zeta=np.zeros_like(theta),
+        load_parameter=0.0,
+        horizontal_load_parameter=0.0,
+        radius=a,
+        deflection=h,
+        K=K,
     )
 
 
@@ -157,10 +211,8 @@ def _holding(surface: Surface, theta: FloatArray, a: float, h: float, K: float) 
     return jet[4] + 2.0 * jet[2] + (1.0 + K) * jet[0]
 
 
-def _check(surface: Surface, a: float, h: float, theta: FloatArray, zeta: FloatArray,
-           least_load: float, regime: str) -> None:
+def _check(gap: FloatArray, zeta: FloatArray, least_load: float, regime: str) -> None:
     """Raise unless the loads are compressive and the band stays off the surface elsewhere."""
-    gap = surface._gap(theta, a, h)
     scale = max(float(np.max(np.abs(zeta))), 1e-300)
     penetration = float(np.max(np.where(np.isfinite(gap), gap - zeta, -np.inf)))
     if least_load < -1e-9 * max(abs(least_load), 1.0) or penetration > 1e-9 * scale:

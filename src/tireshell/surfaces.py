@@ -69,6 +69,10 @@ class Surface(ABC):
         """:meth:`gap` without the checks (solvers call it on validated input)."""
         return 1.0 - self.distance(theta, radius, deflection) / radius
 
+    def intersection_half_angle(self, radius: float, deflection: float) -> float | None:
+        """Half-angle where the undeformed circle leaves a symmetric surface, if known [rad]."""
+        return None
+
     def validate(self, radius: float, deflection: float) -> None:  # noqa: B027 (optional hook)
         """Raise :class:`ParameterError` when the surface does not fit the tire."""
 
@@ -143,6 +147,10 @@ class FlatRoad(Surface):
 
     symmetric_smooth = True
 
+    def intersection_half_angle(self, radius: float, deflection: float) -> float:
+        """``theta0`` of Eq. (14)."""
+        return 2.0 * math.asin(math.sqrt(deflection / (2.0 * radius)))
+
     def _gap(self, theta: FloatArray, radius: float, deflection: float) -> FloatArray:
         # ((1 - c0) - (1 - cos)) / cos with 1 - cos = 2 sin^2(theta/2): no cancellation
         c = np.cos(theta)
@@ -156,13 +164,20 @@ class FlatRoad(Surface):
             return np.where(c > 0.0, (radius - deflection) / np.where(c > 0, c, 1.0), np.inf)
 
     def jet(self, theta: FloatArray, radius: float, deflection: float, order: int) -> FloatArray:
+        # closed forms of Eq. (15) and their odd companions (see geometry.contact_shape)
+        if order > 4:
+            raise ParameterError("order", order, "<= 4 for the flat road")
+        t = np.asarray(theta, dtype=float)
         c0 = 1.0 - deflection / radius
-        jc, _ = _jet_cos_sin(np.asarray(theta, dtype=float), order)
-        one = np.zeros_like(jc)
-        one[0] = 1.0
-        jet = -c0 * _jet_div(one, jc)
-        jet[0] += 1.0
-        return _jet_to_derivatives(jet)
+        s, c = np.sin(t), np.cos(t)
+        s2 = s * s
+        sec = 1.0 / c
+        numerators = (None, s, 1.0 + s2, s * (5.0 + s2), 5.0 + 18.0 * s2 + s2 * s2)
+        out = np.empty((order + 1, *t.shape))
+        out[0] = (deflection / radius - 2.0 * np.sin(0.5 * t) ** 2) * sec
+        for k in range(1, order + 1):
+            out[k] = -c0 * numerators[k] * sec ** (k + 1)
+        return out
 
 
 @dataclass(frozen=True)
@@ -183,6 +198,12 @@ class Drum(Surface):
 
     def __post_init__(self) -> None:
         check_positive("drum_radius", self.radius)
+
+    def intersection_half_angle(self, radius: float, deflection: float) -> float:
+        """Angle at the axle of the triangle axle - drum centre - circle crossing."""
+        d = radius - deflection + self.radius
+        cosine = (radius**2 + d**2 - self.radius**2) / (2.0 * radius * d)
+        return math.acos(min(1.0, cosine))
 
     def distance(self, theta: FloatArray, radius: float, deflection: float) -> FloatArray:
         d = radius - deflection + self.radius  # axle to drum centre
