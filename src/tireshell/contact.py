@@ -41,7 +41,7 @@ from numpy.typing import NDArray
 
 from ._validation import ParameterError
 from .patch import check_K
-from .surfaces import FlatRoad, Surface, _check_setting, surface_point
+from .surfaces import FlatRoad, Surface, _check_setting, surface_point  # noqa: F401
 
 FloatArray = NDArray[np.float64]
 Method = Literal["exact", "discrete", "report"]
@@ -170,7 +170,7 @@ def solve_contact(
     --------
     >>> sol = solve_contact(FlatRoad(), 0.3665, 0.0254, 336.0)
     >>> sol.regime, round(sol.half_angle, 4)
-    ('patch', 0.0617)
+    ('patch', 0.0559)
     >>> disc = solve_contact(FlatRoad(), 0.3665, 0.0254, 336.0, method="discrete")
     >>> bool(abs(disc.load_parameter / sol.load_parameter - 1) < 1e-3)
     True

@@ -22,6 +22,8 @@ References
 
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 from numpy.typing import NDArray
 from scipy.linalg import LinAlgError, cho_factor, cho_solve
@@ -185,7 +187,7 @@ def solve_nested(
     levels.reverse()
     g = surface._gap(grid(levels[0]), a, h)
     force, w, total = solve_lcp_nnls(g, K)
-    for coarse, fine in zip(levels[:-1], levels[1:], strict=True):
+    for coarse, fine in itertools.pairwise(levels):
         g = surface._gap(grid(fine), a, h)
         start = _refine(force > 0.0, fine // coarse)
         try:
@@ -198,7 +200,7 @@ def solve_nested(
 
 def solve_discrete(surface: Surface, a: float, h: float, K: float, nodes: int) -> ContactSolution:
     """Discretised solution on ``nodes`` points (any surface)."""
-    force, w, g, iterations = solve_nested(surface, a, h, K, nodes)
+    force, w, _, iterations = solve_nested(surface, a, h, K, nodes)
     theta = grid(nodes)
     dtheta = 2.0 * np.pi / nodes
     zeta = apply_compliance(force, fd_symbol(nodes, K))
@@ -211,7 +213,7 @@ def solve_discrete(surface: Surface, a: float, h: float, K: float, nodes: int) -
         q_theta.append(pt)
         q_vals.append(pv)
     fv, fh = loads(theta, force)
-    order = np.argsort([z[0] for z in zones]) if zones else []
+    order = sorted(range(len(zones)), key=lambda i: zones[i][0])
     zones = [zones[i] for i in order]
     flags = [flags[i] for i in order]
     return ContactSolution(

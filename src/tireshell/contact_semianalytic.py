@@ -64,7 +64,7 @@ def _matched_arc(
 def _free_derivative(
     c: FloatArray, length: FloatArray | float, K: float, x: FloatArray | float, order: int
 ) -> FloatArray:
-    f1, f2 = free_arc_basis(x, length, K, order)  # type: ignore[arg-type]
+    f1, f2 = free_arc_basis(x, length, K, order)
     return c[0] * f1 + c[1] * f2
 
 
@@ -118,7 +118,12 @@ def _edge_angle(surface: Surface, a: float, h: float, K: float) -> float:
 
 
 def _band(
-    gap: FloatArray, K: float, theta: FloatArray, beta: float, c: FloatArray, length: float
+    gap: FloatArray,
+    K: float,
+    theta: FloatArray,
+    beta: float,
+    c: FloatArray,
+    length: FloatArray | float,
 ) -> FloatArray:
     inside = np.abs(theta) <= beta
     zeta = np.empty_like(theta)

@@ -35,7 +35,9 @@ def decay_rate(K: float) -> complex:
     return complex(np.sqrt(0.5 * (root - 1.0)), -np.sqrt(0.5 * (root + 1.0)))
 
 
-def free_arc_basis(x: ArrayLike, length: float, K: float, order: int) -> tuple[FloatArray, ...]:
+def free_arc_basis(
+    x: ArrayLike, length: ArrayLike, K: float, order: int
+) -> tuple[FloatArray, FloatArray]:
     """``order``-th derivatives of the two solutions of ``L = 0`` symmetric on a free arc.
 
     The arc runs over ``0 <= x <= length``; both functions are symmetric about ``x = length/2``:
@@ -48,7 +50,7 @@ def free_arc_basis(x: ArrayLike, length: float, K: float, order: int) -> tuple[F
     """
     k = decay_rate(K)
     xs = np.asarray(x, dtype=float)
-    value = (-k) ** order * np.exp(-k * xs) + k**order * np.exp(-k * (length - xs))
+    value = (-k) ** order * np.exp(-k * xs) + k**order * np.exp(-k * (np.asarray(length) - xs))
     return value.real, value.imag
 
 

@@ -96,24 +96,19 @@ class Surface(ABC):
 
 def _jet_mul(x: FloatArray, y: FloatArray) -> FloatArray:
     out = np.zeros(np.broadcast_shapes(x.shape, y.shape))
-    for k in range(out.shape[0]):
-        out[k] = sum(x[j] * y[k - j] for j in range(k + 1))
+    for k in range(len(out)):
+        out[k] = sum((x[j] * y[k - j] for j in range(k + 1)), np.zeros(out.shape[1:]))
     return out
 
 
 def _jet_sqrt(x: FloatArray) -> FloatArray:
     y = np.zeros_like(x)
     y[0] = np.sqrt(x[0])
-    for k in range(1, x.shape[0]):
-        y[k] = (x[k] - sum(y[j] * y[k - j] for j in range(1, k))) / (2.0 * y[0])
+    for k in range(1, len(x)):
+        y[k] = (x[k] - sum((y[j] * y[k - j] for j in range(1, k)), np.zeros(x.shape[1:]))) / (
+            2.0 * y[0]
+        )
     return y
-
-
-def _jet_div(x: FloatArray, y: FloatArray) -> FloatArray:
-    z = np.zeros(np.broadcast_shapes(x.shape, y.shape))
-    for k in range(z.shape[0]):
-        z[k] = (x[k] - sum(z[j] * y[k - j] for j in range(k))) / y[0]
-    return z
 
 
 def _jet_cos_sin(theta: FloatArray, order: int) -> tuple[FloatArray, FloatArray]:
@@ -172,7 +167,7 @@ class FlatRoad(Surface):
         s, c = np.sin(t), np.cos(t)
         s2 = s * s
         sec = 1.0 / c
-        numerators = (None, s, 1.0 + s2, s * (5.0 + s2), 5.0 + 18.0 * s2 + s2 * s2)
+        numerators = {1: s, 2: 1.0 + s2, 3: s * (5.0 + s2), 4: 5.0 + 18.0 * s2 + s2 * s2}
         out = np.empty((order + 1, *t.shape))
         out[0] = (deflection / radius - 2.0 * np.sin(0.5 * t) ** 2) * sec
         for k in range(1, order + 1):
