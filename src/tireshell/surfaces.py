@@ -220,17 +220,36 @@ class Drum(Surface):
 
 
 def _ray_polyline_distance(theta: FloatArray, px: FloatArray, py: FloatArray) -> FloatArray:
-    """Nearest distance along rays ``(sin t, -cos t)`` to a polyline; ``inf`` if missed."""
-    dx, dy = np.sin(theta)[..., None], -np.cos(theta)[..., None]
-    x1, y1 = px[:-1], py[:-1]
-    ex, ey = px[1:] - x1, py[1:] - y1
-    # s d = P1 + t E  =>  [d, -E] [s, t]^T = P1
-    det = dx * (-ey) - dy * (-ex)
+    """Nearest distance along rays ``(sin t, -cos t)`` to a polyline below the axle; ``inf``
+    if missed.
+
+    Each segment is intersected only with the rays inside the angle it subtends at the axle
+    (found by a sorted search), so the cost grows with rays plus segments, not their product.
+    """
+    t = np.asarray(theta, dtype=float)
+    flat = np.mod(t.ravel() + np.pi, 2.0 * np.pi) - np.pi
+    order = np.argsort(flat)
+    sorted_t = flat[order]
+    phi = np.arctan2(px, -py)  # angle of each vertex from the downward vertical
+    lo = np.searchsorted(sorted_t, np.minimum(phi[:-1], phi[1:]), side="left")
+    hi = np.searchsorted(sorted_t, np.maximum(phi[:-1], phi[1:]), side="right")
+    counts = hi - lo
+    segment = np.repeat(np.arange(px.size - 1), counts)
+    starts = np.repeat(lo - np.concatenate(([0], np.cumsum(counts)[:-1])), counts)
+    ray = order[np.arange(segment.size) + starts]
+    dx, dy = np.sin(flat[ray]), -np.cos(flat[ray])
+    x1, y1 = px[segment], py[segment]
+    ex, ey = px[segment + 1] - x1, py[segment + 1] - y1
+    # s d = P1 + u E  =>  [d, -E] [s, u]^T = P1
+    det = ex * dy - ey * dx
     with np.errstate(divide="ignore", invalid="ignore"):
-        s = (x1 * (-ey) - y1 * (-ex)) / det
-        t = (dx * y1 - dy * x1) / det
-    ok = (np.abs(det) > 0.0) & (t >= 0.0) & (t <= 1.0) & (s > 0.0)
-    return np.where(ok, s, np.inf).min(axis=-1)
+        s = (ex * y1 - ey * x1) / det
+        u = (dx * y1 - dy * x1) / det
+    tol = 1e-12
+    ok = (det != 0.0) & (u >= -tol) & (u <= 1.0 + tol) & (s > 0.0)
+    out = np.full(flat.size, np.inf)
+    np.minimum.at(out, ray[ok], s[ok])
+    return out.reshape(t.shape)
 
 
 @dataclass(frozen=True)
