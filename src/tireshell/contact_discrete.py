@@ -49,8 +49,8 @@ COARSEST = 256
 MAX_ITERATIONS = 100
 #: Penetration tolerated, relative to the largest gap (the FFT rounds at about 1e-16).
 GAP_TOLERANCE = 1e-14
-#: A zone of at most this many nodes is a point contact (one line load).
-POINT_NODES = 3
+#: A zone of at most this many nodes is a point contact (one line load) at this resolution.
+POINT_NODES = 5
 
 
 def compliance_column(nodes: int, K: float) -> FloatArray:
@@ -247,16 +247,9 @@ def _zone(
     """Zone ends, line loads and distributed pressure of one run of loaded nodes."""
     t = _unwrap(theta, run)
     f = force[run]
-    if run.size <= POINT_NODES or run.size < 6:
-        centre = float(np.sum(f * t) / np.sum(f))
-        centre = float(np.angle(np.exp(1j * centre)))
-        return (
-            (centre, centre),
-            run.size <= POINT_NODES,
-            [LineLoad(centre, float(f.sum()))],
-            np.zeros(0),
-            np.zeros(0),
-        )
+    if run.size <= POINT_NODES:  # too few nodes to tell a distributed part: one line load
+        centre = float(np.angle(np.exp(1j * np.sum(f * t) / np.sum(f))))
+        return (centre, centre), True, [LineLoad(centre, float(f.sum()))], np.zeros(0), np.zeros(0)
     q = f / dtheta
     ends = []
     for side in (slice(0, 2), slice(-2, None)):
