@@ -126,6 +126,35 @@ def exact_patch_length(
     ).patch_length
 
 
+def calibrate_K_exact(
+    deflection: float, patch_length: float, radius: float, surface: Surface | None = None
+) -> float:
+    """``K`` for which the exact contact patch has the measured length (one pair) [-].
+
+    The exact patch length grows monotonically with ``K`` towards the geometric chord.
+
+    Examples
+    --------
+    >>> K = calibrate_K_exact(0.0254, 0.1, 0.3665)
+    >>> round(exact_patch_length(0.0254, 0.3665, K), 9)
+    0.1
+    """
+    a = float(check_positive("radius", radius))
+    h = float(check_deflection("deflection", deflection, a))
+    length = float(check_positive("patch_length", patch_length))
+    road = FlatRoad() if surface is None else surface
+
+    def mismatch(log_k: float) -> float:
+        return exact_patch_length(h, a, float(np.exp(log_k)), road) - length
+
+    lo, hi = np.log(1e-2), np.log(K_MAX)
+    if mismatch(lo) >= 0.0 or mismatch(hi) <= 0.0:
+        raise ParameterError(
+            "patch_length", length, "between the exact patch lengths at K = 0.01 and K = 1e12"
+        )
+    return float(np.exp(optimize.brentq(mismatch, lo, hi, xtol=1e-12)))
+
+
 @dataclass(frozen=True)
 class ExactKFit:
     """``K`` fitted to patch lengths with the exact contact solution."""

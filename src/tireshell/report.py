@@ -97,6 +97,40 @@ def auto_patch_table() -> dict[str, Any]:
     }
 
 
+def exact_contact_table() -> dict[str, Any]:
+    """8:00-14 on the flat road: exact contact against the Eq. (16) criterion, K = 336.
+
+    The exact solution of the contact problem (12) (point contact, then a patch bounded by line
+    loads) is computed semi-analytically; its patch is much shorter than the criterion's.
+    """
+    from .contact import solve_contact
+    from .surfaces import FlatRoad
+
+    a = ref.auto_radius()
+    rows = []
+    for h in np.array(DEFLECTIONS_IN) * ref.INCH:
+        exact = solve_contact(FlatRoad(), a, float(h), ref.AUTO_K)
+        report = solve_contact(FlatRoad(), a, float(h), ref.AUTO_K, method="report")
+        rows.append(
+            {
+                "deflection_m": float(h),
+                "regime": exact.regime,
+                "exact_half_angle_rad": exact.half_angle,
+                "exact_patch_length_m": exact.patch_length,
+                "exact_load_parameter": exact.load_parameter,
+                "edge_line_load_parameter": exact.line_loads[0].magnitude
+                if exact.line_loads
+                else 0.0,
+                "report_patch_length_m": report.patch_length,
+                "report_load_parameter": report.load_parameter,
+            }
+        )
+    from .loaddeflection import calibrate_K_exact
+
+    k_exact = calibrate_K_exact(ref.AUTO_DEFLECTION, ref.AUTO_PATCH_LENGTH, a)
+    return {"radius_m": a, "K": ref.AUTO_K, "rows": rows, "K_exact_calibration": k_exact}
+
+
 def critical_pressure_table() -> dict[str, Any]:
     """Eq. (25) against deflection (Fig. 8), the 0.5-1.2 range and the worked example."""
     ratios = np.array(DEFLECTION_RATIOS)
@@ -141,5 +175,6 @@ def reproduce_report() -> dict[str, Any]:
         "automotive_calibration": auto_calibration(),
         "aircraft_calibration": aircraft_calibration(),
         "automotive_patch_lengths": auto_patch_table(),
+        "exact_contact": exact_contact_table(),
         "stresses": critical_pressure_table(),
     }

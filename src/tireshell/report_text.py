@@ -18,6 +18,7 @@ def format_report(results: dict[str, Any]) -> str:
             _auto_calibration(results["automotive_calibration"]),
             _aircraft(results["aircraft_calibration"]),
             _patch_table(results["automotive_patch_lengths"]),
+            _exact_table(results["exact_contact"]),
             _stresses(results["stresses"]),
         ]
     )
@@ -71,10 +72,35 @@ def _patch_table(t: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
+def _exact_table(t: dict[str, Any]) -> str:
+    lines = [
+        f"4. Exact contact vs the Eq. (16) criterion, 8:00-14 on a flat road, K = {t['K']:g}",
+        "   (dimensionless loads F = integral of q cos(theta); W = b E h^3/(12 a^2) F)",
+        "   deflection [in]  regime  exact patch [in]  edge load F_e  exact F  "
+        "Eq.(16) patch [in]  Eq.(16) F",
+    ]
+    for r in t["rows"]:
+        lines.append(
+            f"   {_inch(r['deflection_m'])}          {r['regime']:6s}  "
+            f"{_inch(r['exact_patch_length_m'])}           {r['edge_line_load_parameter']:7.3f}"
+            f"  {r['exact_load_parameter']:7.3f}  {_inch(r['report_patch_length_m'])}"
+            f"             {r['report_load_parameter'] + 0.0:7.3f}"
+        )
+    lines.append(
+        "   The exact patch is far shorter than the criterion's.  Calibrated with the exact "
+        "solution,"
+    )
+    lines.append(
+        f"   the same pair (1.0 in, 8.0 in) gives K = {t['K_exact_calibration']:,.0f} instead of "
+        f"{t['K']:g}."
+    )
+    return "\n".join(lines)
+
+
 def _stresses(s: dict[str, Any]) -> str:
     lo, hi = s["parameter_range"]
     lines = [
-        "4. Critical inflation pressure, Eq. (25) (Fig. 8)",
+        "5. Critical inflation pressure, Eq. (25) (Fig. 8)",
         "   H/a      theta0 [rad]   p_i a^2/(E h^2)",
     ]
     lines += [
