@@ -15,7 +15,7 @@ import pytest
 import tireshell
 
 MODULES = sorted(m.name for m in pkgutil.walk_packages(tireshell.__path__, "tireshell."))
-NEEDS_MATPLOTLIB = {"tireshell.figures"}
+NEEDS_MATPLOTLIB = {"tireshell.figures", "tireshell.contact_plots"}
 
 
 @pytest.mark.parametrize("name", MODULES)

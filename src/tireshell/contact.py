@@ -91,6 +91,10 @@ class ContactSolution:
         Grid size of the discretised solution (0 for the semi-analytic one).
     solve_seconds : float
         Time spent in the solve alone [s].
+    diagnostics : dict
+        Solver figures (iterations, least gap, ...).
+    note : str
+        Why ``method="exact"`` fell back to the discretised solution, if it did.
     """
 
     method: str
@@ -110,6 +114,7 @@ class ContactSolution:
     nodes: int = 0
     solve_seconds: float = 0.0
     diagnostics: dict[str, float] = field(default_factory=dict)
+    note: str = ""
 
     @property
     def half_angle(self) -> float:
@@ -183,9 +188,15 @@ def solve_contact(
     surface.validate(a, h)
     start = time.perf_counter()
     if method == "exact" and surface.symmetric_smooth:
+        from .contact_discrete import solve_discrete
         from .contact_semianalytic import solve_semianalytic
 
-        sol = solve_semianalytic(surface, a, h, k)
+        try:
+            sol = solve_semianalytic(surface, a, h, k)
+        except ContactSolverError as exc:
+            # a regime the closed form does not cover (e.g. two separate contacts on a soft
+            # foundation): the discretised solution handles any contact set
+            sol = _replace(solve_discrete(surface, a, h, k, n), note=str(exc))
     elif method == "report":
         sol = solve_report(surface, a, h, k, n)
     else:
@@ -257,7 +268,8 @@ def road_zones(
 
 def loads(theta: FloatArray, force: FloatArray) -> tuple[float, float]:
     """Vertical and forward horizontal resultants of radial inward loads [-]."""
-    return float(np.sum(force * np.cos(theta))), float(-np.sum(force * np.sin(theta)))
+    # "+ 0.0" turns a -0.0 into 0.0
+    return float(np.sum(force * np.cos(theta))) + 0.0, float(-np.sum(force * np.sin(theta))) + 0.0
 
 
 def solve_report(surface: Surface, a: float, h: float, K: float, nodes: int) -> ContactSolution:
@@ -294,7 +306,7 @@ def solve_report(surface: Surface, a: float, h: float, K: float, nodes: int) -> 
         g = surface._gap(theta, a, h)
         needed = _fd_operator(g, K, dtheta)
         holding = np.isfinite(g) & (g > 0.0) & (needed > 0.0)
-        chunks = runs(holding)
+        chunks = sorted(runs(holding), key=lambda r: float(theta[r[0]]))
         zones = [
             (float(theta[r[0]] - 0.5 * dtheta), float(theta[r[-1]] + 0.5 * dtheta)) for r in chunks
         ]

@@ -257,10 +257,10 @@ def _zone(
         inner = np.array([2, 3]) if side.start == 0 else np.array([run.size - 3, run.size - 4])
         slope = (q[inner[1]] - q[inner[0]]) / (t[inner[1]] - t[inner[0]])
         smooth = q[inner[0]] + slope * (t[idx] - t[inner[0]])
+        q[idx] = smooth  # the distributed part; the rest of the end nodes' force is the line load
         excess = f[idx] - smooth * dtheta
         magnitude = float(excess.sum())
         where = float(np.sum(excess * t[idx]) / magnitude) if magnitude != 0 else float(t[idx][0])
         ends.append(LineLoad(float(np.angle(np.exp(1j * where))), magnitude))
-    interior = slice(2, run.size - 2)
     zone = (ends[0].theta, ends[1].theta)
-    return zone, False, ends, np.angle(np.exp(1j * t[interior])), q[interior]
+    return zone, False, ends, np.angle(np.exp(1j * t)), q

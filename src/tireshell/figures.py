@@ -80,15 +80,27 @@ def _require_matplotlib() -> None:
         raise ImportError(_MISSING_MATPLOTLIB) from exc
 
 
-def _new_figure(title: str) -> tuple[Figure, Axes]:
-    """A Figure on an Agg canvas with one styled Axes (no pyplot, no global state)."""
+def _new_canvas(figsize: tuple[float, float] = _FIGSIZE) -> Figure:
+    """An empty Figure on its own Agg canvas (no pyplot, no global state)."""
     _require_matplotlib()
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
-    fig = Figure(figsize=_FIGSIZE, dpi=_DPI, layout="constrained")
+    fig = Figure(figsize=figsize, dpi=_DPI, layout="constrained")
     FigureCanvasAgg(fig)
+    return fig
+
+
+def _new_figure(title: str) -> tuple[Figure, Axes]:
+    """A Figure on an Agg canvas with one styled Axes (no pyplot, no global state)."""
+    fig = _new_canvas()
     ax = fig.add_subplot()
+    _style_axes(ax, title)
+    return fig, ax
+
+
+def _style_axes(ax: Axes, title: str) -> None:
+    """The house style: left title, major and minor grid, inward ticks on all four sides."""
     ax.set_title(title, fontsize=11, loc="left")
     ax.grid(True, which="major", color="0.85", linewidth=0.7)
     ax.grid(True, which="minor", color="0.93", linewidth=0.5)
@@ -98,10 +110,11 @@ def _new_figure(title: str) -> tuple[Figure, Axes]:
     ax.tick_params(labelsize=9)
     for side in ("top", "right"):
         ax.spines[side].set_color("0.4")
-    return fig, ax
 
 
-def _legend(ax: Axes, loc: Literal["upper left", "lower right"] = "upper left") -> None:
+def _legend(
+    ax: Axes, loc: Literal["upper left", "upper center", "lower right"] = "upper left"
+) -> None:
     ax.legend(loc=loc, fontsize=8.5, frameon=True, framealpha=0.95, edgecolor="0.8")
 
 

@@ -200,7 +200,21 @@ def fit_K_exact(
     def model(log_k: float) -> FloatArray:
         return np.array([exact_patch_length(x, a, float(np.exp(log_k)), surface) for x in h])
 
-    fit = _scalar_least_squares(model, length, start=np.log(300.0))
+    # start from the median single-pair calibration: a fixed start can sit where every pair is
+    # a point contact, with zero patch length and no gradient
+    singles = []
+    for x, y in zip(h, length, strict=True):
+        try:
+            singles.append(np.log(calibrate_K_exact(float(x), float(y), a, surface)))
+        except ParameterError:
+            continue
+    if not singles:
+        raise ParameterError(
+            "patch_lengths",
+            "none calibratable",
+            "with at least one pair whose exact patch can have that length",
+        )
+    fit = _scalar_least_squares(model, length, start=float(np.median(singles)))
     return ExactKFit(
         K=float(np.exp(fit[0])),
         K_stderr=float(np.exp(fit[0]) * fit[1]),
@@ -295,10 +309,18 @@ def fit_load_scale(
         f = shape(float(np.exp(log_k)))
         return _linear_scale(f, w)[0] * f
 
-    log_k, log_k_err, _ = _scalar_least_squares(residual, w, start=np.log(300.0), dof_extra=1)
+    log_k, _, _ = _scalar_least_squares(residual, w, start=np.log(300.0), dof_extra=1)
     k = float(np.exp(log_k))
-    s, s_err, rms = _linear_scale(shape(k), w)
-    return LoadScaleFit(s, s_err, k, k * log_k_err, rms)
+    f = shape(k)
+    s, _, rms = _linear_scale(f, w)
+    # S and K are correlated: standard errors from the covariance of both parameters
+    step = 1e-4
+    df = (shape(k * np.exp(step)) - shape(k * np.exp(-step))) / (2.0 * step)
+    jac = np.column_stack([f, s * df])
+    res = s * f - w
+    sigma2 = float(np.dot(res, res)) / max(h.size - 2, 1)
+    cov = sigma2 * np.linalg.inv(jac.T @ jac)
+    return LoadScaleFit(s, float(np.sqrt(cov[0, 0])), k, float(k * np.sqrt(cov[1, 1])), rms)
 
 
 def _check_pairs(h: FloatArray, y: FloatArray, name: str) -> None:

@@ -111,6 +111,13 @@ def _jet_sqrt(x: FloatArray) -> FloatArray:
     return y
 
 
+def _jet_div(x: FloatArray, y: FloatArray) -> FloatArray:
+    z = np.zeros(np.broadcast_shapes(x.shape, y.shape))
+    for k in range(len(z)):
+        z[k] = (x[k] - sum((z[j] * y[k - j] for j in range(k)), np.zeros(z.shape[1:]))) / y[0]
+    return z
+
+
 def _jet_cos_sin(theta: FloatArray, order: int) -> tuple[FloatArray, FloatArray]:
     c, s = np.cos(theta), np.sin(theta)
     cycle_c = [c, -s, -c, s]
@@ -194,18 +201,31 @@ class Drum(Surface):
     def __post_init__(self) -> None:
         check_positive("drum_radius", self.radius)
 
+    def elevation(self, x: ArrayLike) -> FloatArray:
+        """Height of the drum surface relative to its top, ``sqrt(R^2 - x^2) - R`` [m]."""
+        u = as_float_array("x", x)
+        return np.where(
+            np.abs(u) <= self.radius,
+            np.sqrt(np.maximum(self.radius**2 - u**2, 0.0)) - self.radius,
+            -np.inf,
+        )
+
     def intersection_half_angle(self, radius: float, deflection: float) -> float:
         """Angle at the axle of the triangle axle - drum centre - circle crossing."""
         d = radius - deflection + self.radius
-        cosine = (radius**2 + d**2 - self.radius**2) / (2.0 * radius * d)
+        # law of cosines with d^2 - R_d^2 = (a - H)(d + R_d): no cancellation for huge drums
+        cosine = (radius**2 + (radius - deflection) * (d + self.radius)) / (2.0 * radius * d)
         return math.acos(min(1.0, cosine))
 
     def distance(self, theta: FloatArray, radius: float, deflection: float) -> FloatArray:
         d = radius - deflection + self.radius  # axle to drum centre
-        sin_t = np.sin(theta)
-        disc = self.radius**2 - (d * sin_t) ** 2
+        disc = self.radius**2 - (d * np.sin(theta)) ** 2
         hit = (disc >= 0.0) & (np.cos(theta) > 0.0)
-        s = d * np.cos(theta) - np.sqrt(np.where(hit, disc, 0.0))
+        # nearest root of s^2 - 2 s d cos + d^2 - R_d^2 = 0, in the form that keeps its digits
+        # when d ~ R_d: s = (d^2 - R_d^2) / (d cos + sqrt(disc))
+        root = np.sqrt(np.where(hit, disc, 0.0))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            s = (radius - deflection) * (d + self.radius) / (d * np.cos(theta) + root)
         return np.where(hit, s, np.inf)
 
     def jet(self, theta: FloatArray, radius: float, deflection: float, order: int) -> FloatArray:
@@ -213,7 +233,9 @@ class Drum(Surface):
         jc, js = _jet_cos_sin(np.asarray(theta, dtype=float), order)
         inner = -_jet_mul(d * js, d * js)
         inner[0] += self.radius**2
-        s = d * jc - _jet_sqrt(inner)
+        numerator = np.zeros_like(jc)
+        numerator[0] = (radius - deflection) * (d + self.radius)
+        s = _jet_div(numerator, d * jc + _jet_sqrt(inner))
         jet = -s / radius
         jet[0] += 1.0
         return _jet_to_derivatives(jet)
@@ -331,7 +353,8 @@ class Cleat(Surface):
 class Profile(Surface):
     """A measured road profile: ``elevation`` [m] above the level road at positions ``x`` [m].
 
-    ``x`` is measured along the road from below the axle and must increase strictly; the profile
+    ``x`` is measured along the road from below the axle and must increase strictly (errors
+    number the points from 1, the first data row of a CSV being point 1); the profile
     is linear between points and must cover the region where the band can touch.
 
     Examples
@@ -353,7 +376,7 @@ class Profile(Surface):
         bad = np.flatnonzero(np.diff(xs) <= 0.0)
         if bad.size:
             raise ParameterError(
-                f"profile x (point {int(bad[0]) + 1})",
+                f"profile x (point {int(bad[0]) + 2})",
                 float(xs[bad[0] + 1]),
                 f"> the previous x = {xs[bad[0]]:g} (strictly increasing)",
             )
