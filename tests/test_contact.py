@@ -841,3 +841,31 @@ def test_smallest_even_grid_is_accepted() -> None:
     sol = solve_contact(FlatRoad(), 0.35, 0.05, 336.0, method="discrete", nodes=64)
     assert sol.nodes == 64 and sol.theta.size == 64
     assert sol.load_parameter > 0.0
+
+
+# --------------------------------------------------------------------------------------------
+# The report criterion on piecewise surfaces
+# --------------------------------------------------------------------------------------------
+
+
+def test_report_criterion_on_flat_profile_is_eq16() -> None:
+    a, h, K = 0.3665, 0.0254, 336.0
+    x = np.linspace(-0.4, 0.4, 81)  # collinear segments: one smooth stretch
+    on_profile = solve_contact(Profile(x, 0.0 * x), a, h, K, method="report", nodes=4096)
+    end = report_patch_end(h / a, K)
+    assert on_profile.regime == "patch"
+    step = 2 * np.pi / 4096
+    assert on_profile.zones[0][1] == pytest.approx(end.half_angle, abs=step)
+    flat = solve_contact(FlatRoad(), a, h, K, method="report")
+    assert on_profile.load_parameter == pytest.approx(flat.load_parameter, rel=1e-4)
+
+
+def test_report_criterion_skips_cleat_walls() -> None:
+    # across a wall L[g] is a line load, not a pressure: the criterion must not blow up there
+    a, h, K = 0.3665, 0.0254, 336.0
+    cleat = Cleat(0.005, 0.05, 0.0)
+    report = solve_contact(cleat, a, h, K, method="report")
+    exact = solve_contact(cleat, a, h, K)
+    assert report.regime == "multiple"
+    assert 0.0 < report.load_parameter < exact.load_parameter
+    assert np.all(np.isfinite(report.pressure)) and report.pressure.max() < 10 * K

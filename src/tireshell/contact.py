@@ -276,7 +276,12 @@ def solve_report(surface: Surface, a: float, h: float, K: float, nodes: int) -> 
     """The report's criterion on any surface: conform where ``L[g] > 0`` and ``g > 0``.
 
     ``L[g]`` is the pressure needed to hold the band on the surface; for the flat road the zone
-    ends at the root of Eq. (16).  The criterion has no line loads; where ``L[g] <= 0`` even at
+    ends at the root of Eq. (16).  ``L[g]`` needs four derivatives of ``g``, so on surfaces with
+    walls or kinks (cleats, measured profiles linear between their points) it is evaluated only
+    where the difference stencil stays on one smooth piece: the band cannot conform across a
+    kink without a line load, which the criterion does not have.  On a measured profile the
+    criterion therefore says little unless the profile is smooth on the scale of the grid; the
+    exact method has no such limit.  The criterion has no line loads; where ``L[g] <= 0`` even at
     the first point of contact it gives no patch (regime ``"none"``).  Smooth symmetric surfaces
     use the exact derivatives of ``g``, others central differences on the grid.  The band shape
     returned is the ring's response to that pressure: it conforms to the surface only
@@ -304,7 +309,7 @@ def solve_report(surface: Surface, a: float, h: float, K: float, nodes: int) -> 
         fh = 0.0
     else:
         g = surface._gap(theta, a, h)
-        needed = _fd_operator(g, K, dtheta)
+        needed = _fd_operator(g, K, dtheta, surface.pieces(theta, a, h))
         holding = np.isfinite(g) & (g > 0.0) & (needed > 0.0)
         chunks = sorted(runs(holding), key=lambda r: float(theta[r[0]]))
         zones = [
@@ -378,15 +383,16 @@ def intersection_half_angle(surface: Surface, a: float, h: float) -> float:
     return float(brentq(g, 0.0, hi, xtol=1e-15)) if g(0.0) > 0.0 else 0.0
 
 
-def _fd_operator(g: FloatArray, K: float, dtheta: float) -> FloatArray:
-    """``L[g]`` by central differences where the five-point stencil sees finite ``g``."""
-    out = np.full(g.shape, -np.inf)
-    gg = np.where(np.isfinite(g), g, np.nan)
+def _fd_operator(g: FloatArray, K: float, dtheta: float, pieces: NDArray[np.intp]) -> FloatArray:
+    """``L[g]`` by central differences; ``-inf`` where the five-point stencil leaves one smooth
+    piece of the surface (across a wall or a kink ``L[g]`` is not a pressure but a line load)."""
+    same = np.ones(g.shape, dtype=bool)
+    for shift in (-2, -1, 1, 2):
+        same &= np.roll(pieces, shift) == pieces
+    ok = same & (pieces >= 0)
+    gg = np.where((pieces >= 0) & np.isfinite(g), g, 0.0)
     d2 = (np.roll(gg, -1) - 2.0 * gg + np.roll(gg, 1)) / dtheta**2
     d4 = (
         np.roll(gg, -2) - 4.0 * np.roll(gg, -1) + 6.0 * gg - 4.0 * np.roll(gg, 1) + np.roll(gg, 2)
     ) / dtheta**4
-    value = d4 + 2.0 * d2 + (1.0 + K) * gg
-    ok = np.isfinite(value)
-    out[ok] = value[ok]
-    return out
+    return np.where(ok, d4 + 2.0 * d2 + (1.0 + K) * gg, -np.inf)

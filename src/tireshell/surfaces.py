@@ -73,6 +73,15 @@ class Surface(ABC):
         """Half-angle where the undeformed circle leaves a symmetric surface, if known [rad]."""
         return None
 
+    def pieces(self, theta: FloatArray, radius: float, deflection: float) -> NDArray[np.intp]:
+        """Index of the smooth piece of the surface each ray meets (-1 where it misses).
+
+        ``g`` is smooth along rays that meet the same piece; the report's criterion, which
+        needs four derivatives of ``g``, is evaluated only there.
+        """
+        hit = np.isfinite(self.distance(theta, radius, deflection))
+        return np.where(hit, 0, -1)
+
     def validate(self, radius: float, deflection: float) -> None:  # noqa: B027 (optional hook)
         """Raise :class:`ParameterError` when the surface does not fit the tire."""
 
@@ -241,9 +250,11 @@ class Drum(Surface):
         return _jet_to_derivatives(jet)
 
 
-def _ray_polyline_distance(theta: FloatArray, px: FloatArray, py: FloatArray) -> FloatArray:
+def _ray_polyline_distance(
+    theta: FloatArray, px: FloatArray, py: FloatArray, segments: bool = False
+) -> FloatArray:
     """Nearest distance along rays ``(sin t, -cos t)`` to a polyline below the axle; ``inf``
-    if missed.
+    if missed.  With ``segments``, the index of the segment hit instead (-1 if none).
 
     Each segment is intersected only with the rays inside the angle it subtends at the axle
     (found by a sorted search), so the cost grows with rays plus segments, not their product.
@@ -271,6 +282,11 @@ def _ray_polyline_distance(theta: FloatArray, px: FloatArray, py: FloatArray) ->
     ok = (det != 0.0) & (u >= -tol) & (u <= 1.0 + tol) & (s > 0.0)
     out = np.full(flat.size, np.inf)
     np.minimum.at(out, ray[ok], s[ok])
+    if segments:
+        hit = np.full(flat.size, -1.0)
+        nearest = ok & (s == out[ray])
+        hit[ray[nearest]] = segment[nearest]
+        return hit.reshape(t.shape)
     return out.reshape(t.shape)
 
 
@@ -328,14 +344,30 @@ class Cleat(Surface):
     def distance(self, theta: FloatArray, radius: float, deflection: float) -> FloatArray:
         road = FlatRoad().distance(theta, radius, deflection)
         base = -(radius - deflection)
-        half = 0.5 * self.width
         if self.shape == "rect":
-            px = self.position + np.array([-half, -half, half, half])
-            py = base + np.array([0.0, self.height, self.height, 0.0])
-            bump = _ray_polyline_distance(theta, px, py)
+            bump = _ray_polyline_distance(theta, *self._outline(base))
         else:
             bump = self._arc_distance(theta, base)
         return np.minimum(road, bump)
+
+    def pieces(self, theta: FloatArray, radius: float, deflection: float) -> NDArray[np.intp]:
+        """0 for the road, 1-3 for the walls and top of a rectangular cleat, 1 for a round one."""
+        road = FlatRoad().distance(theta, radius, deflection)
+        base = -(radius - deflection)
+        if self.shape == "rect":
+            px, py = self._outline(base)
+            bump = _ray_polyline_distance(theta, px, py)
+            part = _ray_polyline_distance(theta, px, py, segments=True).astype(np.intp) + 1
+        else:
+            bump = self._arc_distance(theta, base)
+            part = np.ones(np.shape(theta), dtype=np.intp)
+        return np.where(bump < road, part, np.where(np.isfinite(road), 0, -1))
+
+    def _outline(self, base: float) -> tuple[FloatArray, FloatArray]:
+        half = 0.5 * self.width
+        px = self.position + np.array([-half, -half, half, half])
+        py = base + np.array([0.0, self.height, self.height, 0.0])
+        return px, py
 
     def _arc_distance(self, theta: FloatArray, base: float) -> FloatArray:
         half = 0.5 * self.width
@@ -417,6 +449,19 @@ class Profile(Surface):
     def distance(self, theta: FloatArray, radius: float, deflection: float) -> FloatArray:
         base = -(radius - deflection)
         return _ray_polyline_distance(theta, self.x, base + self.elevation_m)
+
+    def pieces(self, theta: FloatArray, radius: float, deflection: float) -> NDArray[np.intp]:
+        """Index of the straight stretch of the profile each ray meets.
+
+        Consecutive collinear segments form one stretch; every real kink starts a new one.
+        """
+        base = -(radius - deflection)
+        segment = _ray_polyline_distance(theta, self.x, base + self.elevation_m, segments=True)
+        slope = np.diff(self.elevation_m) / np.diff(self.x)
+        kink = np.abs(np.diff(slope)) > 1e-12 * (1.0 + np.abs(slope[1:]))
+        stretch = np.concatenate(([0], np.cumsum(kink)))
+        index = np.maximum(segment, 0).astype(np.intp)
+        return np.where(segment >= 0, stretch[index], -1).astype(np.intp)
 
 
 def surface_point(
