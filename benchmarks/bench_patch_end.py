@@ -55,10 +55,13 @@ def main() -> None:
     per_vec = vectorised / args.pairs
     per_loop = looped / args.subset
     error = np.abs(np.asarray(end.half_angle)[sub] - reference).max()
-    print(f"vectorised Eq. (16): {args.pairs} pairs in {vectorised:.3f} s "
-          f"({per_vec * 1e9:.0f} ns/pair)")
-    print(f"brentq loop:         {args.subset} pairs in {looped:.3f} s "
-          f"({per_loop * 1e6:.1f} us/pair)")
+    print(
+        f"vectorised Eq. (16): {args.pairs} pairs in {vectorised:.3f} s "
+        f"({per_vec * 1e9:.0f} ns/pair)"
+    )
+    print(
+        f"brentq loop:         {args.subset} pairs in {looped:.3f} s ({per_loop * 1e6:.1f} us/pair)"
+    )
     print(f"speed-up per pair:   {per_loop / per_vec:.0f}x")
     print(f"max |difference| on the subset: {error:.2e} rad")
 

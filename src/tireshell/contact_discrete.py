@@ -65,10 +65,10 @@ def solve_lcp(
 ) -> tuple[FloatArray, FloatArray, int]:
     """Nodal forces ``f`` and gaps ``w`` of the complementarity problem, by active sets.
 
-    Block principal pivoting (Judice and Pires): every infeasible node changes side at once
-    while the number of infeasible nodes keeps falling (this is the primal-dual active-set
-    step); after ``3`` steps without progress a single node changes side (Murty's rule), which
-    terminates for any positive definite ``C``.
+    Block principal pivoting (Judice and Pires): the infeasible nodes change side together,
+    those with a negative force first (they leave; the penetrated ones enter at the next step),
+    while the number of infeasible nodes keeps falling; after ``3`` steps without progress a
+    single node changes side (Murty's rule), which terminates for any positive definite ``C``.
 
     Parameters
     ----------
@@ -105,12 +105,17 @@ def solve_lcp(
             return force, w, iteration
         if count < best:
             best, chances = count, _BLOCK_CHANCES
-            in_set ^= wrong
         elif chances > 0:
             chances -= 1
-            in_set ^= wrong
         else:
             in_set[np.flatnonzero(wrong)[-1]] ^= True
+            continue
+        # drop the nodes pulling on the band first: a negative force drags the band into the
+        # surface elsewhere, and letting those nodes in at the same step overshoots
+        if leave.any():
+            in_set &= ~leave
+        else:
+            in_set |= enter
     raise ContactSolverError(f"active-set iteration did not settle in {MAX_ITERATIONS} steps")
 
 
