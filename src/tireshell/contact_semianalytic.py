@@ -30,6 +30,7 @@ from .contact import (
     ContactSolution,
     ContactSolverError,
     LineLoad,
+    _holding_pressure,
     intersection_half_angle,
     road_zones,
 )
@@ -139,9 +140,11 @@ def _patch(
     g, c, length = _matched_arc(surface, np.asarray(beta), a, h, K)
     edge_load = float(_free_derivative(c, length, K, 0.0, 3)) - float(g[3])
     q_theta = np.linspace(-beta, beta, _PRESSURE_POINTS)
-    q = _holding(surface, q_theta, a, h, K)
+    q = _holding_pressure(surface, q_theta, a, h, K)
     x, w = _QUADRATURE
-    distributed = beta * float(np.sum(w * _holding(surface, beta * x, a, h, K) * np.cos(beta * x)))
+    distributed = beta * float(
+        np.sum(w * _holding_pressure(surface, beta * x, a, h, K) * np.cos(beta * x))
+    )
     load = distributed + 2.0 * edge_load * np.cos(beta)
     gap = surface._gap(theta, a, h)
     zeta = _band(gap, K, theta, beta, c, length)
@@ -209,11 +212,6 @@ def _no_contact(
         deflection=h,
         K=K,
     )
-
-
-def _holding(surface: Surface, theta: FloatArray, a: float, h: float, K: float) -> FloatArray:
-    jet = surface.jet(theta, a, h, 4)
-    return jet[4] + 2.0 * jet[2] + (1.0 + K) * jet[0]
 
 
 def _check(gap: FloatArray, zeta: FloatArray, least_load: float, regime: str) -> None:
