@@ -431,3 +431,33 @@ def test_load_deflection_bad_input(capsys, tmp_path, extra, name):
 def test_load_deflection_out_must_be_csv(capsys, tmp_path):
     assert status([*LD, "--max-deflection", "1in", "--out", str(tmp_path / "c.txt")]) == 2
     assert "--out" in capsys.readouterr().err
+
+
+def test_load_from_foundation_modulus_matches_band(capsys: pytest.CaptureFixture[str]) -> None:
+    # Eq. (17): E h^3 = 12 k a^3 / K, so --foundation-modulus gives the same force
+    import json as _json
+
+    from tireshell.cli import main as _main
+
+    a, K, e, h = 0.3665, 336.0, 2.0e8, 0.008
+    k = K * e * h**3 / (12 * a**3)
+    common = [
+        "contact",
+        "--radius",
+        str(a),
+        "--deflection",
+        "0.0254",
+        "--K",
+        str(K),
+        "--width",
+        "0.15",
+        "--json",
+    ]
+    assert _main([*common, "--thickness", str(h), "--modulus", str(e)]) == 0
+    by_band = _json.loads(capsys.readouterr().out)
+    assert _main([*common, "--foundation-modulus", str(k)]) == 0
+    by_foundation = _json.loads(capsys.readouterr().out)
+    assert by_foundation["load_N"] == pytest.approx(by_band["load_N"], rel=1e-12)
+    assert by_band["load_N"] == pytest.approx(
+        0.15 * e * h**3 / (12 * a**2) * by_band["load_parameter"], rel=1e-12
+    )

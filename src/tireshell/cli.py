@@ -344,25 +344,39 @@ def _surface(args: argparse.Namespace) -> tuple[Any, dict[str, Any]]:
 
 
 def _load_scale(args: argparse.Namespace) -> float | None:
-    """``b E h^3/(12 a^2)`` [N] when --width, --thickness and --modulus are all given."""
-    from .parameters import BandParameters
+    """``b E h^3/(12 a^2)`` [N] from --width with --thickness and --modulus, or with
+    --foundation-modulus (``b k a/K`` by Eq. 17); None when no band dimension is given."""
+    from .parameters import load_scale
 
-    dims = {"width": args.width, "thickness": args.thickness, "modulus": args.modulus}
+    dims = {
+        "width": args.width,
+        "thickness": args.thickness,
+        "modulus": args.modulus,
+        "foundation_modulus": args.foundation_modulus,
+    }
     given = [k for k, v in dims.items() if v is not None]
     if not given:
         return None
-    if len(given) < 3:
-        missing = next(k for k, v in dims.items() if v is None)
+    by_band = all(dims[k] is not None for k in ("width", "thickness", "modulus"))
+    by_foundation = dims["width"] is not None and dims["foundation_modulus"] is not None
+    if not (by_band or by_foundation):
+        missing = "--width" if dims["width"] is None else "--thickness/--modulus"
         raise ParameterError(
-            _option(missing),
+            missing,
             None,
             "given with "
             + " and ".join(_option(k) for k in given)
-            + " (for forces all three of --width, --thickness and --modulus)",
+            + " (for forces: --width with --thickness and --modulus, or with "
+            "--foundation-modulus)",
         )
     try:
-        band = BandParameters.from_K(args.K, radius=args.radius, **dims)
-        return float(band.load_scale)
+        if by_band:
+            return load_scale(
+                args.width, args.radius, modulus=args.modulus, thickness=args.thickness
+            )
+        return load_scale(
+            args.width, args.radius, foundation_modulus=args.foundation_modulus, K=args.K
+        )
     except ParameterError as exc:
         raise _as_option(exc) from None
 
@@ -785,6 +799,11 @@ def _contact_options(p: argparse.ArgumentParser, with_deflection: bool) -> None:
     p.add_argument("--width", type=_quantity(length, "--width"), help="band width b, for forces")
     p.add_argument("--thickness", type=_quantity(length, "--thickness"), help="band thickness h")
     p.add_argument("--modulus", type=_quantity(pressure, "--modulus"), help="Young's modulus E")
+    p.add_argument(
+        "--foundation-modulus",
+        type=_quantity(pressure, "--foundation-modulus"),
+        help="foundation modulus k [pressure per unit w/a], instead of --thickness/--modulus",
+    )
 
 
 def _join_negative_values(argv: Sequence[str]) -> list[str]:

@@ -131,6 +131,44 @@ def time_scale(radius: ArrayLike, modulus: ArrayLike, density: ArrayLike) -> flo
     return _value(a * np.sqrt(rho / e))
 
 
+def load_scale(
+    width: float,
+    radius: float,
+    *,
+    modulus: float | None = None,
+    thickness: float | None = None,
+    foundation_modulus: float | None = None,
+    K: float | None = None,
+) -> float:
+    """Force per unit dimensionless load, ``b E h^3/(12 a^2)`` [N].
+
+    From the band (``modulus`` and ``thickness``), or from the foundation (``foundation_modulus``
+    and ``K``): by Eq. (17) ``E h^3 = 12 k a^3/K``, so the scale is ``b k a/K``.
+
+    Examples
+    --------
+    >>> s1 = load_scale(0.15, 0.35, modulus=1e8, thickness=0.01)
+    >>> k = 1e5
+    >>> s2 = load_scale(0.15, 0.35, foundation_modulus=k,
+    ...                 K=foundation_ratio(k, 1e8, 0.35, 0.01))
+    >>> bool(np.isclose(s1, s2))
+    True
+    """
+    b = float(check_positive("width", width))
+    a = float(check_positive("radius", radius))
+    if modulus is not None and thickness is not None:
+        e = float(check_positive("modulus", modulus))
+        h = float(check_positive("thickness", thickness))
+        _check_thin(np.asarray(a), np.asarray(h))
+        return b * e * h**3 / (12.0 * a**2)
+    if foundation_modulus is not None and K is not None:
+        k = float(check_positive("foundation_modulus", foundation_modulus))
+        return b * k * a / float(check_positive("K", K))
+    raise ParameterError(
+        "load_scale", "underdetermined", "given modulus and thickness, or foundation_modulus and K"
+    )
+
+
 def _check_thin(a: FloatArray, h: FloatArray) -> None:
     bad = np.broadcast_to(h >= a, np.broadcast_shapes(a.shape, h.shape))
     if np.any(bad):
@@ -280,7 +318,7 @@ class BandParameters:
         ``theta``) is a force ``F * load_scale`` on the band.
         """
         b, e, h, a = self._need("width", "modulus", "thickness", "radius")
-        return b * e * h**3 / (12.0 * a**2)
+        return load_scale(b, a, modulus=e, thickness=h)
 
     def pbar(self, pressure: ArrayLike) -> float | FloatArray:
         """``pbar = p a/(E h)``, Eq. (11) [-], for a pressure [Pa] (positive inward)."""
