@@ -461,3 +461,91 @@ def test_load_from_foundation_modulus_matches_band(capsys: pytest.CaptureFixture
     assert by_band["load_N"] == pytest.approx(
         0.15 * e * h**3 / (12 * a**2) * by_band["load_parameter"], rel=1e-12
     )
+
+
+def test_calibrate_exact_and_load_scale(capsys: pytest.CaptureFixture[str], tmp_path) -> None:
+    import json as _json
+
+    from tireshell.cli import main as _main
+    from tireshell.loaddeflection import exact_patch_length, load_deflection
+
+    a, K = 0.3665, 800.0
+    h = np.array([0.015, 0.02, 0.025, 0.03, 0.035])
+    lengths = [exact_patch_length(x, a, K) for x in h]
+    footprints = tmp_path / "fp.csv"
+    footprints.write_text(
+        "deflection [m],patch_length [m]\n"
+        + "".join(f"{x:.17g},{y:.17g}\n" for x, y in zip(h, lengths, strict=True))
+    )
+    assert (
+        _main(
+            [
+                "calibrate",
+                "--radius",
+                str(a),
+                "--data",
+                str(footprints),
+                "--method",
+                "exact",
+                "--json",
+            ]
+        )
+        == 0
+    )
+    assert _json.loads(capsys.readouterr().out)["K"] == pytest.approx(K, rel=1e-6)
+    assert (
+        _main(
+            [
+                "calibrate",
+                "--radius",
+                str(a),
+                "--deflection",
+                str(h[2]),
+                "--patch-length",
+                str(lengths[2]),
+                "--method",
+                "exact",
+                "--json",
+            ]
+        )
+        == 0
+    )
+    assert _json.loads(capsys.readouterr().out)["K"] == pytest.approx(K, rel=1e-6)
+
+    scale = 120.0  # [N]
+    loads = scale * load_deflection(h, a, K).load_parameter / 4.4482216152605  # lbf
+    curve = tmp_path / "loads.csv"
+    curve.write_text(
+        "deflection [mm],load [lbf]\n"
+        + "".join(f"{1e3 * x:.17g},{w:.17g}\n" for x, w in zip(h, loads, strict=True))
+    )
+    assert (
+        _main(
+            [
+                "calibrate-load",
+                "--radius",
+                str(a),
+                "--data",
+                str(curve),
+                "--K",
+                str(K),
+                "--width",
+                "0.15",
+                "--json",
+            ]
+        )
+        == 0
+    )
+    out = _json.loads(capsys.readouterr().out)
+    assert out["load_scale_N"] == pytest.approx(scale, rel=1e-9)
+    assert out["bending_stiffness_Nm"] == pytest.approx(12 * a**2 * scale / 0.15, rel=1e-9)
+    assert _main(["calibrate-load", "--radius", str(a), "--data", str(curve), "--json"]) == 0
+    free = _json.loads(capsys.readouterr().out)
+    assert free["K"] == pytest.approx(K, rel=1e-4)
+    assert free["load_scale_N"] == pytest.approx(scale, rel=1e-4)
+
+    bad = tmp_path / "bad.csv"
+    bad.write_text("deflection [mm],force [lbf]\n1,2\n2,4\n")
+    assert _main(["calibrate-load", "--radius", str(a), "--data", str(bad)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "bad.csv" in err

@@ -96,15 +96,20 @@ def cmd_patch(args: argparse.Namespace) -> None:
 
 def cmd_calibrate(args: argparse.Namespace) -> None:
     from .calibration import calibrate_K, fit_K
+    from .loaddeflection import calibrate_K_exact, fit_K_exact
 
+    exact = args.method == "exact"
+    label = "exact contact" if exact else "Eq. 16"
     if args.data is not None:
         from .tables import read_table
 
         if args.deflection is not None or args.patch_length is not None:
             raise ParameterError("--data", args.data, "used without --deflection/--patch-length")
         cols = read_table(args.data, {"deflection": "length", "patch_length": "length"})
-        fit = fit_K(cols["deflection"], cols["patch_length"], args.radius)
+        fitter = fit_K_exact if exact else fit_K
+        fit = fitter(cols["deflection"], cols["patch_length"], args.radius)
         payload = {
+            "method": args.method,
             "radius_m": args.radius,
             "K": fit.K,
             "K_stderr": fit.K_stderr,
@@ -112,7 +117,7 @@ def cmd_calibrate(args: argparse.Namespace) -> None:
             "n_points": fit.n_points,
         }
         lines = [
-            f"Least-squares K from {fit.n_points} footprints (Eq. 16), radius {_in(args.radius)}",
+            f"Least-squares K from {fit.n_points} footprints ({label}), radius {_in(args.radius)}",
             f"  K = {fit.K:.2f} +/- {fit.K_stderr:.2f} (standard error)",
             f"  rms patch-length residual {_in(fit.rms_residual)}",
         ]
@@ -121,8 +126,10 @@ def cmd_calibrate(args: argparse.Namespace) -> None:
             raise ParameterError(
                 "--deflection/--patch-length", None, "both given, or --data FILE.csv instead"
             )
-        K = float(calibrate_K(args.deflection, args.patch_length, args.radius))
+        single = calibrate_K_exact if exact else calibrate_K
+        K = float(single(args.deflection, args.patch_length, args.radius))
         payload = {
+            "method": args.method,
             "radius_m": args.radius,
             "deflection_m": args.deflection,
             "patch_length_m": args.patch_length,
@@ -130,8 +137,41 @@ def cmd_calibrate(args: argparse.Namespace) -> None:
         }
         lines = [
             f"K = {K:.2f} reproduces a patch of {_in(args.patch_length)} at "
-            f"{_in(args.deflection)} deflection (Eq. 16), radius {_in(args.radius)}"
+            f"{_in(args.deflection)} deflection ({label}), radius {_in(args.radius)}"
         ]
+    _emit(payload, args.json, lines)
+
+
+def cmd_calibrate_load(args: argparse.Namespace) -> None:
+    from .loaddeflection import fit_load_scale
+    from .tables import read_table
+
+    cols = read_table(args.data, {"deflection": "length", "load": "force"})
+    fit = fit_load_scale(cols["deflection"], cols["load"], args.radius, K=args.K)
+    payload: dict[str, Any] = {
+        "radius_m": args.radius,
+        "n_points": int(cols["load"].size),
+        "K": fit.K,
+        "K_stderr": fit.K_stderr,
+        "load_scale_N": fit.load_scale,
+        "load_scale_stderr_N": fit.load_scale_stderr,
+        "rms_residual_N": fit.rms_residual,
+    }
+    fitted = "given" if args.K is not None else f"fitted, +/- {fit.K_stderr:.3g}"
+    lines = [
+        f"Load scale b E h^3/(12 a^2) from {payload['n_points']} loads (exact contact), "
+        f"radius {_in(args.radius)}",
+        f"  K = {fit.K:.4g} ({fitted})",
+        f"  load scale S = {fit.load_scale:.6g} +/- {fit.load_scale_stderr:.3g} N",
+        f"  rms load residual {fit.rms_residual:.4g} N",
+    ]
+    if args.width is not None:
+        payload["bending_stiffness_Nm"] = fit.bending_stiffness(args.radius, args.width)
+        payload["foundation_modulus_Pa"] = fit.foundation_modulus(args.radius, args.width)
+        lines.append(
+            f"  with b = {_in(args.width)}: E h^3 = {payload['bending_stiffness_Nm']:.6g} N m, "
+            f"k = {payload['foundation_modulus_Pa']:.6g} Pa (Eq. 17)"
+        )
     _emit(payload, args.json, lines)
 
 
@@ -695,6 +735,28 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--deflection", type=_quantity(length, "--deflection"))
     p.add_argument("--patch-length", type=_quantity(length, "--patch-length"))
     p.add_argument("--data", help="CSV with columns 'deflection [unit]' and 'patch_length [unit]'")
+    p.add_argument(
+        "--method",
+        choices=("report", "exact"),
+        default="report",
+        help="report: the Eq. (16) criterion (default); exact: the exact contact solution",
+    )
+
+    p = command(
+        "calibrate-load",
+        "Fit the load scale b E h^3/(12 a^2) (and K) to measured load against deflection",
+        cmd_calibrate_load,
+    )
+    p.add_argument("--radius", required=True, type=_quantity(length, "--radius"))
+    p.add_argument(
+        "--data",
+        required=True,
+        help="CSV with columns 'deflection [unit]' and 'load [unit]' (e.g. lbf)",
+    )
+    p.add_argument("--K", type=_number("--K"), help="foundation ratio; fitted when omitted")
+    p.add_argument(
+        "--width", type=_quantity(length, "--width"), help="band width b: also report E h^3 and k"
+    )
 
     p = command(
         "stress",
