@@ -1,5 +1,7 @@
-"""Command-line interface: ``tireshell patch | calibrate | stress | contact | load-deflection |
-figures | reproduce``.
+"""Command-line interface of tireshell, the cylindrical-shell analog of a pneumatic tire.
+
+Commands: ``patch``, ``calibrate``, ``calibrate-load``, ``stress``, ``contact``,
+``load-deflection``, ``figures`` and ``reproduce``.
 
 Quantities accept units (``14.4in``, ``0.366m``, ``24psi``, ``165kPa``); a bare number is SI.
 With ``--json`` a command prints one JSON object, numbers in SI, each key suffixed by its unit.
@@ -714,7 +716,11 @@ def build_parser() -> argparse.ArgumentParser:
     """The ``tireshell`` argument parser."""
     from . import __version__
 
-    parser = _Parser(prog="tireshell", description=__doc__.splitlines()[0])
+    parser = _Parser(
+        prog="tireshell",
+        description="Pneumatic tire mechanics from the cylindrical-shell analog. Quantities take "
+        "units (14.4in, 366mm, 24psi, 165kPa); a bare number is SI.",
+    )
     parser.add_argument("--version", action="version", version=f"tireshell {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     length, pressure = "length", "pressure"
