@@ -362,3 +362,16 @@ def test_footprint_length_parameter_invalid(bad: float) -> None:
         footprint_length_parameter(bad, 284.0)
     with pytest.raises(ParameterError, match="K"):
         footprint_length_parameter(0.06, -1.0)
+
+
+def test_fit_K_data_near_the_threshold() -> None:
+    # small deflections: below K = 7a/H_max - 8 neither pair has a patch; the fit must not stop
+    # in that flat region (it used to, blaming the data)
+    a = 14.43
+    h = np.array([0.1, 0.2])
+    lengths = np.array([0.5, 1.0])
+    fit = fit_K(h, lengths, a)
+    assert fit.K > 7 * a / h.max() - 8
+    cost = np.sum((np.asarray(report_patch_length(h, a, fit.K)) - lengths) ** 2)
+    for k in fit.K * np.array([0.9, 0.97, 1.03, 1.1]):
+        assert cost <= np.sum((np.asarray(report_patch_length(h, a, k)) - lengths) ** 2) + 1e-15

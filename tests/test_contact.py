@@ -869,3 +869,19 @@ def test_report_criterion_skips_cleat_walls() -> None:
     assert report.regime == "multiple"
     assert 0.0 < report.load_parameter < exact.load_parameter
     assert np.all(np.isfinite(report.pressure)) and report.pressure.max() < 10 * K
+
+
+def test_fine_grid_keeps_one_patch() -> None:
+    # on fine grids rounding leaves some touching nodes without force: still one zone
+    a, h, K = 14.43 * 0.0254, 0.0254, 336.0
+    exact = solve_contact(FlatRoad(), a, h, K)
+    fine = solve_contact(FlatRoad(), a, h, K, method="discrete", nodes=65536)
+    assert fine.regime == "patch" and len(fine.zones) == 1 and len(fine.line_loads) == 2
+    assert fine.half_angle == pytest.approx(exact.half_angle, rel=1e-4)
+    assert fine.edge_line_load == pytest.approx(exact.edge_line_load, rel=2e-3)
+
+
+@pytest.mark.parametrize("nodes", [1000000000, 131072, 2 * 257, 96 * 3 + 1])
+def test_nodes_out_of_range(nodes: int) -> None:
+    with pytest.raises(ParameterError, match="nodes"):
+        solve_contact(FlatRoad(), 0.35, 0.02, 336.0, method="discrete", nodes=nodes)

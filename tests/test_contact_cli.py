@@ -538,7 +538,7 @@ def test_calibrate_exact_and_load_scale(capsys: pytest.CaptureFixture[str], tmp_
     )
     out = _json.loads(capsys.readouterr().out)
     assert out["load_scale_N"] == pytest.approx(scale, rel=1e-9)
-    assert out["bending_stiffness_Nm"] == pytest.approx(12 * a**2 * scale / 0.15, rel=1e-9)
+    assert out["E_h3_Nm"] == pytest.approx(12 * a**2 * scale / 0.15, rel=1e-9)
     assert _main(["calibrate-load", "--radius", str(a), "--data", str(curve), "--json"]) == 0
     free = _json.loads(capsys.readouterr().out)
     assert free["K"] == pytest.approx(K, rel=1e-4)

@@ -219,7 +219,7 @@ def test_fit_load_scale_recovers_band_properties() -> None:
     assert free.K == pytest.approx(band.K, rel=1e-6)
     assert free.load_scale == pytest.approx(band.load_scale, rel=1e-6)
     for fit in (known, free):
-        assert fit.bending_stiffness(A, 0.2) == pytest.approx(1e8 * 0.01**3, rel=1e-6)
+        assert fit.modulus_thickness_cubed(A, 0.2) == pytest.approx(1e8 * 0.01**3, rel=1e-6)
         assert fit.foundation_modulus(A, 0.2) == pytest.approx(1e5, rel=1e-6)
 
 
@@ -302,3 +302,28 @@ def test_flat_road_default_surface() -> None:
         load_deflection(h, A, 336.0).load_parameter,
         load_deflection(h, A, 336.0, surface=FlatRoad()).load_parameter,
     )
+
+
+def test_fit_load_scale_rejects_unidentifiable_K() -> None:
+    # all loads in the point regime: F = (H/a)/G(0) is linear in H, K cannot be separated
+    h = np.array([0.001, 0.002, 0.003, 0.004])
+    w = 50.0 * load_deflection(h, A, 3000.0).load_parameter
+    assert all(r == "point" for r in load_deflection(h, A, 3000.0).regime)
+    with pytest.raises(ParameterError, match="loads"):
+        fit_load_scale(h, w, A)
+
+
+def test_fit_load_scale_unsorted_repeated_and_negative() -> None:
+    h = np.array([0.03, 0.01, 0.02, 0.02, 0.04])
+    w = (
+        80.0
+        * load_deflection(np.unique(h), A, 400.0).load_parameter[
+            np.unique(h, return_inverse=True)[1]
+        ]
+    )
+    fit = fit_load_scale(h, w, A, K=400.0)
+    assert fit.load_scale == pytest.approx(80.0, rel=1e-10)
+    with pytest.raises(ParameterError, match="loads"):
+        fit_load_scale(h, -w, A, K=400.0)
+    with pytest.raises(ParameterError, match="width"):
+        fit.foundation_modulus(A, 0.0)

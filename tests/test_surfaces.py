@@ -423,3 +423,15 @@ def test_gap_checks_the_setting(radius: float, deflection: float, name: str) -> 
     with pytest.raises(ParameterError) as info:
         FlatRoad().gap(0.0, radius, deflection)
     assert info.value.name == name
+
+
+def test_flat_round_cleat_keeps_its_digits() -> None:
+    # a very low rounded cleat is a parabola of height c: g - g_flat = c (1 - (2u/w)^2) / a
+    # along the ray (u the road position from the cleat centre, to first order)
+    a, h, width = 0.3665, 0.0254, 0.02
+    theta = np.array([0.0, 0.01, 0.02])
+    for height in (1e-10, 1e-6):
+        cleat = Cleat(height, width, 0.0, "round")
+        rise = (cleat.gap(theta, a, h) - FlatRoad().gap(theta, a, h)) * a / height
+        u = (a - h) * np.tan(theta)
+        np.testing.assert_allclose(rise, 1.0 - (2.0 * u / width) ** 2, rtol=1e-4, atol=1e-4)

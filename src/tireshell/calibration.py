@@ -209,11 +209,15 @@ def fit_K(deflections: ArrayLike, patch_lengths: ArrayLike, radius: float) -> KF
         return (_length_and_slope(h, a, K)[1] * K)[:, None]
 
     # Fit log K: keeps K positive and the problem well scaled over decades of K.
+    # below K = 7a/H_max - 8 no pair has a patch (Eq. 16 threshold): a flat, useless region in
+    # which the solver could stop, so the search starts above it
+    k_low = max(7.0 * a / float(h.max()) - 8.0, np.exp(-20.0))
+    low = np.log(k_low) + 1e-9
     sol = optimize.least_squares(
         residuals,
-        [np.log(start)],
+        [max(np.log(start), low + 1e-6)],
         jac=jacobian,
-        bounds=([-20.0], [np.log(K_MAX)]),
+        bounds=([low], [np.log(K_MAX)]),
         xtol=1e-14,
         ftol=1e-14,
     )

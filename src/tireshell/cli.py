@@ -15,6 +15,7 @@ import argparse
 import json
 import math
 import sys
+import warnings
 from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any, NoReturn
@@ -48,7 +49,25 @@ def _number(name: str) -> Callable[[str], float]:
     return _quantity("dimensionless", name)
 
 
+def _non_finite(value: Any, key: str = "") -> str | None:
+    """Key of the first NaN or infinite number in a payload (None if all are finite)."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return key
+    if isinstance(value, dict):
+        found = (_non_finite(v, k) for k, v in value.items())
+    elif isinstance(value, list | tuple):
+        found = (_non_finite(v, key) for v in value)
+    else:
+        return None
+    return next((f for f in found if f is not None), None)
+
+
 def _emit(payload: dict[str, Any], as_json: bool, lines: Sequence[str]) -> None:
+    bad = _non_finite(payload)
+    if bad is not None:
+        raise ParameterError(
+            "input", "out of range", f"values giving finite results (the result '{bad}' overflowed)"
+        )
     if as_json:
         print(json.dumps(payload, indent=2))
     else:
@@ -148,6 +167,8 @@ def cmd_calibrate_load(args: argparse.Namespace) -> None:
     from .loaddeflection import fit_load_scale
     from .tables import read_table
 
+    if args.width is not None:
+        check_positive("--width", args.width)
     cols = read_table(args.data, {"deflection": "length", "load": "force"})
     fit = fit_load_scale(cols["deflection"], cols["load"], args.radius, K=args.K)
     payload: dict[str, Any] = {
@@ -168,10 +189,10 @@ def cmd_calibrate_load(args: argparse.Namespace) -> None:
         f"  rms load residual {fit.rms_residual:.4g} N",
     ]
     if args.width is not None:
-        payload["bending_stiffness_Nm"] = fit.bending_stiffness(args.radius, args.width)
+        payload["E_h3_Nm"] = fit.modulus_thickness_cubed(args.radius, args.width)
         payload["foundation_modulus_Pa"] = fit.foundation_modulus(args.radius, args.width)
         lines.append(
-            f"  with b = {_in(args.width)}: E h^3 = {payload['bending_stiffness_Nm']:.6g} N m, "
+            f"  with b = {_in(args.width)}: E h^3 = {payload['E_h3_Nm']:.6g} N m, "
             f"k = {payload['foundation_modulus_Pa']:.6g} Pa (Eq. 17)"
         )
     _emit(payload, args.json, lines)
@@ -399,6 +420,14 @@ def _load_scale(args: argparse.Namespace) -> float | None:
     given = [k for k, v in dims.items() if v is not None]
     if not given:
         return None
+    if dims["foundation_modulus"] is not None and (
+        dims["thickness"] is not None or dims["modulus"] is not None
+    ):
+        raise ParameterError(
+            "--foundation-modulus",
+            args.foundation_modulus,
+            "given instead of --thickness/--modulus, not with them",
+        )
     by_band = all(dims[k] is not None for k in ("width", "thickness", "modulus"))
     by_foundation = dims["width"] is not None and dims["foundation_modulus"] is not None
     if not (by_band or by_foundation):
@@ -625,6 +654,8 @@ def cmd_load_deflection(args: argparse.Namespace) -> None:
     _check_plot_targets(("--plot", args.plot), ("--patch-plot", args.patch_plot))
     if not str(args.out).lower().endswith(".csv"):
         raise ParameterError("--out", args.out, "a file name ending in .csv")
+    if not Path(args.out).resolve().parent.is_dir():
+        raise ParameterError("--out", args.out, "in an existing folder")
     surface, info = _surface(args)
     scale = _load_scale(args)
     h = _deflections(args)
@@ -645,6 +676,10 @@ def cmd_load_deflection(args: argparse.Namespace) -> None:
     columns["patch_length"] = ("mm", curve.patch_length)
     columns["geometric_length"] = ("mm", chord)
     columns["regime_code"] = ("-", [REGIME_CODES[r] for r in curve.regime])
+    if h.size < 2:  # no slope from one point: leave the column out rather than write NaN
+        columns.pop("stiffness", None)
+        columns.pop("stiffness_parameter", None)
+    out = write_table(args.out, columns)  # the data first: a failing plot leaves it intact
     plots = []
     if args.plot is not None:
         from .contact_plots import load_deflection_figure, save_figure
@@ -666,7 +701,6 @@ def cmd_load_deflection(args: argparse.Namespace) -> None:
         except ContactSolverError as exc:
             raise _CommandError(f"contact solver failed: {' '.join(str(exc).split())}") from None
         plots.append(save_figure(fig, args.patch_plot, "--patch-plot"))
-    out = write_table(args.out, columns)
     payload: dict[str, Any] = {
         "method": args.method,
         "surface": info,
@@ -899,7 +933,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(_join_negative_values(sys.argv[1:] if argv is None else argv))
     try:
-        args.func(args)
+        with warnings.catch_warnings():
+            # overflow in extreme inputs shows as a non-finite result, which _emit reports
+            warnings.simplefilter("ignore", RuntimeWarning)
+            args.func(args)
     except ParameterError as exc:
         print(f"tireshell {args.command}: error: {exc}", file=sys.stderr)
         return 2

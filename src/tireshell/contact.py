@@ -13,7 +13,7 @@ the contact pressure, positive inward, which may contain concentrated line loads
     For symmetric smooth surfaces (flat road, drum) the semi-analytic solution
     (:mod:`tireshell.contact_semianalytic`); for any other surface the discretised solution.
 ``method="discrete"``
-    Finite differences on ``nodes`` points and a primal-dual active-set solution of the
+    Finite differences on ``nodes`` points and a block-pivoting (active-set) solution of the
     resulting linear complementarity problem (:mod:`tireshell.contact_discrete`).
 ``method="report"``
     The report's criterion (Eq. 16) generalised: the band conforms to the surface wherever the
@@ -169,7 +169,8 @@ def solve_contact(
         See the module docstring.  ``"exact"`` on a surface without a semi-analytic solution
         uses the discretised one.
     nodes : int, optional
-        Grid size for the discretised methods (even, >= 64); default 4096.
+        Grid size for the discretised methods, ``m 2^k`` with ``m <= 256``, 64 to 65536;
+        default 4096.
 
     Examples
     --------
@@ -213,9 +214,19 @@ def _replace(sol: ContactSolution, **changes: object) -> ContactSolution:
     return replace(sol, **changes)  # type: ignore[arg-type]
 
 
+#: Largest grid: beyond it the compliance block is too badly conditioned to resolve the zones.
+MAX_NODES = 65536
+
+
 def _check_nodes(nodes: int) -> int:
-    if not isinstance(nodes, int | np.integer) or nodes < 64 or nodes % 2:
-        raise ParameterError("nodes", nodes, "an even integer >= 64")
+    valid = f"an integer m 2^k with m <= 256, from 64 to {MAX_NODES} (e.g. 4096)"
+    if not isinstance(nodes, int | np.integer) or not 64 <= nodes <= MAX_NODES:
+        raise ParameterError("nodes", nodes, valid)
+    m = int(nodes)
+    while m > 256 and m % 2 == 0:
+        m //= 2
+    if m > 256 or m % 2:
+        raise ParameterError("nodes", nodes, valid)
     return int(nodes)
 
 

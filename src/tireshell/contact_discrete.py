@@ -8,9 +8,10 @@ problem
 
     w = C f - g >= 0,   f >= 0,   f . w = 0,
 
-(equivalently the convex QP ``min 1/2 f'Cf - g'f, f >= 0``), solved by the primal-dual active-set
-method (a semismooth Newton method): the contact set is ``{f - c w > 0}``, the forces on it
-solve ``C_AA f_A = g_A``, repeated until the set no longer changes.  A coarse-to-fine sequence of
+(equivalently the convex QP ``min 1/2 f'Cf - g'f, f >= 0``), solved by block principal
+pivoting (Judice and Pires), a safeguarded form of the primal-dual active-set method: the
+forces on the contact set solve ``C_AA f_A = g_A``, nodes with negative force leave it and
+penetrated nodes join it, until nothing changes.  A coarse-to-fine sequence of
 grids gives each level a starting set within a node of its answer.  Line loads are recovered
 from the nodal forces at each end of a zone: a concentrated load falls on the two nodes around
 it, in proportion to its position.
@@ -49,6 +50,8 @@ COARSEST = 256
 MAX_ITERATIONS = 100
 #: Penetration tolerated, relative to the largest gap (the FFT rounds at about 1e-16).
 GAP_TOLERANCE = 1e-14
+#: Gap, relative to the largest gap, within which a node counts as touching for the zones.
+ZONE_GAP_TOLERANCE = 1e-12
 #: A zone of at most this many nodes is a point contact (one line load) at this resolution.
 POINT_NODES = 5
 
@@ -182,7 +185,8 @@ def solve_nested(
 ) -> tuple[FloatArray, FloatArray, FloatArray, int]:
     """Solve on ``nodes`` points, starting each grid from the next coarser one.
 
-    The coarsest grid (at most 256 nodes) is solved by NNLS; each finer grid (twice as many
+    The coarsest grid (256 nodes at most, as :func:`tireshell.contact.solve_contact` admits
+    only sizes ``m 2^k`` with ``m <= 256``) is solved by NNLS; each finer grid (twice as many
     nodes, containing the coarser ones) starts from the coarse contact nodes and is finished by
     block pivoting, with NNLS as the fallback should pivoting not settle.
     """
@@ -210,7 +214,12 @@ def solve_discrete(surface: Surface, a: float, h: float, K: float, nodes: int) -
     dtheta = 2.0 * np.pi / nodes
     zeta = apply_compliance(force, fd_symbol(nodes, K))
     zones, flags, line_loads, q_theta, q_vals = [], [], [], [], []
-    for run in runs(force > 0.0):
+    # a zone is where the band touches: loaded nodes, and nodes between them at zero gap whose
+    # force rounding left at zero (on fine grids the compliance block is badly conditioned)
+    g = surface._gap(theta, a, h)
+    reach = float(np.max(g)) if np.isfinite(g).any() else 0.0
+    touching = (force > 0.0) | (np.isfinite(w) & (np.abs(w) <= ZONE_GAP_TOLERANCE * reach))
+    for run in runs(touching & (reach > 0.0)):
         zone, is_point, zone_loads, pt, pv = _zone(theta, force, run, dtheta)
         zones.append(zone)
         flags.append(is_point)

@@ -247,13 +247,16 @@ class LoadScaleFit:
     K_stderr: float
     rms_residual: float
 
-    def bending_stiffness(self, radius: float, width: float) -> float:
-        """``E h^3`` [N m] of the band implied by the load scale."""
-        return 12.0 * radius**2 * self.load_scale / width
+    def modulus_thickness_cubed(self, radius: float, width: float) -> float:
+        """``E h^3`` [N m] of the band implied by the load scale (12 times the bending stiffness
+        per unit width)."""
+        b = float(check_positive("width", width))
+        return 12.0 * float(check_positive("radius", radius)) ** 2 * self.load_scale / b
 
     def foundation_modulus(self, radius: float, width: float) -> float:
         """``k = K E h^3/(12 a^3)`` [Pa] implied (Eq. 17)."""
-        return self.K * self.load_scale / (radius * width)
+        b = float(check_positive("width", width))
+        return self.K * self.load_scale / (float(check_positive("radius", radius)) * b)
 
 
 def fit_load_scale(
@@ -294,8 +297,14 @@ def fit_load_scale(
     w = np.atleast_1d(np.asarray(loads, dtype=float))
     _check_pairs(h, w, "loads")
 
+    if np.any(w < 0.0):
+        raise ParameterError(
+            "loads", float(w[w < 0.0][0]), ">= 0 (compressive, upward on the axle)"
+        )
+    unique, back = np.unique(h, return_inverse=True)  # measurements may repeat or be unsorted
+
     def shape(k: float) -> FloatArray:
-        return load_deflection(h, a, k, surface).load_parameter
+        return load_deflection(unique, a, k, surface).load_parameter[back]
 
     if K is not None:
         k = float(check_K(K))
@@ -311,6 +320,13 @@ def fit_load_scale(
 
     log_k, _, _ = _scalar_least_squares(residual, w, start=np.log(300.0), dof_extra=1)
     k = float(np.exp(log_k))
+    if all(x == "point" for x in load_deflection(unique, a, k, surface).regime):
+        # F = (H/a)/G(0; K) is then linear in H: only S/G(0) can be found, not S and K
+        raise ParameterError(
+            "loads",
+            "all in the point-contact regime",
+            "reaching patch contact for K to be identified (or give K)",
+        )
     f = shape(k)
     s, _, rms = _linear_scale(f, w)
     # S and K are correlated: standard errors from the covariance of both parameters
@@ -319,7 +335,14 @@ def fit_load_scale(
     jac = np.column_stack([f, s * df])
     res = s * f - w
     sigma2 = float(np.dot(res, res)) / max(h.size - 2, 1)
-    cov = sigma2 * np.linalg.inv(jac.T @ jac)
+    normal = jac.T @ jac
+    if np.linalg.cond(normal) > 1e12:
+        raise ParameterError(
+            "loads",
+            "K and the load scale not separable",
+            "spanning enough deflections to identify both (or give K)",
+        )
+    cov = sigma2 * np.linalg.inv(normal)
     return LoadScaleFit(s, float(np.sqrt(cov[0, 0])), k, float(k * np.sqrt(cov[1, 1])), rms)
 
 

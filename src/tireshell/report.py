@@ -150,12 +150,11 @@ def critical_pressure_table() -> dict[str, Any]:
         "deflection_ratio_at_1_2": float(deflection_ratio_for_parameter(1.2)),
         "example": [
             {
-                "radius_in": a,
-                "h2_in2": h2,
-                "modulus_psi": e,
-                "critical_pressure_psi": float(
-                    critical_pressure(example_theta0, a, e, np.sqrt(h2))
-                ),
+                "radius_m": a * ref.INCH,
+                "h2_m2": h2 * ref.INCH**2,
+                "modulus_Pa": e * ref.PSI,
+                "critical_pressure_Pa": float(critical_pressure(example_theta0, a, e, np.sqrt(h2)))
+                * ref.PSI,
             }
             for h2 in ref.STRESS_EXAMPLE_H2_IN2
         ],
@@ -168,7 +167,7 @@ def reproduce_report() -> dict[str, Any]:
     Examples
     --------
     >>> out = reproduce_report()
-    >>> [round(x["critical_pressure_psi"], 9) for x in out["stresses"]["example"]]
+    >>> [round(x["critical_pressure_Pa"] / ref.PSI, 9) for x in out["stresses"]["example"]]
     [100.0, 10.0]
     """
     return {

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from .reference import INCH
+from .reference import INCH, PSI
 
 
 def _inch(x: float) -> str:
@@ -76,13 +76,13 @@ def _exact_table(t: dict[str, Any]) -> str:
     lines = [
         f"4. Exact contact vs the Eq. (16) criterion, 8:00-14 on a flat road, K = {t['K']:g}",
         "   (dimensionless loads F = integral of q cos(theta); W = b E h^3/(12 a^2) F)",
-        "   deflection [in]  regime  exact patch [in]  edge load F_e  exact F  "
+        "   deflection [in]  regime  exact patch [in]  edge (point) load  exact F  "
         "Eq.(16) patch [in]  Eq.(16) F",
     ]
     for r in t["rows"]:
         lines.append(
             f"   {_inch(r['deflection_m'])}          {r['regime']:6s}  "
-            f"{_inch(r['exact_patch_length_m'])}           {r['edge_line_load_parameter']:7.3f}"
+            f"{_inch(r['exact_patch_length_m'])}           {_edge(r):7.3f}"
             f"  {r['exact_load_parameter']:7.3f}  {_inch(r['report_patch_length_m'])}"
             f"             {r['report_load_parameter'] + 0.0:7.3f}"
         )
@@ -95,6 +95,12 @@ def _exact_table(t: dict[str, Any]) -> str:
         f"{t['K']:g}."
     )
     return "\n".join(lines)
+
+
+def _edge(row: dict[str, Any]) -> float:
+    """The edge line load of a patch, or the single load of a point contact."""
+    edge = row["edge_line_load_parameter"]
+    return float(row["point_load_parameter"] if edge is None else edge)
 
 
 def _stresses(s: dict[str, Any]) -> str:
@@ -113,6 +119,12 @@ def _stresses(s: dict[str, Any]) -> str:
         f"{s['deflection_ratio_at_1_2']:.4f}."
     )
     for ex in s["example"]:
+        ex = {
+            "radius_in": ex["radius_m"] / INCH,
+            "h2_in2": ex["h2_m2"] / INCH**2,
+            "modulus_psi": ex["modulus_Pa"] / PSI,
+            "critical_pressure_psi": ex["critical_pressure_Pa"] / PSI,
+        }
         lines.append(
             f"   worked example: parameter 1, a = {ex['radius_in']:g} in, "
             f"h^2 = {ex['h2_in2']:g} in^2, E = {ex['modulus_psi']:g} psi -> "

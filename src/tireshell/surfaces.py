@@ -372,11 +372,16 @@ class Cleat(Surface):
     def _arc_distance(self, theta: FloatArray, base: float) -> FloatArray:
         half = 0.5 * self.width
         rho = (half**2 + self.height**2) / (2.0 * self.height)
-        cx, cy = self.position, base + self.height - rho
+        top = base + self.height
+        cx, cy = self.position, top - rho
         dx, dy = np.sin(theta), -np.cos(theta)
         b = dx * cx + dy * cy
-        disc = b**2 - (cx**2 + cy**2 - rho**2)
-        s = b - np.sqrt(np.where(disc >= 0.0, disc, 0.0))
+        # |C|^2 - rho^2 with cy^2 - rho^2 = top^2 - 2 top rho: no cancellation for flat arcs
+        c = cx**2 + top**2 - 2.0 * top * rho
+        disc = b**2 - c
+        root = np.sqrt(np.where(disc >= 0.0, disc, 0.0))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            s = c / (b + root)  # the near root b - sqrt(disc), in a form that keeps its digits
         y = s * dy
         hit = (disc >= 0.0) & (s > 0.0) & (y >= base)
         return np.where(hit, s, np.inf)
