@@ -39,6 +39,11 @@ def _bad_element(name: str, arr: NDArray[np.float64], bad: NDArray[np.bool_], va
         raise ParameterError(f"{name}{where}", float(value), valid)
 
 
+def scalar_or_array(x: NDArray[Any]) -> Any:
+    """A 0-d result as a Python scalar, anything else unchanged (results follow their inputs)."""
+    return x.item() if np.ndim(x) == 0 else x
+
+
 def as_float_array(name: str, value: ArrayLike) -> NDArray[np.float64]:
     """Convert to a float array, rejecting non-numeric input and NaN or infinite values."""
     try:

@@ -33,15 +33,12 @@ from ._validation import (
     check_nonnegative,
     check_positive,
     check_range,
+    scalar_or_array,
 )
 from .geometry import geometric_length
 from .patch import K_MAX, _q_poly, check_K, report_patch_end
 
 FloatArray = NDArray[np.float64]
-
-
-def _value(x: FloatArray) -> float | FloatArray:
-    return float(x) if np.ndim(x) == 0 else x
 
 
 def _reject_first(
@@ -120,7 +117,7 @@ def calibrate_K(
         ),
     )
     K = numerator / denominator
-    return _value(K)
+    return scalar_or_array(K)
 
 
 @dataclass(frozen=True)

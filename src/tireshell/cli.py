@@ -304,6 +304,11 @@ class _CommandError(Exception):
     """A command failed for a reason other than bad input (exit status 1)."""
 
 
+def _solver_failed(exc: Exception) -> _CommandError:
+    """The one-line error for a contact solver that failed."""
+    return _CommandError(f"contact solver failed: {' '.join(str(exc).split())}")
+
+
 def _option(dest: str) -> str:
     return "--" + dest.replace("_", "-")
 
@@ -479,7 +484,7 @@ def _solve(surface: Any, args: argparse.Namespace, deflection: float) -> Any:
     except ParameterError as exc:
         raise _as_option(exc, args.profile) from None
     except ContactSolverError as exc:
-        raise _CommandError(f"contact solver failed: {' '.join(str(exc).split())}") from None
+        raise _solver_failed(exc) from None
 
 
 def _or_none(value: float) -> float | None:
@@ -665,7 +670,7 @@ def cmd_load_deflection(args: argparse.Namespace) -> None:
     except ParameterError as exc:
         raise _as_option(exc, args.profile) from None
     except ContactSolverError as exc:
-        raise _CommandError(f"contact solver failed: {' '.join(str(exc).split())}") from None
+        raise _solver_failed(exc) from None
     columns: dict[str, tuple[str, Any]] = {"deflection": ("mm", curve.deflection)}
     columns["load_parameter"] = ("-", curve.load_parameter)
     if scale is not None:
@@ -699,7 +704,7 @@ def cmd_load_deflection(args: argparse.Namespace) -> None:
                 exact=curve if args.method == "exact" else None,
             )
         except ContactSolverError as exc:
-            raise _CommandError(f"contact solver failed: {' '.join(str(exc).split())}") from None
+            raise _solver_failed(exc) from None
         plots.append(save_figure(fig, args.patch_plot, "--patch-plot"))
     payload: dict[str, Any] = {
         "method": args.method,

@@ -15,15 +15,17 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ._validation import ParameterError, check_deflection, check_positive, check_range
+from ._validation import (
+    ParameterError,
+    check_deflection,
+    check_positive,
+    check_range,
+    scalar_or_array,
+)
 
 FloatArray = NDArray[np.float64]
 
 HALF_PI = 0.5 * np.pi
-
-
-def _value(x: FloatArray) -> float | FloatArray:
-    return float(x) if np.ndim(x) == 0 else x
 
 
 def theta0_from_deflection(deflection: ArrayLike, radius: ArrayLike) -> float | FloatArray:
@@ -45,7 +47,7 @@ def theta0_from_deflection(deflection: ArrayLike, radius: ArrayLike) -> float | 
     """
     a = check_positive("radius", radius)
     h = check_deflection("deflection", deflection, a)
-    return _value(2.0 * np.arcsin(np.sqrt(h / (2.0 * a))))
+    return scalar_or_array(2.0 * np.arcsin(np.sqrt(h / (2.0 * a))))
 
 
 def deflection_from_theta0(theta0: ArrayLike, radius: ArrayLike) -> float | FloatArray:
@@ -58,7 +60,7 @@ def deflection_from_theta0(theta0: ArrayLike, radius: ArrayLike) -> float | Floa
     """
     a = check_positive("radius", radius)
     t0 = check_range("theta0", theta0, 0.0, HALF_PI, high_open=True)
-    return _value(2.0 * a * np.sin(0.5 * t0) ** 2)
+    return scalar_or_array(2.0 * a * np.sin(0.5 * t0) ** 2)
 
 
 def _check_theta(theta: ArrayLike) -> FloatArray:
@@ -97,21 +99,31 @@ def contact_shape(theta: ArrayLike, theta0: ArrayLike, derivative: int = 0) -> f
     """
     t = _check_theta(theta)
     t0 = _check_theta0(theta0)
-    c0 = np.cos(t0)
-    s, c = np.sin(t), np.cos(t)
-    if derivative == 0:
-        # 1 - c0/c = ((1 - c0) - (1 - c)) / c, with 1 - cos x = 2 sin^2(x/2): no cancellation
-        return _value((2.0 * np.sin(0.5 * t0) ** 2 - 2.0 * np.sin(0.5 * t) ** 2) / c)
-    s2 = s * s
-    numerators = {
-        1: s,
-        2: 1.0 + s2,
-        3: s * (5.0 + s2),
-        4: 5.0 + 18.0 * s2 + s2 * s2,
-    }
-    if derivative not in numerators:
+    if derivative not in range(5):
         raise ParameterError("derivative", derivative, "an integer from 0 to 4")
-    return _value(-c0 * numerators[derivative] / c ** (derivative + 1))
+    ratio = 2.0 * np.sin(0.5 * t0) ** 2  # 1 - cos(theta0) = H/a
+    return scalar_or_array(shape_derivatives(t, ratio, derivative)[derivative])
+
+
+def shape_derivatives(
+    theta: FloatArray, deflection_ratio: float | FloatArray, order: int
+) -> FloatArray:
+    """``zeta`` of Eq. (13) and its derivatives up to ``order`` (<= 4), without checks.
+
+    Rows ``k = 0..order`` of the result; ``deflection_ratio = H/a = 1 - cos(theta0)``.
+    """
+    t = np.asarray(theta, dtype=float)
+    r = np.asarray(deflection_ratio, dtype=float)
+    s, c = np.sin(t), np.cos(t)
+    s2 = s * s
+    sec = 1.0 / c
+    numerators = (None, s, 1.0 + s2, s * (5.0 + s2), 5.0 + 18.0 * s2 + s2 * s2)
+    out = np.empty((order + 1, *np.broadcast_shapes(t.shape, r.shape)))
+    # 1 - c0/c = ((1 - c0) - (1 - c)) / c, with 1 - cos x = 2 sin^2(x/2): no cancellation
+    out[0] = (r - 2.0 * np.sin(0.5 * t) ** 2) * sec
+    for k in range(1, order + 1):
+        out[k] = -(1.0 - r) * numerators[k] * sec ** (k + 1)  # type: ignore[operator]
+    return out
 
 
 def footprint_coordinate(
@@ -129,7 +141,7 @@ def footprint_coordinate(
     t = _check_theta(theta)
     t0 = _check_theta0(theta0)
     a = check_positive("radius", radius)
-    return _value(a * np.cos(t0) * np.tan(t))
+    return scalar_or_array(a * np.cos(t0) * np.tan(t))
 
 
 def geometric_length(deflection: ArrayLike, radius: ArrayLike) -> float | FloatArray:
@@ -144,4 +156,4 @@ def geometric_length(deflection: ArrayLike, radius: ArrayLike) -> float | FloatA
     """
     a = check_positive("radius", radius)
     h = check_deflection("deflection", deflection, a)
-    return _value(2.0 * np.sqrt(h * (2.0 * a - h)))
+    return scalar_or_array(2.0 * np.sqrt(h * (2.0 * a - h)))

@@ -20,13 +20,15 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ._validation import ParameterError, as_float_array, check_nonnegative, check_positive
+from ._validation import (
+    ParameterError,
+    as_float_array,
+    check_nonnegative,
+    check_positive,
+    scalar_or_array,
+)
 
 FloatArray = NDArray[np.float64]
-
-
-def _value(x: FloatArray) -> float | FloatArray:
-    return float(x) if x.ndim == 0 else x
 
 
 def alpha_squared(radius: ArrayLike, thickness: ArrayLike) -> float | FloatArray:
@@ -47,7 +49,7 @@ def alpha_squared(radius: ArrayLike, thickness: ArrayLike) -> float | FloatArray
     a = check_positive("radius", radius)
     h = check_positive("thickness", thickness)
     _check_thin(a, h)
-    return _value(h**2 / (12.0 * a**2))
+    return scalar_or_array(h**2 / (12.0 * a**2))
 
 
 def kbar(
@@ -65,7 +67,7 @@ def kbar(
     e = check_positive("modulus", modulus)
     h = check_positive("thickness", thickness)
     _check_thin(a, h)
-    return _value(k * a / (e * h))
+    return scalar_or_array(k * a / (e * h))
 
 
 def pbar(
@@ -85,7 +87,7 @@ def pbar(
     e = check_positive("modulus", modulus)
     h = check_positive("thickness", thickness)
     _check_thin(a, h)
-    return _value(p * a / (e * h))
+    return scalar_or_array(p * a / (e * h))
 
 
 def foundation_ratio(
@@ -114,7 +116,7 @@ def foundation_ratio(
     a = check_positive("radius", radius)
     h = check_positive("thickness", thickness)
     _check_thin(a, h)
-    return _value(12.0 * (k / e) * (a / h) ** 3)
+    return scalar_or_array(12.0 * (k / e) * (a / h) ** 3)
 
 
 def time_scale(radius: ArrayLike, modulus: ArrayLike, density: ArrayLike) -> float | FloatArray:
@@ -128,7 +130,7 @@ def time_scale(radius: ArrayLike, modulus: ArrayLike, density: ArrayLike) -> flo
     a = check_positive("radius", radius)
     e = check_positive("modulus", modulus)
     rho = check_positive("density", density)
-    return _value(a * np.sqrt(rho / e))
+    return scalar_or_array(a * np.sqrt(rho / e))
 
 
 def load_scale(

@@ -36,22 +36,24 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ._validation import ParameterError, check_deflection, check_positive, check_range
+from ._validation import (
+    ParameterError,
+    check_deflection,
+    check_positive,
+    check_range,
+    scalar_or_array,
+)
 from .geometry import contact_shape
 
 FloatArray = NDArray[np.float64]
 BoolArray = NDArray[np.bool_]
 
-#: Largest K accepted; beyond it the band is a rigid-road limit in all practical senses and the
-#: error-free products used below could overflow.
+#: Largest K accepted (a bound on the input range, well past any tire: measured K are in the
+#: hundreds); beyond it the band is in the rigid-foundation limit for all practical purposes.
 K_MAX = 1.0e12
 
 _SPLIT = 134217729.0  # 2**27 + 1, Dekker's splitting constant for double precision
 _NEWTON_MAX_ITERATIONS = 100
-
-
-def _value(x: NDArray) -> float | NDArray:  # type: ignore[type-arg]
-    return x.item() if np.ndim(x) == 0 else x
 
 
 def check_K(K: ArrayLike) -> FloatArray:
@@ -90,7 +92,7 @@ def interior_pressure(theta: ArrayLike, theta0: ArrayLike, K: ArrayLike) -> floa
     """
     k = check_K(K)
     zeta = contact_shape(theta, theta0)
-    return _value(
+    return scalar_or_array(
         contact_shape(theta, theta0, 4)
         + 2.0 * np.asarray(contact_shape(theta, theta0, 2))
         + (1.0 + k) * zeta
@@ -109,7 +111,7 @@ def min_deflection_ratio(K: ArrayLike) -> float | FloatArray:
     0.020348837209302327
     """
     k = check_K(K)
-    return _value(7.0 / (k + 8.0))
+    return scalar_or_array(7.0 / (k + 8.0))
 
 
 def min_deflection(radius: ArrayLike, K: ArrayLike) -> float | FloatArray:
@@ -121,7 +123,7 @@ def min_deflection(radius: ArrayLike, K: ArrayLike) -> float | FloatArray:
     0.007122
     """
     a = check_positive("radius", radius)
-    return _value(a * np.asarray(min_deflection_ratio(K)))
+    return scalar_or_array(a * np.asarray(min_deflection_ratio(K)))
 
 
 def _two_sum(a: FloatArray, b: FloatArray) -> tuple[FloatArray, FloatArray]:
@@ -205,12 +207,12 @@ class PatchEnd:
         """Patch length on the road, ``2 a cos(theta0) tan(half_angle)`` [m]."""
         a = check_positive("radius", radius)
         c0 = 1.0 - np.asarray(self.deflection_ratio)
-        return _value(2.0 * a * c0 * np.tan(np.asarray(self.half_angle)))
+        return scalar_or_array(2.0 * a * c0 * np.tan(np.asarray(self.half_angle)))
 
     def geometric_length(self, radius: ArrayLike) -> float | FloatArray:
         """Chord of the undeformed circle, ``2 a sin(theta0)`` [m]."""
         a = check_positive("radius", radius)
-        return _value(2.0 * a * np.sin(np.asarray(self.theta0)))
+        return scalar_or_array(2.0 * a * np.sin(np.asarray(self.theta0)))
 
 
 def report_patch_end(deflection_ratio: ArrayLike, K: ArrayLike) -> PatchEnd:
@@ -253,10 +255,10 @@ def report_patch_end(deflection_ratio: ArrayLike, K: ArrayLike) -> PatchEnd:
     half_angle = 2.0 * np.arcsin(np.sqrt(v / (2.0 * (1.0 + v))))
     theta0 = 2.0 * np.arcsin(np.sqrt(r / 2.0))
     return PatchEnd(
-        deflection_ratio=_value(r),
-        K=_value(k),
-        theta0=_value(theta0),
-        half_angle=_value(half_angle),
+        deflection_ratio=scalar_or_array(r),
+        K=scalar_or_array(k),
+        theta0=scalar_or_array(theta0),
+        half_angle=scalar_or_array(half_angle),
         has_patch=bool(has_patch) if has_patch.ndim == 0 else has_patch,
     )
 

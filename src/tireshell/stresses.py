@@ -21,14 +21,16 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ._validation import ParameterError, check_nonnegative, check_positive, check_range
+from ._validation import (
+    ParameterError,
+    check_nonnegative,
+    check_positive,
+    check_range,
+    scalar_or_array,
+)
 from .geometry import _check_theta, _check_theta0, contact_shape
 
 FloatArray = NDArray[np.float64]
-
-
-def _value(x: FloatArray) -> float | FloatArray:
-    return float(x) if np.ndim(x) == 0 else x
 
 
 def _check_in_patch(theta: FloatArray, theta0: FloatArray) -> None:
@@ -52,7 +54,7 @@ def inflation_stress(
     p = check_nonnegative("pressure", pressure)
     a = check_positive("radius", radius)
     h = check_positive("thickness", thickness)
-    return _value(p * a / h)
+    return scalar_or_array(p * a / h)
 
 
 def bending_moment(
@@ -75,7 +77,7 @@ def bending_moment(
     e = check_positive("modulus", modulus)
     h = check_positive("thickness", thickness)
     curvature = np.asarray(contact_shape(t, t0)) + np.asarray(contact_shape(t, t0, 2))
-    return _value(e * h**3 / (12.0 * a) * curvature)
+    return scalar_or_array(e * h**3 / (12.0 * a) * curvature)
 
 
 def outer_fibre_bending_stress(
@@ -93,7 +95,7 @@ def outer_fibre_bending_stress(
     """
     m = bending_moment(theta, theta0, radius, modulus, thickness)
     h = check_positive("thickness", thickness)
-    return _value(6.0 * np.asarray(m) / h**2)
+    return scalar_or_array(6.0 * np.asarray(m) / h**2)
 
 
 def critical_pressure_parameter(theta: ArrayLike, theta0: ArrayLike) -> float | FloatArray:
@@ -108,7 +110,7 @@ def critical_pressure_parameter(theta: ArrayLike, theta0: ArrayLike) -> float | 
     """
     t, t0 = _check_theta(theta), _check_theta0(theta0)
     _check_in_patch(t, t0)
-    return _value(0.5 * (2.0 * np.cos(t0) / np.cos(t) ** 3 - 1.0))
+    return scalar_or_array(0.5 * (2.0 * np.cos(t0) / np.cos(t) ** 3 - 1.0))
 
 
 def max_critical_pressure_parameter(theta0: ArrayLike) -> float | FloatArray:
@@ -122,7 +124,7 @@ def max_critical_pressure_parameter(theta0: ArrayLike) -> float | FloatArray:
     1.2
     """
     t0 = _check_theta0(theta0)
-    return _value(0.5 * (2.0 / np.cos(t0) ** 2 - 1.0))
+    return scalar_or_array(0.5 * (2.0 / np.cos(t0) ** 2 - 1.0))
 
 
 def deflection_ratio_for_parameter(parameter: ArrayLike) -> float | FloatArray:
@@ -136,7 +138,7 @@ def deflection_ratio_for_parameter(parameter: ArrayLike) -> float | FloatArray:
     0.233
     """
     p = check_range("critical_pressure_parameter", parameter, 0.5, np.inf, high_open=True)
-    return _value(1.0 - np.sqrt(2.0 / (2.0 * p + 1.0)))
+    return scalar_or_array(1.0 - np.sqrt(2.0 / (2.0 * p + 1.0)))
 
 
 def critical_pressure(
@@ -157,7 +159,7 @@ def critical_pressure(
     a = check_positive("radius", radius)
     e = check_positive("modulus", modulus)
     h = check_positive("thickness", thickness)
-    return _value(e * h**2 / a**2 * np.asarray(max_critical_pressure_parameter(theta0)))
+    return scalar_or_array(e * h**2 / a**2 * np.asarray(max_critical_pressure_parameter(theta0)))
 
 
 def tension_margin(
@@ -180,4 +182,4 @@ def tension_margin(
     t0 = _check_theta0(theta0)
     sigma_1 = np.asarray(inflation_stress(pressure, radius, thickness))
     sigma_2 = np.asarray(outer_fibre_bending_stress(t0, t0, radius, modulus, thickness))
-    return _value(sigma_1 + sigma_2)
+    return scalar_or_array(sigma_1 + sigma_2)

@@ -31,6 +31,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ._validation import ParameterError, as_float_array, check_positive
+from .geometry import shape_derivatives
 
 FloatArray = NDArray[np.float64]
 
@@ -175,20 +176,10 @@ class FlatRoad(Surface):
             return np.where(c > 0.0, (radius - deflection) / np.where(c > 0, c, 1.0), np.inf)
 
     def jet(self, theta: FloatArray, radius: float, deflection: float, order: int) -> FloatArray:
-        # closed forms of Eq. (15) and their odd companions (see geometry.contact_shape)
+        # the closed forms of Eqs. (13) and (15)
         if order > 4:
             raise ParameterError("order", order, "<= 4 for the flat road")
-        t = np.asarray(theta, dtype=float)
-        c0 = 1.0 - deflection / radius
-        s, c = np.sin(t), np.cos(t)
-        s2 = s * s
-        sec = 1.0 / c
-        numerators = {1: s, 2: 1.0 + s2, 3: s * (5.0 + s2), 4: 5.0 + 18.0 * s2 + s2 * s2}
-        out = np.empty((order + 1, *t.shape))
-        out[0] = (deflection / radius - 2.0 * np.sin(0.5 * t) ** 2) * sec
-        for k in range(1, order + 1):
-            out[k] = -c0 * numerators[k] * sec ** (k + 1)
-        return out
+        return shape_derivatives(theta, deflection / radius, order)
 
 
 @dataclass(frozen=True)
