@@ -128,7 +128,7 @@ def test_stress_json(capsys):
         (["patch", "--radius", "14in", "--deflection", "1in", "--K", "-3"], "K"),
         (
             ["calibrate", "--radius", "14in", "--deflection", "1in", "--patch-length", "12in"],
-            "patch_length",
+            "--patch-length",
         ),
         (
             [

@@ -330,6 +330,9 @@ _OPTION_NAMES = {
     "cleat_width": "--cleat-width",
     "cleat_position": "--cleat-position",
     "cleat_shape": "--cleat-shape",
+    "patch_length": "--patch-length",
+    "pressure": "--pressure",
+    "foundation_modulus": "--foundation-modulus",
 }
 
 
@@ -943,7 +946,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             warnings.simplefilter("ignore", RuntimeWarning)
             args.func(args)
     except ParameterError as exc:
-        print(f"tireshell {args.command}: error: {exc}", file=sys.stderr)
+        print(f"tireshell {args.command}: error: {_as_option(exc)}", file=sys.stderr)
         return 2
     except (OSError, _CommandError) as exc:
         print(f"tireshell {args.command}: error: {exc}", file=sys.stderr)
