@@ -258,6 +258,8 @@ def _write_figures(out: Path) -> list[Path]:
         from .figures import write_report_figures
     except ImportError as exc:  # pragma: no cover - depends on the install
         raise ParameterError("figures", "unavailable", f"matplotlib installed ({exc})") from None
+    if out.exists() and not out.is_dir():
+        raise ParameterError("--out", str(out), "a folder (this is a file)")
     out.mkdir(parents=True, exist_ok=True)
     return write_report_figures(out)
 

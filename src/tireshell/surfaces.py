@@ -30,18 +30,22 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ._validation import ParameterError, as_float_array, check_positive
+from ._validation import (
+    ParameterError,
+    as_float_array,
+    check_deflection,
+    check_positive,
+    check_scalar_positive,
+)
 from .geometry import shape_derivatives
 
 FloatArray = NDArray[np.float64]
 
 
 def _check_setting(radius: float, deflection: float) -> tuple[float, float]:
-    a = float(check_positive("radius", radius))
-    h = float(as_float_array("deflection", deflection))
-    if not 0.0 <= h < a:
-        raise ParameterError("deflection", h, f"in [0, radius) = [0, {a:g})")
-    return a, h
+    """Scalar band radius and deflection, checked (``0 <= H < a``)."""
+    a = float(check_scalar_positive("radius", radius))
+    return a, float(check_deflection("deflection", deflection, a))
 
 
 class Surface(ABC):
