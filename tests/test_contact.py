@@ -12,8 +12,9 @@ Observed convergence of the discretised solution to the semi-analytic one (flat 
 log-log fit of the relative error over N = 512..8192, see ``CONVERGENCE`` below):
 
 * half-angle of the patch: second order, slopes 1.9-2.2;
-* edge line load: first order, slopes 0.93-1.2 (it is recovered from the nodal forces next to
-  the edge by linear extrapolation of the interior pressure);
+* edge line load: about second order, slopes 1.65-2.7 (it is recovered from the balance of the
+  zone: nodal forces against the distributed pressure fitted on the interior nodes; the earlier
+  recovery from the two end nodes alone was first order, slopes 0.93-1.2);
 * load ``F``: slopes 1.5-2.9 (errors already 1e-5..1e-7 at N = 512 and erratic in sign, as the
   edge moves within a grid cell); the fit is noisy, so only a slope >= 1 is guaranteed.
 """
@@ -83,13 +84,13 @@ NODES = [512, 1024, 2048, 4096, 8192]
 
 # (case, observed slopes of the relative error in F, half-angle, edge line load)
 CONVERGENCE = [
-    ((FlatRoad(), 0.3665, 0.0254, 336.0), (1.55, 2.19, 1.18)),
-    ((FlatRoad(), 0.35, 0.05, 1000.0), (1.51, 2.22, 1.12)),
-    ((FlatRoad(), 0.35, 0.04, 336.0), (2.65, 1.93, 0.93)),
-    ((FlatRoad(), 0.35, 0.03, 3000.0), (1.73, 1.97, 1.01)),
-    ((Drum(1.0), 0.35, 0.03, 336.0), (2.12, 1.91, 0.93)),
-    ((Drum(0.8), 0.35, 0.05, 336.0), (2.06, 2.10, 1.04)),
-    ((Drum(2.0), 0.35, 0.04, 500.0), (1.23, 2.26, 1.20)),
+    ((FlatRoad(), 0.3665, 0.0254, 336.0), (1.55, 2.19, 2.68)),
+    ((FlatRoad(), 0.35, 0.05, 1000.0), (1.51, 2.22, 2.41)),
+    ((FlatRoad(), 0.35, 0.04, 336.0), (2.65, 1.93, 1.82)),
+    ((FlatRoad(), 0.35, 0.03, 3000.0), (1.73, 1.97, 2.05)),
+    ((Drum(1.0), 0.35, 0.03, 336.0), (2.12, 1.91, 1.65)),
+    ((Drum(0.8), 0.35, 0.05, 336.0), (2.06, 2.10, 2.11)),
+    ((Drum(2.0), 0.35, 0.04, 500.0), (1.23, 2.26, 2.58)),
 ]
 
 
@@ -109,14 +110,14 @@ def test_discrete_converges_to_semianalytic(case: tuple, observed: tuple) -> Non
         errors["beta"].append(d.half_angle / exact.half_angle - 1.0)
         errors["P"].append(d.edge_line_load / exact.edge_line_load - 1.0)
     rates = [_slope(errors[k]) for k in ("F", "beta", "P")]
-    margins = (0.5, 0.3, 0.25)
+    margins = (0.5, 0.3, 0.3)
     for rate, seen, margin in zip(rates, observed, margins, strict=True):
         assert rate >= seen - margin
-    assert rates[0] >= 1.0 and rates[1] >= 1.7 and rates[2] >= 0.8
+    assert rates[0] >= 1.0 and rates[1] >= 1.7 and rates[2] >= 1.3
     # error levels at the finest grid
     assert abs(errors["F"][-1]) < 2e-6
     assert abs(errors["beta"][-1]) < 2e-5
-    assert abs(errors["P"][-1]) < 4e-3
+    assert abs(errors["P"][-1]) < 1e-5
 
 
 AGREEMENT_CASES = [
@@ -156,19 +157,16 @@ def test_discrete_pressure_and_line_loads_at_4096_nodes(case: tuple) -> None:
     assert d.load_parameter == pytest.approx(exact.load_parameter, rel=1e-4)
 
 
-@pytest.mark.parametrize("K", [1000.0, 3000.0])
+@pytest.mark.parametrize("K", [1000.0, 3000.0, 1.0e4])
 @pytest.mark.parametrize("ratio", [0.1, 0.2])
-def test_line_loads_at_high_K_need_finer_grids(K: float, ratio: float) -> None:
-    # The line-load error is O(h) with a constant growing with K: at 4096 nodes it reaches
-    # 0.6-1.6 % for K = 1000-3000 (2.2 % at K = 1e4); 8192 nodes bring it under 1 %.
+def test_line_loads_at_high_K_within_one_percent_at_4096(K: float, ratio: float) -> None:
+    # recovered from the zone balance, the line loads are within 2e-4 at 4096 nodes up to
+    # K = 1e4 (the end-node recovery used before was 0.6-2.2 % off at K = 1000-1e4)
     exact = solve(FlatRoad(), 0.35, ratio * 0.35, K)
     coarse = solve(FlatRoad(), 0.35, ratio * 0.35, K, method="discrete", nodes=4096)
-    fine = solve(FlatRoad(), 0.35, ratio * 0.35, K, method="discrete", nodes=8192)
-    e_coarse = abs(coarse.edge_line_load / exact.edge_line_load - 1.0)
-    e_fine = abs(fine.edge_line_load / exact.edge_line_load - 1.0)
-    assert e_coarse < 0.02
-    assert e_fine < 0.01
-    assert e_fine < e_coarse
+    for load in coarse.line_loads:
+        assert load.magnitude == pytest.approx(exact.edge_line_load, rel=1e-3)
+    assert abs(coarse.edge_line_load / exact.edge_line_load - 1.0) < 0.01
 
 
 # --------------------------------------------------------------------------------------------
@@ -225,9 +223,19 @@ def test_load_balance_discrete(case: tuple) -> None:
     assert sol.horizontal_load_parameter == pytest.approx(
         -symbol * sin_moment, rel=1e-8, abs=1e-10 * sol.load_parameter
     )
-    # F sums the line loads and the distributed pressure, returned at every node of a zone
-    # (at the end nodes, the smooth share; the rest of their force is the line load)
-    distributed = step * float(np.sum(sol.pressure * np.cos(sol.pressure_theta)))
+    # F sums the line loads and the distributed pressure integrated between the zone edges
+    # (the pressure is returned at every node of a zone; a cubic spline through the samples)
+    from scipy.interpolate import CubicSpline
+
+    distributed = 0.0
+    for start, end in sol.zones:
+        if end == start:
+            continue
+        order = np.argsort(sol.pressure_theta)
+        spline = CubicSpline(
+            sol.pressure_theta[order], sol.pressure[order] * np.cos(sol.pressure_theta[order])
+        )
+        distributed += float(spline.integrate(start, end))
     lines = sum(p.magnitude * math.cos(p.theta) for p in sol.line_loads)
     assert distributed + lines == pytest.approx(sol.load_parameter, rel=1e-6)
 

@@ -12,9 +12,11 @@ problem
 pivoting (Judice and Pires), a safeguarded form of the primal-dual active-set method: the
 forces on the contact set solve ``C_AA f_A = g_A``, nodes with negative force leave it and
 penetrated nodes join it, until nothing changes.  A coarse-to-fine sequence of
-grids gives each level a starting set within a node of its answer.  Line loads are recovered
-from the nodal forces at each end of a zone: a concentrated load falls on the two nodes around
-it, in proportion to its position.
+grids gives each level a starting set within a node of its answer.  A concentrated load falls
+on the two nodes around it, in proportion to its position, which locates each zone edge to
+second order; the edge loads then follow from the balance of the zone (its nodal forces against
+the distributed pressure fitted on the interior nodes and integrated between the edges), also to
+about second order.
 
 References
 ----------
@@ -271,10 +273,33 @@ def _zone(
         inner = np.array([2, 3]) if side.start == 0 else np.array([run.size - 3, run.size - 4])
         slope = (q[inner[1]] - q[inner[0]]) / (t[inner[1]] - t[inner[0]])
         smooth = q[inner[0]] + slope * (t[idx] - t[inner[0]])
-        q[idx] = smooth  # the distributed part; the rest of the end nodes' force is the line load
         excess = f[idx] - smooth * dtheta
         magnitude = float(excess.sum())
-        where = float(np.sum(excess * t[idx]) / magnitude) if magnitude != 0 else float(t[idx][0])
-        ends.append(LineLoad(float(np.angle(np.exp(1j * where))), magnitude))
-    zone = (ends[0].theta, ends[1].theta)
-    return zone, False, ends, np.angle(np.exp(1j * t)), q
+        ends.append(float(np.sum(excess * t[idx]) / magnitude) if magnitude != 0 else t[idx][0])
+    # The edge positions from the split of the end nodes' excess force are second-order
+    # accurate, the excess itself only first-order.  The loads follow instead from the balance
+    # of the zone: its nodal forces (resultant along and across the zone's mid-direction)
+    # equal the distributed pressure, fitted on the interior nodes and integrated between the
+    # edges, plus the two edge loads.
+    left, right = ends
+    inner_t, inner_q = t[2:-2], q[2:-2]
+    centre = float(np.mean(inner_t))
+    coef = np.polyfit(inner_t - centre, inner_q, min(4, inner_t.size - 1))
+    mid, half = 0.5 * (left + right), 0.5 * (right - left)
+    x, w = _GAUSS
+    xs = mid + half * x
+    qs = np.polyval(coef, xs - centre)
+    along = float(np.sum(f * np.cos(t - mid))) - half * float(np.sum(w * qs * np.cos(xs - mid)))
+    across = float(np.sum(f * np.sin(t - mid))) - half * float(np.sum(w * qs * np.sin(xs - mid)))
+    total = along / np.cos(half)
+    difference = across / np.sin(half) if half > 0.0 else 0.0
+    q[:2] = np.polyval(coef, t[:2] - centre)
+    q[-2:] = np.polyval(coef, t[-2:] - centre)
+    loads = [
+        LineLoad(float(np.angle(np.exp(1j * left))), 0.5 * (total - difference)),
+        LineLoad(float(np.angle(np.exp(1j * right))), 0.5 * (total + difference)),
+    ]
+    return (loads[0].theta, loads[1].theta), False, loads, np.angle(np.exp(1j * t)), q
+
+
+_GAUSS = np.polynomial.legendre.leggauss(32)
