@@ -20,19 +20,30 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ._validation import (
-    ParameterError,
+from ..common.checks import (
     as_float_array,
     check_nonnegative,
     check_positive,
     scalar_or_array,
 )
+from ..common.errors import ParameterError
+from .operator import BandOperator
+
+__all__ = [
+    "BandParameters",
+    "alpha_squared",
+    "foundation_ratio",
+    "kbar",
+    "load_scale",
+    "pbar",
+    "time_scale",
+]
 
 FloatArray = NDArray[np.float64]
 
 
 def alpha_squared(radius: ArrayLike, thickness: ArrayLike) -> float | FloatArray:
-    """Bending parameter ``alpha^2 = h^2 / (12 a^2)`` (Section III) [-].
+    """Bending parameter ``alpha^2 = h^2 / (12 a^2)`` (Section III).
 
     Parameters
     ----------
@@ -40,6 +51,11 @@ def alpha_squared(radius: ArrayLike, thickness: ArrayLike) -> float | FloatArray
         Undeformed band radius ``a`` [m].
     thickness : array_like
         Band thickness ``h`` [m], with ``h < a``.
+
+    Returns
+    -------
+    float or ndarray
+        ``alpha^2`` [-].
 
     Examples
     --------
@@ -53,74 +69,114 @@ def alpha_squared(radius: ArrayLike, thickness: ArrayLike) -> float | FloatArray
 
 
 def kbar(
-    foundation_modulus: ArrayLike, radius: ArrayLike, modulus: ArrayLike, thickness: ArrayLike
+    radius: ArrayLike, thickness: ArrayLike, modulus: ArrayLike, foundation_modulus: ArrayLike
 ) -> float | FloatArray:
-    """Dimensionless foundation modulus ``kbar = k a / (E h)``, Eq. (11) [-].
+    """Dimensionless foundation modulus ``kbar = k a / (E h)``, Eq. (11).
+
+    Parameters
+    ----------
+    radius : array_like
+        Band radius ``a`` [m].
+    thickness : array_like
+        Band thickness ``h`` [m], ``h < a``.
+    modulus : array_like
+        Young's modulus ``E`` of the band [Pa].
+    foundation_modulus : array_like
+        Foundation modulus ``k`` [Pa] (pressure per unit ``zeta = w/a``).
+
+    Returns
+    -------
+    float or ndarray
+        ``kbar`` [-].
 
     Examples
     --------
-    >>> kbar(1.0e5, 0.35, 1.0e8, 0.01)
+    >>> kbar(0.35, 0.01, 1.0e8, 1.0e5)
     0.035
     """
-    k = check_positive("foundation_modulus", foundation_modulus)
-    a = check_positive("radius", radius)
-    e = check_positive("modulus", modulus)
-    h = check_positive("thickness", thickness)
-    _check_thin(a, h)
+    a, h, e, k = _band("radius", radius, "thickness", thickness, "modulus", modulus,
+                       "foundation_modulus", foundation_modulus)
     return scalar_or_array(k * a / (e * h))
 
 
 def pbar(
-    pressure: ArrayLike, radius: ArrayLike, modulus: ArrayLike, thickness: ArrayLike
+    radius: ArrayLike, thickness: ArrayLike, modulus: ArrayLike, pressure: ArrayLike
 ) -> float | FloatArray:
-    """Dimensionless pressure ``pbar = p a / (E h)``, Eq. (11) [-].
+    """Dimensionless pressure ``pbar = p a / (E h)``, Eq. (11).
 
-    ``pressure`` is positive inward and may take either sign.
+    Parameters
+    ----------
+    radius : array_like
+        Band radius ``a`` [m].
+    thickness : array_like
+        Band thickness ``h`` [m], ``h < a``.
+    modulus : array_like
+        Young's modulus ``E`` [Pa].
+    pressure : array_like
+        Pressure ``p`` [Pa], positive inward; either sign.
+
+    Returns
+    -------
+    float or ndarray
+        ``pbar`` [-].
 
     Examples
     --------
-    >>> pbar(2.0e5, 0.35, 1.0e8, 0.01)
+    >>> pbar(0.35, 0.01, 1.0e8, 2.0e5)
     0.07
     """
+    a, h, e = _band("radius", radius, "thickness", thickness, "modulus", modulus)
     p = as_float_array("pressure", pressure)
-    a = check_positive("radius", radius)
-    e = check_positive("modulus", modulus)
-    h = check_positive("thickness", thickness)
-    _check_thin(a, h)
     return scalar_or_array(p * a / (e * h))
 
 
 def foundation_ratio(
-    foundation_modulus: ArrayLike, modulus: ArrayLike, radius: ArrayLike, thickness: ArrayLike
+    radius: ArrayLike, thickness: ArrayLike, modulus: ArrayLike, foundation_modulus: ArrayLike
 ) -> float | FloatArray:
-    """The tire's single static parameter ``K = kbar/alpha^2 = 12 (k/E)(a/h)^3``, Eq. (17) [-].
+    """The tire's single static parameter ``K = kbar/alpha^2 = 12 (k/E)(a/h)^3``, Eq. (17).
 
     Parameters
     ----------
-    foundation_modulus : array_like
-        Foundation modulus ``k`` [Pa].
-    modulus : array_like
-        Young's modulus ``E`` of the band [Pa].
     radius : array_like
         Band radius ``a`` [m].
     thickness : array_like
-        Band thickness ``h`` [m].
+        Band thickness ``h`` [m], ``h < a``.
+    modulus : array_like
+        Young's modulus ``E`` of the band [Pa].
+    foundation_modulus : array_like
+        Foundation modulus ``k`` [Pa].
+
+    Returns
+    -------
+    float or ndarray
+        ``K`` [-].
 
     Examples
     --------
-    >>> round(foundation_ratio(1.0e5, 1.0e8, 0.35, 0.01), 6)
+    >>> round(foundation_ratio(0.35, 0.01, 1.0e8, 1.0e5), 6)
     514.5
     """
-    k = check_positive("foundation_modulus", foundation_modulus)
-    e = check_positive("modulus", modulus)
-    a = check_positive("radius", radius)
-    h = check_positive("thickness", thickness)
-    _check_thin(a, h)
+    a, h, e, k = _band("radius", radius, "thickness", thickness, "modulus", modulus,
+                       "foundation_modulus", foundation_modulus)
     return scalar_or_array(12.0 * (k / e) * (a / h) ** 3)
 
 
 def time_scale(radius: ArrayLike, modulus: ArrayLike, density: ArrayLike) -> float | FloatArray:
-    """Seconds per unit of dimensionless time: ``t = tau * a sqrt(rho/E)`` (Section III) [s].
+    """Seconds per unit of dimensionless time: ``t = tau * a sqrt(rho/E)`` (Section III).
+
+    Parameters
+    ----------
+    radius : array_like
+        Band radius ``a`` [m].
+    modulus : array_like
+        Young's modulus ``E`` [Pa].
+    density : array_like
+        Band density ``rho`` [kg/m^3].
+
+    Returns
+    -------
+    float or ndarray
+        ``a sqrt(rho/E)`` [s].
 
     Examples
     --------
@@ -134,41 +190,89 @@ def time_scale(radius: ArrayLike, modulus: ArrayLike, density: ArrayLike) -> flo
 
 
 def load_scale(
-    width: float,
     radius: float,
+    width: float | None,
     *,
-    modulus: float | None = None,
     thickness: float | None = None,
+    modulus: float | None = None,
     foundation_modulus: float | None = None,
     K: float | None = None,
 ) -> float:
-    """Force per unit dimensionless load, ``b E h^3/(12 a^2)`` [N].
+    """Force per unit dimensionless load, ``b E h^3/(12 a^2)``.
 
-    From the band (``modulus`` and ``thickness``), or from the foundation (``foundation_modulus``
-    and ``K``): by Eq. (17) ``E h^3 = 12 k a^3/K``, so the scale is ``b k a/K``.
+    From the band (``thickness`` and ``modulus``), or from the foundation
+    (``foundation_modulus`` and ``K``): by Eq. (17) ``E h^3 = 12 k a^3/K``, so the scale is
+    ``b k a/K``.  A line load of dimensionless magnitude ``F`` (the integral of
+    ``pbar/alpha^2`` over ``theta``) is a force ``F * load_scale`` on the band.
+
+    Parameters
+    ----------
+    radius : float
+        Band radius ``a`` [m].
+    width : float
+        Band width ``b`` [m].
+    thickness, modulus : float, optional
+        Band thickness ``h`` [m] and Young's modulus ``E`` [Pa], given together.
+    foundation_modulus : float, optional
+        Foundation modulus ``k`` [Pa], instead of ``thickness`` and ``modulus``, with ``K``.
+    K : float, optional
+        Foundation ratio (Eq. 17) [-], with ``foundation_modulus``.
+
+    Returns
+    -------
+    float
+        The load scale [N].
+
+    Raises
+    ------
+    ParameterError
+        Naming the missing or conflicting parameter when neither pair is complete.
 
     Examples
     --------
-    >>> s1 = load_scale(0.15, 0.35, modulus=1e8, thickness=0.01)
+    >>> s1 = load_scale(0.35, 0.15, thickness=0.01, modulus=1e8)
     >>> k = 1e5
-    >>> s2 = load_scale(0.15, 0.35, foundation_modulus=k,
-    ...                 K=foundation_ratio(k, 1e8, 0.35, 0.01))
+    >>> s2 = load_scale(0.35, 0.15, foundation_modulus=k,
+    ...                 K=foundation_ratio(0.35, 0.01, 1e8, k))
     >>> bool(np.isclose(s1, s2))
     True
     """
-    b = float(check_positive("width", width))
+    by_band = thickness is not None or modulus is not None
+    if foundation_modulus is not None and by_band:
+        raise ParameterError(
+            "foundation_modulus", foundation_modulus, "given instead of thickness and modulus"
+        )
+    if width is None:
+        given = "thickness/modulus" if by_band else "foundation_modulus"
+        raise ParameterError("width", None, f"given with {given} (forces need the band width)")
     a = float(check_positive("radius", radius))
-    if modulus is not None and thickness is not None:
-        e = float(check_positive("modulus", modulus))
-        h = float(check_positive("thickness", thickness))
-        _check_thin(np.asarray(a), np.asarray(h))
-        return b * e * h**3 / (12.0 * a**2)
-    if foundation_modulus is not None and K is not None:
-        k = float(check_positive("foundation_modulus", foundation_modulus))
-        return b * k * a / float(check_positive("K", K))
-    raise ParameterError(
-        "load_scale", "underdetermined", "given modulus and thickness, or foundation_modulus and K"
-    )
+    b = float(check_positive("width", width))
+    if by_band:
+        for name, value in (("thickness", thickness), ("modulus", modulus)):
+            if value is None:
+                other = "modulus" if name == "thickness" else "thickness"
+                raise ParameterError(name, None, f"given with {other} (or foundation_modulus)")
+        _, h, e = _band("radius", a, "thickness", thickness, "modulus", modulus)
+        return b * float(e) * float(h) ** 3 / (12.0 * a**2)
+    if foundation_modulus is None:
+        raise ParameterError(
+            "thickness", None, "given with modulus, or foundation_modulus instead, for forces"
+        )
+    if K is None:
+        raise ParameterError("K", None, "given with foundation_modulus")
+    k = float(check_positive("foundation_modulus", foundation_modulus))
+    return b * k * a / float(check_positive("K", K))
+
+
+def _band(*named: object) -> tuple[FloatArray, ...]:
+    """Check (name, value) pairs as positive, the radius and thickness also as thin."""
+    values = {
+        str(named[i]): check_positive(str(named[i]), named[i + 1])  # type: ignore[arg-type]
+        for i in range(0, len(named), 2)
+    }
+    if "radius" in values and "thickness" in values:
+        _check_thin(values["radius"], values["thickness"])
+    return tuple(values.values())
 
 
 def _check_thin(a: FloatArray, h: FloatArray) -> None:
@@ -270,8 +374,8 @@ class BandParameters:
         """``K = kbar/alpha^2 = 12 (k/E)(a/h)^3``, Eq. (17) [-]."""
         if self.K_given is not None:
             return self.K_given
-        k, e, a, h = self._need("foundation_modulus", "modulus", "radius", "thickness")
-        return float(foundation_ratio(k, e, a, h))
+        a, h, e, k = self._need("radius", "thickness", "modulus", "foundation_modulus")
+        return float(foundation_ratio(a, h, e, k))
 
     @property
     def alpha_squared(self) -> float:
@@ -284,8 +388,8 @@ class BandParameters:
         """``kbar = k a/(E h)``, Eq. (11) [-]; with ``K`` given, ``K alpha^2``."""
         if self.foundation_modulus is None:
             return self.K * self.alpha_squared
-        k, a, e, h = self._need("foundation_modulus", "radius", "modulus", "thickness")
-        return float(kbar(k, a, e, h))
+        a, h, e, k = self._need("radius", "thickness", "modulus", "foundation_modulus")
+        return float(kbar(a, h, e, k))
 
     @property
     def implied_foundation_modulus(self) -> float:
@@ -316,13 +420,20 @@ class BandParameters:
     def load_scale(self) -> float:
         """Force per unit dimensionless load, ``b E h^3 / (12 a^2)`` [N].
 
-        A line load of dimensionless magnitude ``F`` (the integral of ``pbar/alpha^2`` over
-        ``theta``) is a force ``F * load_scale`` on the band.
+        From the band's thickness and modulus, or else from the foundation modulus and ``K``
+        (:func:`load_scale`).
         """
-        b, e, h, a = self._need("width", "modulus", "thickness", "radius")
-        return load_scale(b, a, modulus=e, thickness=h)
+        (a,) = self._need("radius")
+        if self.thickness is not None and self.modulus is not None:
+            return load_scale(a, self.width, thickness=self.thickness, modulus=self.modulus)
+        return load_scale(a, self.width, foundation_modulus=self.foundation_modulus, K=self.K)
+
+    @property
+    def operator(self) -> BandOperator:
+        """The band operator of Eq. (12) for this band's ``K``."""
+        return BandOperator(self.K)
 
     def pbar(self, pressure: ArrayLike) -> float | FloatArray:
         """``pbar = p a/(E h)``, Eq. (11) [-], for a pressure [Pa] (positive inward)."""
-        a, e, h = self._need("radius", "modulus", "thickness")
-        return pbar(pressure, a, e, h)
+        a, h, e = self._need("radius", "thickness", "modulus")
+        return pbar(a, h, e, pressure)

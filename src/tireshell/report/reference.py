@@ -15,6 +15,24 @@ from functools import cache
 
 from .calibration import radius_for_K
 
+__all__ = [
+    "AIRCRAFT_DEFLECTION_PARAMETER",
+    "AIRCRAFT_K",
+    "AUTO_DEFLECTION",
+    "AUTO_DIAMETER_RANGE",
+    "AUTO_K",
+    "AUTO_PATCH_LENGTH",
+    "AUTO_SECTION_WIDTH",
+    "INCH",
+    "PSI",
+    "STRESS_EXAMPLE_H2_IN2",
+    "STRESS_EXAMPLE_MODULUS_PSI",
+    "STRESS_EXAMPLE_PARAMETER",
+    "STRESS_EXAMPLE_PRESSURE_PSI",
+    "STRESS_EXAMPLE_RADIUS_IN",
+    "auto_radius",
+]
+
 INCH = 0.0254  # [m], exact
 PSI = 6894.757293168361  # [Pa], lbf/in^2
 
@@ -45,9 +63,14 @@ def auto_radius() -> float:
 
     The report does not state the radius it used; this is the one that reproduces its ``K``.
 
+    Returns
+    -------
+    float
+        Band radius [m].
+
     Examples
     --------
     >>> round(auto_radius() / INCH, 2)
     14.43
     """
-    return radius_for_K(AUTO_K, AUTO_DEFLECTION, AUTO_PATCH_LENGTH)
+    return radius_for_K(AUTO_DEFLECTION, AUTO_K, AUTO_PATCH_LENGTH)

@@ -1,7 +1,9 @@
 """Input checks shared by every public function.
 
-Each check raises :class:`ParameterError` naming the parameter, the offending value and the
-valid range, so that a bad input never surfaces as a NumPy warning, a NaN or a wrong number.
+Each check raises :class:`~tireshell.common.errors.ParameterError` naming the parameter, the
+offending value and the valid range, so that a bad input never surfaces as a NumPy warning, a NaN
+or a wrong number.  Each returns the value as a float array (or a Python float for the scalar
+forms), so that a function checks and converts its inputs in one line.
 """
 
 from __future__ import annotations
@@ -11,32 +13,26 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .errors import ParameterError
 
-class ParameterError(ValueError):
-    """A parameter is outside its valid range; the message names it, its value and the range."""
-
-    def __init__(self, name: str, value: Any, valid: str) -> None:
-        self.name = name
-        self.value = value
-        self.valid = valid
-        super().__init__(f"{name} = {_describe(value)} is invalid: must be {valid}")
-
-
-def _describe(value: Any) -> str:
-    try:
-        arr = np.asarray(value)
-    except Exception:
-        return repr(value)
-    if arr.ndim == 0:
-        return repr(arr.item())
-    return f"array of shape {arr.shape}"
+__all__ = [
+    "ParameterError",
+    "as_float_array",
+    "check_deflection",
+    "check_nonnegative",
+    "check_positive",
+    "check_range",
+    "check_scalar_nonnegative",
+    "check_scalar_positive",
+    "scalar_or_array",
+]
 
 
 def _bad_element(name: str, arr: NDArray[np.float64], bad: NDArray[np.bool_], valid: str) -> None:
     if np.any(bad):
         value = arr if arr.ndim == 0 else arr[bad].ravel()[0]
-        where = "" if arr.ndim == 0 else f" (element {int(np.flatnonzero(bad.ravel())[0])})"
-        raise ParameterError(f"{name}{where}", float(value), valid)
+        where = "" if arr.ndim == 0 else f"element {int(np.flatnonzero(bad.ravel())[0])}"
+        raise ParameterError(name, float(value), valid, where)
 
 
 def scalar_or_array(x: NDArray[Any]) -> Any:

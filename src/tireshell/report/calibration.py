@@ -2,15 +2,17 @@
 
 The report (Section V) characterises a tire statically by ``K`` alone and fixes it from one
 measured pair (deflection, patch length).  Eq. (16) with the patch end ``theta_e`` known is
-linear in ``K``, so a single pair gives ``K`` in closed form: with ``r = H/a``,
-``c0 = 1 - r``, ``v = sec(theta_e) - 1`` and ``tan(theta_e) = L / (2 a c0)``,
+linear in ``K``: in the notation of :mod:`tireshell.report.criterion`,
+``q = E(-1) - cos(theta0) M(s)`` and ``K`` enters ``E(-1)`` and ``M(s)`` as ``K`` and ``K s``,
+so a single pair gives, with ``r = H/a``, ``c0 = 1 - r``, ``s = sec(theta_e) = 1 + v`` and
+``tan(theta_e) = L / (2 a c0)``,
 
-    K = (8 c0 - 1 + c0 R(v)) / (r - c0 v),
+    K = (c0 M_0(s) - E_0(-1)) / (1 - c0 s) = (8 c0 - 1 + c0 R(v)) / (r - c0 v),
     R(v) = 72 v + 192 v^2 + 224 v^3 + 120 v^4 + 24 v^5,
 
-which requires the patch to be shorter than the geometric chord (``r > c0 v``).  Many pairs are
-fitted by least squares on the patch length, with the derivative ``dL/dK`` from implicit
-differentiation of Eq. (16).
+(``M_0``, ``E_0``: the same at ``K = 0``), which requires the patch to be shorter than the
+geometric chord (``r > c0 v``).  Many pairs are fitted by least squares on the patch length,
+with the derivative ``dL/dK`` from implicit differentiation of Eq. (16).
 
 References
 ----------
@@ -27,16 +29,25 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy import optimize
 
-from ._validation import (
-    ParameterError,
+from ..band.geometry import geometric_length
+from ..band.operator import BandOperator
+from ..common.checks import (
     check_deflection,
     check_nonnegative,
     check_positive,
     check_range,
     scalar_or_array,
 )
-from .geometry import geometric_length
-from .patch import K_MAX, _q_poly, check_K, report_patch_end
+from ..common.errors import ParameterError
+from .criterion import K_MAX, check_K, flat_road_polynomial, report_patch_end, taylor_at_one
+
+__all__ = [
+    "KFit",
+    "calibrate_K",
+    "fit_K",
+    "footprint_length_parameter",
+    "radius_for_K",
+]
 
 FloatArray = NDArray[np.float64]
 
@@ -47,8 +58,8 @@ def _reject_first(
     """Raise for the first element flagged ``bad``, naming its value and index."""
     if np.any(bad):
         i = int(np.flatnonzero(bad.ravel())[0])
-        where = f"{name} (element {i})" if values.ndim else name
-        raise ParameterError(where, float(values.ravel()[i]), valid(i))
+        where = f"element {i}" if values.ndim else ""
+        raise ParameterError(name, float(values.ravel()[i]), valid(i), where)
 
 
 def _sec_minus_one(tan_theta: FloatArray) -> FloatArray:
@@ -56,19 +67,49 @@ def _sec_minus_one(tan_theta: FloatArray) -> FloatArray:
     return tan_theta**2 / (np.sqrt(1.0 + tan_theta**2) + 1.0)
 
 
+def _polynomial(coefficients: list[object], x: FloatArray) -> FloatArray:
+    """``sum_j c_j x^j`` by Horner's rule (coefficients lowest first)."""
+    out = np.zeros_like(x)
+    for c in reversed(coefficients):
+        out = out * x + c
+    return out
+
+
+def _derivative(coefficients: list[object]) -> list[object]:
+    return [j * c for j, c in enumerate(coefficients)][1:]  # type: ignore[operator]
+
+
+def _in_v(K: object) -> tuple[object, list[object]]:
+    """``E(-1)`` and the coefficients of ``M(1 + v)`` for the band operator of ``K``."""
+    constant, m = flat_road_polynomial(BandOperator(K))
+    return constant, taylor_at_one(m)
+
+
+def _K_part() -> tuple[float, list[float]]:
+    """How ``K`` enters: ``d E(-1)/dK`` and ``d M(1 + v)/dK`` (the criterion is linear in K)."""
+    c1, m1 = _in_v(1.0)
+    c0, m0 = _in_v(0.0)
+    return float(c1) - float(c0), [float(a) - float(b) for a, b in zip(m1, m0, strict=True)]
+
+
 def calibrate_K(
-    deflection: ArrayLike, patch_length: ArrayLike, radius: ArrayLike
+    radius: ArrayLike, deflection: ArrayLike, patch_length: ArrayLike
 ) -> float | FloatArray:
-    """``K`` that makes Eq. (16) reproduce one measured (deflection, patch length) pair [-].
+    """``K`` that makes Eq. (16) reproduce one measured (deflection, patch length) pair.
 
     Parameters
     ----------
+    radius : array_like
+        Band radius ``a`` [m].
     deflection : array_like
         Measured deflection ``H`` [m], ``0 < H < a``.
     patch_length : array_like
         Measured contact patch length ``L`` [m], ``0 <= L < 2 sqrt(H (2a - H))``.
-    radius : array_like
-        Band radius ``a`` [m].
+
+    Returns
+    -------
+    float or ndarray
+        ``K`` [-].
 
     Raises
     ------
@@ -79,7 +120,7 @@ def calibrate_K(
     --------
     The report's 8:00-14 tire (1.0 in deflection, 8.0 in patch), with a radius of 14.0 in:
 
-    >>> round(calibrate_K(1.0, 8.0, 14.0), 1)
+    >>> round(calibrate_K(0.3556, 0.0254, 0.2032), 1)
     348.6
     """
     a0 = check_positive("radius", radius)
@@ -87,7 +128,7 @@ def calibrate_K(
     l0 = check_nonnegative("patch_length", patch_length)
     h, length, a = (np.array(x, dtype=float) for x in np.broadcast_arrays(h0, l0, a0))
     _reject_first(h == 0, "deflection", h, lambda i: "> 0 for a calibration")
-    chord = np.asarray(geometric_length(h, a))
+    chord = np.asarray(geometric_length(a, h))
     _reject_first(
         length >= chord,
         "patch_length",
@@ -97,9 +138,11 @@ def calibrate_K(
     r = h / a
     c0 = 1.0 - r
     v = _sec_minus_one(length / (2.0 * a * c0))
-    q, _ = _q_poly(v, np.zeros_like(v))  # R(v): Q(v) without the K v term
-    numerator = 8.0 * c0 - 1.0 + c0 * q
-    denominator = r - c0 * v  # > 0 when the patch is shorter than the chord, up to rounding
+    constant, m = _in_v(0.0)
+    dconstant, dm = _K_part()
+    numerator = c0 * _polynomial(m, v) - constant
+    # dE(-1)/dK - c0 dM(s)/dK (= r - c0 v for Eq. 12), formed without cancellation
+    denominator = (dconstant - dm[0]) + r * dm[0] - c0 * (_polynomial(dm, v) - dm[0])
     _reject_first(
         numerator <= 0.0,
         "patch_length",
@@ -116,8 +159,7 @@ def calibrate_K(
             f"shorter than the chord by enough that K <= {K_MAX:g} (chord {chord.ravel()[i]:g})"
         ),
     )
-    K = numerator / denominator
-    return scalar_or_array(K)
+    return scalar_or_array(numerator / denominator)
 
 
 @dataclass(frozen=True)
@@ -141,6 +183,15 @@ class KFit:
     rms_residual: float
     n_points: int
 
+    def to_dict(self) -> dict[str, object]:
+        """SI JSON of the fit (unit-suffixed keys)."""
+        return {
+            "K": self.K,
+            "K_stderr": self.K_stderr,
+            "rms_residual_m": self.rms_residual,
+            "n_points": self.n_points,
+        }
+
 
 def _length_and_slope(h: FloatArray, a: float, K: float) -> tuple[FloatArray, FloatArray]:
     """Eq. (16) patch length and its derivative ``dL/dK`` (implicit differentiation)."""
@@ -150,14 +201,17 @@ def _length_and_slope(h: FloatArray, a: float, K: float) -> tuple[FloatArray, Fl
     c0 = 1.0 - r
     v = 1.0 / np.cos(half) - 1.0
     length = 2.0 * a * c0 * np.tan(half)
-    _, dq = _q_poly(v, np.full_like(v, K))
-    dv_dK = (r / c0 - v) / dq
+    _, q = _in_v(K)
+    dconstant, dm = _K_part()
+    # implicit differentiation of Q(v) = (r M(1) - (M(1) - E(-1)))/c0 with respect to K
+    drhs = (r * dm[0] - (dm[0] - dconstant)) / c0
+    dv_dK = (drhs - (_polynomial(dm, v) - dm[0])) / _polynomial(_derivative(q), v)
     with np.errstate(divide="ignore", invalid="ignore"):
         dL_dv = np.where(v > 0, 2.0 * a * c0 * (1.0 + v) / np.sqrt(v * (2.0 + v)), 0.0)
     return length, np.where(np.asarray(end.has_patch), dL_dv * dv_dK, 0.0)
 
 
-def fit_K(deflections: ArrayLike, patch_lengths: ArrayLike, radius: float) -> KFit:
+def fit_K(radius: float, deflections: ArrayLike, patch_lengths: ArrayLike) -> KFit:
     """Least-squares ``K`` from measured (deflection, patch length) pairs, with standard error.
 
     Minimises the sum of squared patch-length residuals of Eq. (16).
@@ -175,9 +229,9 @@ def fit_K(deflections: ArrayLike, patch_lengths: ArrayLike, radius: float) -> KF
     --------
     Data generated from ``K = 300`` are fitted back exactly:
 
-    >>> from tireshell.patch import report_patch_length
+    >>> from tireshell.report.criterion import report_patch_length
     >>> H = np.array([0.02, 0.025, 0.03])
-    >>> fit = fit_K(H, report_patch_length(H, 0.35, 300.0), 0.35)
+    >>> fit = fit_K(0.35, H, report_patch_length(0.35, H, 300.0))
     >>> round(fit.K, 6), fit.n_points
     (300.0, 3)
     """
@@ -196,7 +250,7 @@ def fit_K(deflections: ArrayLike, patch_lengths: ArrayLike, radius: float) -> KF
             f"{h.size} point(s)",
             "at least 2 points for a fit with a standard error (use calibrate_K for one pair)",
         )
-    start = _starting_K(h, length, a)
+    start = _starting_K(a, h, length)
 
     def residuals(x: FloatArray) -> FloatArray:
         return _length_and_slope(h, a, float(np.exp(x[0])))[0] - length
@@ -238,19 +292,19 @@ def fit_K(deflections: ArrayLike, patch_lengths: ArrayLike, radius: float) -> KF
     )
 
 
-def _starting_K(h: FloatArray, length: FloatArray, a: float) -> float:
+def _starting_K(a: float, h: FloatArray, length: FloatArray) -> float:
     """Median of the single-pair calibrations that are valid; 300 when none is."""
     values = []
     for hi, li in zip(h, length, strict=True):
         try:
-            values.append(float(calibrate_K(hi, li, a)))
+            values.append(float(calibrate_K(a, hi, li)))
         except ParameterError:
             continue
     return float(np.median(values)) if values else 300.0
 
 
-def radius_for_K(K: float, deflection: float, patch_length: float) -> float:
-    """Radius for which one measured pair calibrates to a given ``K`` (units of the inputs).
+def radius_for_K(deflection: float, K: float, patch_length: float) -> float:
+    """Radius for which one measured pair calibrates to a given ``K`` [m].
 
     The report quotes ``K = 336`` for the 8:00-14 tire without the radius it used; this inverts
     :func:`calibrate_K` in the radius.  For a fixed pair, ``K`` grows without bound as the
@@ -258,9 +312,28 @@ def radius_for_K(K: float, deflection: float, patch_length: float) -> float:
     again (roughly as ``7a/H``) at large radii, where the pair nears the Eq. (16) threshold.
     The smaller root, on the branch through realistic radii, is returned.
 
+    Parameters
+    ----------
+    deflection : float
+        Measured deflection ``H`` [m].
+    K : float
+        The foundation ratio to reproduce [-].
+    patch_length : float
+        Measured patch length ``L`` [m].
+
+    Returns
+    -------
+    float
+        Band radius ``a`` [m].
+
+    Raises
+    ------
+    ParameterError
+        If no radius gives ``K`` (it is below the least ``K`` of any radius for the pair).
+
     Examples
     --------
-    >>> round(radius_for_K(336.0, 1.0, 8.0), 3)
+    >>> round(radius_for_K(0.0254, 336.0, 0.2032) / 0.0254, 3)
     14.43
     """
     target = float(check_K(K))
@@ -271,7 +344,7 @@ def radius_for_K(K: float, deflection: float, patch_length: float) -> float:
 
     def k_of(a: float) -> float:
         try:
-            return float(calibrate_K(h, length, a))
+            return float(calibrate_K(a, h, length))
         except ParameterError:
             return np.inf  # only next to a_chord, where K exceeds K_MAX
 
@@ -307,6 +380,11 @@ def footprint_length_parameter(
         Vertical-deflection parameter ``H/(2a)`` [-], in ``[0, 0.5)``.
     K : array_like
         Foundation ratio (Eq. 17) [-].
+
+    Returns
+    -------
+    float or ndarray
+        Footprint-length parameter ``L/(2a)`` [-].
 
     Examples
     --------

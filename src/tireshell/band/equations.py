@@ -25,7 +25,19 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ._validation import ParameterError, as_float_array, check_nonnegative, check_positive
+from ..common.checks import as_float_array, check_nonnegative, check_positive
+from ..common.errors import ParameterError
+from .operator import BandOperator
+
+__all__ = [
+    "BandFields",
+    "goodier_mcivor_first",
+    "goodier_mcivor_second",
+    "linear_shell",
+    "periodic_derivative",
+    "static_band",
+    "tire_band",
+]
 
 FloatArray = NDArray[np.float64]
 
@@ -61,7 +73,7 @@ def periodic_derivative(values: ArrayLike, order: int = 1) -> FloatArray:
 class BandFields:
     """Displacement fields of the band and their ``theta``-derivatives on a periodic grid.
 
-    Build with :meth:`from_samples`; attributes ``z1..z4`` are ``zeta', ..., zeta''''`` and
+    Build with :meth:`from_samples`; attributes ``z1, z2`` are ``zeta', zeta''`` and
     ``p1, p2`` are ``psi', psi''``.
     """
 
@@ -69,7 +81,6 @@ class BandFields:
     psi: FloatArray
     z1: FloatArray
     z2: FloatArray
-    z4: FloatArray
     p1: FloatArray
     p2: FloatArray
 
@@ -84,11 +95,12 @@ class BandFields:
         if p.shape != z.shape:
             raise ParameterError("psi", f"shape {p.shape}", f"the shape of zeta {z.shape}")
         d = periodic_derivative
-        return cls(z, p, d(z, 1), d(z, 2), d(z, 4), d(p, 1), d(p, 2))
+        return cls(z, p, d(z, 1), d(z, 2), d(p, 1), d(p, 2))
 
     def bending(self) -> FloatArray:
         """``zeta'''' + 2 zeta'' + zeta``, the ring bending operator."""
-        return self.z4 + 2.0 * self.z2 + self.zeta
+        # the band operator with no foundation
+        return BandOperator(0.0).apply(self.zeta)
 
     def membrane_strain(self) -> FloatArray:
         """Circumferential strain ``epsilon_phi = psi' - zeta``, Eq. (7a)."""
@@ -196,36 +208,84 @@ def tire_band(
     ``zeta_tt + damping zeta_t + kbar zeta + alpha^2 (zeta'''' + 2 zeta'' + zeta)
     + spin (1 - zeta) - pbar``, with ``kbar = k a/(E h)`` (Eq. 11), ``damping`` the
     coefficient of the ``tau``-derivative (see ``BandParameters.damping_parameter``) and
-    ``spin = rho a^2 omega^2 / E``, the centrifugal term ``rho h a omega^2 a/(E h)``.
+    ``spin = rho a^2 omega^2 / E``, the centrifugal term ``rho h a omega^2 a/(E h)``.  The
+    foundation and bending terms together are ``alpha^2 L[zeta]``, the band operator of
+    Eq. (12) for ``K = kbar/alpha^2``.
+
+    Parameters
+    ----------
+    f : BandFields
+        The band's fields.
+    alpha2 : float
+        ``alpha^2 = h^2/(12 a^2)`` [-].
+    kbar : float
+        ``k a/(E h)`` [-], Eq. (11).
+    pbar : array_like
+        External pressure ``p a/(E h)`` [-], positive inward.
+    zeta_t, zeta_tt : array_like
+        First and second ``tau``-derivatives of ``zeta`` [-].
+    damping : float
+        Coefficient of ``zeta_t`` [-].
+    spin : float
+        ``rho a^2 omega^2/E`` [-].
+
+    Returns
+    -------
+    ndarray
+        The residual of Eq. (9) [-].
+
+    Examples
+    --------
+    A band at rest under the pressure its own foundation and bending need:
+
+    >>> theta = 2 * np.pi * np.arange(16) / 16
+    >>> f = BandFields.from_samples(1e-3 * np.cos(2 * theta))
+    >>> q = (0.02 + 1e-4 * 9) * f.zeta
+    >>> bool(np.allclose(tire_band(f, 1e-4, 0.02, pbar=q), 0.0, atol=1e-18))
+    True
     """
-    check_positive("alpha2", alpha2)
-    check_nonnegative("kbar", kbar)
+    a2 = float(check_positive("alpha2", alpha2))
+    k = float(check_nonnegative("kbar", kbar))
     check_nonnegative("damping", damping)
     check_nonnegative("spin", spin)
     p = as_float_array("pbar", pbar)
     return (
         as_float_array("zeta_tt", zeta_tt)
         + damping * as_float_array("zeta_t", zeta_t)
-        + kbar * f.zeta
-        + alpha2 * f.bending()
+        + a2 * BandOperator(k / a2).apply(f.zeta)
         + spin * (1.0 - f.zeta)
         - p
     )
 
 
-def static_contact_operator(zeta: ArrayLike, K: float) -> FloatArray:
-    """Left side of Eq. (12), ``zeta'''' + 2 zeta'' + (1 + K) zeta`` (equal to ``pbar/alpha^2``).
+def static_band(zeta: ArrayLike, K: float, q: ArrayLike = 0.0) -> FloatArray:
+    """Residual of Eq. (12), ``zeta'''' + 2 zeta'' + (1 + K) zeta - q``.
 
-    Eq. (12) is Eq. (10) divided by ``alpha^2`` with ``K = kbar/alpha^2`` (Eq. 17).
+    Eq. (12) is Eq. (10) divided by ``alpha^2`` with ``K = kbar/alpha^2`` (Eq. 17) and
+    ``q = pbar/alpha^2``; its left side is the band operator
+    (:class:`~tireshell.band.operator.BandOperator`) applied spectrally.
+
+    Parameters
+    ----------
+    zeta : array_like
+        Samples of ``zeta`` on ``theta_j = 2 pi j/N`` [-].
+    K : float
+        Foundation ratio [-].
+    q : array_like
+        Pressure ``pbar/alpha^2`` at the same points [-].
+
+    Returns
+    -------
+    ndarray
+        The residual [-].
 
     Examples
     --------
-    The rigid translation ``cos(theta)`` is resisted by the foundation alone:
+    The rigid translation ``cos(theta)`` is held by the foundation alone, ``q = K cos``:
 
     >>> theta = 2 * np.pi * np.arange(32) / 32
-    >>> bool(np.allclose(static_contact_operator(np.cos(theta), 10.0), 10 * np.cos(theta)))
+    >>> bool(np.allclose(static_band(np.cos(theta), 10.0, 10 * np.cos(theta)), 0.0))
     True
     """
     z = as_float_array("zeta", zeta)
-    check_positive("K", K)
-    return periodic_derivative(z, 4) + 2.0 * periodic_derivative(z, 2) + (1.0 + K) * z
+    return BandOperator(float(check_positive("K", K))).apply(z) - as_float_array("q", q)

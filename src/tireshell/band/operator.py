@@ -1,0 +1,496 @@
+"""The band operator of Eq. (12), held once, in every form the solvers need.
+
+The static band of the report (Eq. 12) is
+
+    L[zeta] = zeta'''' + 2 zeta'' + (1 + K) zeta = q,        q = pbar/alpha^2,
+
+a constant-coefficient operator on the circle.  On a Fourier mode ``exp(i n theta)`` it is a
+number, its symbol.  With ``u = n^2 - 1`` the report's symbol is ``u^2 + K``: the rigid
+translation ``n = 1`` is resisted by the foundation alone, every other mode also by bending.
+This module writes the symbol as
+
+    Lhat(n) = E(u) + i n O(u),        u = n^2 - 1,
+
+with a polynomial ``E`` (the even part) and ``O`` (the odd part, for operators with first or
+third derivatives), and derives every other form from those two polynomials:
+
+* the coefficients ``c_k`` of ``L = sum_k c_k d^k/dtheta^k``, to apply ``L`` to a function given
+  with its derivatives (the pressure that holds the band on a surface, Eq. 16);
+* the spectral application by FFT (the residuals of Eqs. 4-12);
+* the second-order finite-difference form, with ``-d^2/dtheta^2`` replaced by ``-delta^2/h^2``
+  and ``d/dtheta`` by the central difference: its stencil, its symbol
+  ``E(u_h) + i s_h O(u_h)`` with ``u_h = (4/h^2) sin^2(m h/2) - 1`` and ``s_h = sin(m h)/h``,
+  and its inverse by FFT (the compliance of the discretised contact problem);
+* the characteristic roots, and from them the closed-form solutions of ``L[zeta] = 0`` on a
+  free arc and the periodic Green's function (the band under a unit line load).
+
+A new term of the band equation (a hoop tension, the convective terms of rolling) is a new
+coefficient of ``E`` or ``O`` in :attr:`BandOperator.even` / :attr:`BandOperator.odd`, and every
+solver, the report's criterion and the residuals take it from there.
+
+References
+----------
+.. [1] "An Analog for the Static Loading of a Pneumatic Tire", Eqs. (10)-(12).
+.. [2] Flügge, W., "Stresses in Shells", Springer, 1960 (the ring operator ``(n^2 - 1)^2``).
+.. [3] Stakgold, I., "Green's Functions and Boundary Value Problems", Wiley, 1979 (Green's
+   functions of constant-coefficient operators by residues).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from ..common.checks import as_float_array, check_nonnegative
+from ..common.errors import ParameterError
+
+__all__ = ["BandOperator"]
+
+FloatArray = NDArray[np.float64]
+ComplexArray = NDArray[np.complex128]
+Coefficient = Any  # a float, or an array of them for vectorised scalar kernels
+
+#: Relative distance below which two characteristic roots count as one (confluent).
+_CONFLUENT = 1e-7
+
+
+@dataclass(frozen=True, eq=False)
+class BandOperator:
+    """The band operator ``L`` of Eq. (12): ``zeta'''' + 2 zeta'' + (1 + K) zeta``.
+
+    Parameters
+    ----------
+    K : float or array_like
+        Foundation ratio ``kbar/alpha^2`` (Eq. 17) [-], ``>= 0``.  An array gives one operator
+        per element for the vectorised kernels (:meth:`symbol`, :meth:`derivative_coefficients`,
+        :meth:`apply_to_jet`); the grid methods need a single ``K``.
+
+    Examples
+    --------
+    The symbol is ``(n^2 - 1)^2 + K``; the rigid translation ``n = 1`` feels the foundation
+    only:
+
+    >>> op = BandOperator(336.0)
+    >>> op.symbol(np.array([0.0, 1.0, 2.0]))
+    array([337., 336., 345.])
+    >>> op.derivative_coefficients
+    (337.0, 0.0, 2.0, 0.0, 1.0)
+    """
+
+    K: Coefficient
+
+    def __post_init__(self) -> None:
+        k = check_nonnegative("K", self.K)
+        object.__setattr__(self, "K", float(k) if k.ndim == 0 else k)
+
+    # ------------------------------------------------------------------ the two polynomials
+
+    @property
+    def even(self) -> tuple[Coefficient, ...]:
+        """Coefficients of ``E(u)``, lowest power first; Eq. (12) gives ``K + u^2``."""
+        return (self.K, 0.0, 1.0)
+
+    @property
+    def odd(self) -> tuple[Coefficient, ...]:
+        """Coefficients of ``O(u)`` (symbol ``E(u) + i n O(u)``); none for Eq. (12)."""
+        return ()
+
+    @property
+    def is_symmetric(self) -> bool:
+        """True when ``L`` has even derivatives only (real symbol, symmetric solutions)."""
+        return not any(np.any(np.asarray(c) != 0.0) for c in self.odd)
+
+    # ------------------------------------------------------------------ derivative form
+
+    @property
+    def derivative_coefficients(self) -> tuple[Coefficient, ...]:
+        """``c_k`` of ``L = sum_k c_k d^k/dtheta^k``, ``k = 0..4``.
+
+        ``E(u)`` with ``u`` the operator ``-d^2/dtheta^2 - 1``, plus ``O(u) d/dtheta``.
+        """
+        u = (-1.0, 0.0, -1.0)  # -1 - D^2
+        total = _polynomial_in(u, self.even, start=(1.0,))
+        if not self.is_symmetric:
+            total = _add(total, _polynomial_in(u, self.odd, start=(0.0, 1.0)))
+        return tuple(total)
+
+    @property
+    def order(self) -> int:
+        """Highest derivative in ``L`` (4 for the band)."""
+        return len(self.derivative_coefficients) - 1
+
+    def apply_to_jet(self, jet: ArrayLike) -> FloatArray:
+        """``L[f]`` from ``f`` and its derivatives: ``sum_k c_k jet[k]``.
+
+        Parameters
+        ----------
+        jet : array_like
+            Rows ``k = 0..order``: ``f`` and its ``theta``-derivatives (more rows are ignored).
+
+        Examples
+        --------
+        On ``f = cos(theta)`` (rows ``cos, -sin, -cos, sin, cos`` at ``theta = 0``):
+
+        >>> float(BandOperator(10.0).apply_to_jet([1.0, 0.0, -1.0, 0.0, 1.0]))
+        10.0
+        """
+        rows = np.asarray(jet, dtype=float)
+        coefficients = self.derivative_coefficients
+        if rows.shape[0] < len(coefficients):
+            raise ParameterError("jet", f"{rows.shape[0]} rows", f">= {len(coefficients)} rows")
+        return sum((c * rows[k] for k, c in enumerate(coefficients)), np.zeros(rows.shape[1:]))
+
+    # ------------------------------------------------------------------ Fourier forms
+
+    def symbol(self, n: ArrayLike) -> Any:
+        """``Lhat(n) = E(n^2 - 1) + i n O(n^2 - 1)``: ``L`` on ``exp(i n theta)`` [-].
+
+        Real (a float array) for a symmetric operator, complex otherwise.
+        """
+        m = np.asarray(n, dtype=float)
+        return self._evaluate((m - 1.0) * (m + 1.0), m)
+
+    def _evaluate(self, u: FloatArray, s: FloatArray) -> Any:
+        value = _horner(self.even, u)
+        if self.is_symmetric:
+            return value
+        return value + 1j * s * _horner(self.odd, u)
+
+    def apply(self, values: ArrayLike) -> FloatArray:
+        """``L[values]`` spectrally, for samples on ``theta_j = 2 pi j/N`` (last axis).
+
+        Exact for band-limited fields; the Nyquist mode of an even grid has no odd derivative.
+
+        Examples
+        --------
+        >>> theta = 2 * np.pi * np.arange(32) / 32
+        >>> bool(np.allclose(BandOperator(10.0).apply(np.cos(theta)), 10 * np.cos(theta)))
+        True
+        """
+        v = as_float_array("values", values)
+        nodes = v.shape[-1]
+        m = np.fft.rfftfreq(nodes, d=1.0 / nodes)
+        multiplier = np.asarray(self._single().symbol(m), dtype=complex)
+        if nodes % 2 == 0 and not self.is_symmetric:
+            multiplier[-1] = multiplier[-1].real
+        return np.fft.irfft(np.fft.rfft(v, axis=-1) * multiplier, n=nodes, axis=-1)
+
+    # ------------------------------------------------------------------ finite differences
+
+    def fd_symbol(self, nodes: int) -> Any:
+        """Eigenvalues of the second-order finite-difference ``L`` on ``nodes`` points.
+
+        For the ``rfft`` modes ``m = 0..nodes/2``: ``E(u_h) + i s_h O(u_h)`` with
+        ``u_h = (4/h^2) sin^2(m h/2) - 1``, ``s_h = sin(m h)/h``, ``h = 2 pi/nodes``; they tend
+        to :meth:`symbol` as ``h -> 0``, with an error of order ``h^2``.
+        """
+        op = self._single()
+        h = 2.0 * np.pi / nodes
+        m = np.fft.rfftfreq(nodes, d=1.0 / nodes)
+        u = (4.0 / h**2) * np.sin(0.5 * m * h) ** 2 - 1.0
+        return op._evaluate(u, np.sin(m * h) / h)
+
+    def stencil(self, spacing: float) -> FloatArray:
+        """Weights ``w_j`` of the difference form, ``(L_h v)_i = sum_j w_j v_{i+j}``.
+
+        Offsets ``j = -q..q`` (``q = 2`` for the band), in that order.
+
+        Examples
+        --------
+        >>> BandOperator(0.0).stencil(1.0)
+        array([ 1., -2.,  3., -2.,  1.])
+        """
+        h = float(spacing)
+        op = self._single()
+        u = np.array([-1.0, 2.0, -1.0]) / h**2 - np.array([0.0, 1.0, 0.0])  # -delta^2/h^2 - 1
+        weights = _kernel_polynomial(u, op.even, np.array([1.0]))
+        if not op.is_symmetric:
+            central = np.array([-0.5, 0.0, 0.5]) / h
+            weights = _centred_sum(weights, _kernel_polynomial(u, op.odd, central))
+        return weights
+
+    def apply_stencil(self, values: ArrayLike, spacing: float) -> FloatArray:
+        """``L_h[values]`` on a periodic grid of step ``spacing`` (last axis).
+
+        By :meth:`act` with the second difference: nested application (``K v + u_h[u_h[v]]``
+        for Eq. 12) keeps the rounding of the factored symbol instead of summing weights of
+        size ``1/h^4``.
+
+        Examples
+        --------
+        >>> h = 2 * np.pi / 64
+        >>> v = np.cos(2 * np.pi * np.arange(64) / 64)
+        >>> op = BandOperator(3.0)
+        >>> bool(np.allclose(op.apply_stencil(v, h), op.fd_symbol(64)[1] * v))
+        True
+        """
+        v = as_float_array("values", values)
+        h = float(spacing)
+
+        def second(x: FloatArray) -> FloatArray:
+            return (np.roll(x, -1, axis=-1) - 2.0 * x + np.roll(x, 1, axis=-1)) / h**2
+
+        def first(x: FloatArray) -> FloatArray:
+            return (np.roll(x, -1, axis=-1) - np.roll(x, 1, axis=-1)) / (2.0 * h)
+
+        return self._single().act(v, second, first)
+
+    def act(
+        self,
+        value: Any,
+        second_derivative: Callable[[Any], Any],
+        first_derivative: Callable[[Any], Any] | None = None,
+    ) -> Any:
+        """``L[value]`` in any representation in which ``d^2/dtheta^2`` (and ``d/dtheta``) act.
+
+        ``E(u)[value] + O(u)[value']`` with ``u = -d^2/dtheta^2 - 1``, by Horner's rule in
+        ``u``; ``value`` may be anything that adds and scales (samples, coefficient arrays of a
+        polynomial).  The difference form passes the second difference, the flat-road criterion
+        the action of ``d^2/dtheta^2`` on powers of ``sec(theta)``.
+
+        Parameters
+        ----------
+        value : array_like
+            The function, in the chosen representation.
+        second_derivative : callable
+            ``d^2/dtheta^2`` in that representation.
+        first_derivative : callable, optional
+            ``d/dtheta``; needed only when the operator has odd derivatives.
+
+        Returns
+        -------
+        object
+            ``L[value]``, in the same representation.
+
+        Examples
+        --------
+        On ``cos(n theta)`` represented by its amplitude, ``d^2 -> -n^2``:
+
+        >>> float(BandOperator(336.0).act(1.0, lambda x: -4.0 * x))
+        345.0
+        """
+
+        def u(x: Any) -> Any:
+            return -second_derivative(x) - x
+
+        out = _horner_apply(u, self.even, value)
+        if not self.is_symmetric:
+            if first_derivative is None:
+                raise ParameterError("first_derivative", None, "given for an operator with odd terms")
+            out = out + _horner_apply(u, self.odd, first_derivative(value))
+        return out
+
+    def fd_solve(self, rhs: ArrayLike) -> FloatArray:
+        """Periodic solution ``v`` of ``L_h[v] = rhs`` on ``len(rhs)`` points, by FFT.
+
+        Examples
+        --------
+        >>> op = BandOperator(336.0)
+        >>> q = np.cos(2 * np.pi * np.arange(64) / 64)
+        >>> bool(np.allclose(op.apply_stencil(op.fd_solve(q), 2 * np.pi / 64), q))
+        True
+        """
+        q = as_float_array("rhs", rhs)
+        nodes = q.shape[-1]
+        return np.fft.irfft(np.fft.rfft(q, axis=-1) / self.fd_symbol(nodes), n=nodes, axis=-1)
+
+    # ------------------------------------------------------------------ closed forms
+
+    def characteristic_roots(self) -> ComplexArray:
+        """Roots ``lambda`` of ``sum_k c_k lambda^k = 0``: ``L[exp(lambda theta)] = 0``.
+
+        For a symmetric operator they come as ``+-kappa`` for each root ``u_r`` of ``E``, with
+        ``kappa^2 = -(1 + u_r)``; for Eq. (12) ``kappa^2 = -1 -+ i sqrt(K)``.
+        """
+        op = self._single()
+        if op.is_symmetric:
+            kappa = op._decay_rates()
+            return np.concatenate([kappa, -kappa])
+        coefficients = np.array(op.derivative_coefficients, dtype=float)
+        return np.roots(coefficients[::-1]).astype(complex)
+
+    def _decay_rates(self) -> ComplexArray:
+        """One root ``kappa`` (``Re >= 0``) of each ``+-`` pair, the one with ``Im <= 0`` first."""
+        u = np.roots(np.array(self.even, dtype=float)[::-1]).astype(complex)
+        kappa = np.sqrt(-(1.0 + u))
+        return kappa[np.argsort(kappa.imag, kind="stable")]
+
+    def arc_basis(
+        self, x: ArrayLike, length: ArrayLike, order: int = 0
+    ) -> tuple[FloatArray, FloatArray]:
+        """Two real solutions of ``L = 0`` symmetric on a free arc, or their derivatives.
+
+        The arc runs over ``0 <= x <= length``; with ``kappa`` the decay rates,
+        ``f = exp(-kappa x) + exp(-kappa (length - x))`` is symmetric about ``length/2`` and
+        stays finite for any ``K`` (each term decays away from its own end).  For complex
+        conjugate rates the basis is ``(Re f, Im f)``; for real or imaginary ones one real ``f``
+        each.  Only for symmetric operators.
+
+        Parameters
+        ----------
+        x : array_like
+            Position along the arc [rad].
+        length : array_like
+            Arc length [rad], broadcasting with ``x``.
+        order : int
+            Derivative order in ``x``.
+
+        Returns
+        -------
+        tuple of ndarray
+            ``(f1^(order)(x), f2^(order)(x))``.
+        """
+        op = self._single()
+        if not op.is_symmetric:
+            raise ParameterError("operator", "with odd derivatives", "symmetric for arc_basis")
+        xs = np.asarray(x, dtype=float)
+        span = np.asarray(length, dtype=float)
+        kappa = op._decay_rates()
+
+        def f(k: complex) -> Any:
+            return (-k) ** order * np.exp(-k * xs) + k**order * np.exp(-k * (span - xs))
+
+        if abs(kappa[0] - np.conj(kappa[1])) <= _CONFLUENT * abs(kappa[0]) and kappa[0].imag:
+            value = f(kappa[0])
+            return value.real, value.imag
+        # real rates give real functions; an imaginary rate i b gives 2 cos(b (x - l/2)) after
+        # the unit-modulus factor exp(i b l/2)
+        return tuple(np.real(f(k) * np.exp(1j * k.imag * 0.5 * span)) for k in kappa)  # type: ignore[return-value]
+
+    def green_function(self, theta: ArrayLike, order: int = 0) -> FloatArray:
+        """Band deflection under a unit line load at ``theta = 0``, or a derivative.
+
+        ``G`` solves ``L[G] = delta(theta)`` on the circle: ``G = (1/2 pi) sum_n
+        exp(i n theta)/Lhat(n)``, evaluated in closed form by residues [3]: for
+        ``0 < theta < 2 pi``
+
+            G^(m)(theta) = -sum_j lambda_j^m exp(lambda_j theta) / (P'(lambda_j)
+            (exp(2 pi lambda_j) - 1)),
+
+        over the characteristic roots ``lambda_j`` of ``P(lambda) = sum_k c_k lambda^k``, each
+        term written in the form that decays.  At the load ``(theta = 0 mod 2 pi)`` the
+        third derivative jumps by ``1/c_4``; the mean of its two sides is returned there.
+
+        Parameters
+        ----------
+        theta : array_like
+            Angle from the load [rad]; any real value (periodic).
+        order : int
+            Derivative order 0-3.
+
+        Examples
+        --------
+        >>> m = np.arange(1, 20001)
+        >>> series = (1 / 337 + 2 * np.sum(1 / ((m * m - 1.0) ** 2 + 336))) / (2 * np.pi)
+        >>> bool(np.isclose(BandOperator(336.0).green_function(0.0), series, rtol=1e-12))
+        True
+        """
+        op = self._single()
+        if not isinstance(order, int | np.integer) or not 0 <= order < op.order:
+            raise ParameterError("order", order, f"an integer from 0 to {op.order - 1}")
+        if op.K <= 0.0:
+            raise ParameterError("K", op.K, "> 0 (the free ring, K = 0, moves rigidly)")
+        t = np.mod(as_float_array("theta", theta), 2.0 * np.pi)
+        roots = op.characteristic_roots()
+        if _confluent(roots):
+            # a double root (e.g. a tension group S = 2 sqrt(K)): the mean of two neighbouring
+            # operators is within the square of the perturbation
+            return 0.5 * (
+                _perturbed(op, 1.0 + 1e-6).green_function(t, order)
+                + _perturbed(op, 1.0 - 1e-6).green_function(t, order)
+            )
+        coefficients = op.derivative_coefficients
+        slope = sum(k * c * roots ** (k - 1) for k, c in enumerate(coefficients) if k)
+        total = np.zeros(t.shape, dtype=complex)
+        for lam, dp in zip(roots, slope, strict=True):
+            if lam.real > 0.0:
+                wave = np.exp(-lam * (2.0 * np.pi - t)) / (1.0 - np.exp(-2.0 * np.pi * lam))
+            else:
+                wave = -np.exp(lam * t) / (1.0 - np.exp(2.0 * np.pi * lam))
+            total -= lam**order * wave / dp
+        out = total.real
+        if order == op.order - 1:  # the jump 1/c_4 at the load: its mean there
+            out = np.where(t == 0.0, out - 0.5 / coefficients[-1], out)
+        return out
+
+    def _single(self) -> BandOperator:
+        if np.ndim(self.K) != 0:
+            raise ParameterError("K", self.K, "a single number for a grid or closed form")
+        return self
+
+
+# ---------------------------------------------------------------------- polynomial helpers
+
+
+def _horner(coefficients: Sequence[Coefficient], x: Any) -> Any:
+    out: Any = np.zeros_like(np.asarray(x, dtype=float)) if not coefficients else 0.0
+    for c in reversed(coefficients):
+        out = out * x + c
+    return out
+
+
+def _horner_apply(u: Callable[[Any], Any], coefficients: Sequence[Coefficient], v: Any) -> Any:
+    """``P(u)[v]`` for an operator ``u`` (a callable), by Horner's rule."""
+    out: Any = 0.0 * v
+    for c in reversed(coefficients):
+        out = u(out) + c * v
+    return out
+
+
+def _add(p: Sequence[Coefficient], q: Sequence[Coefficient]) -> list[Coefficient]:
+    n = max(len(p), len(q))
+    return [(p[i] if i < len(p) else 0.0) + (q[i] if i < len(q) else 0.0) for i in range(n)]
+
+
+def _mul(p: Sequence[Coefficient], q: Sequence[Coefficient]) -> list[Coefficient]:
+    out: list[Coefficient] = [0.0] * (len(p) + len(q) - 1)
+    for i, a in enumerate(p):
+        for j, b in enumerate(q):
+            out[i + j] = out[i + j] + a * b
+    return out
+
+
+def _polynomial_in(
+    u: Sequence[float], coefficients: Sequence[Coefficient], start: Sequence[float]
+) -> list[Coefficient]:
+    """``sum_j coefficients[j] u^j start`` as a polynomial in ``D`` (lists, lowest first)."""
+    total: list[Coefficient] = [0.0]
+    power: list[Coefficient] = list(start)
+    for c in coefficients:
+        total = _add(total, [c * p for p in power])
+        power = _mul(power, u)
+    return total
+
+
+def _centred_sum(a: FloatArray, b: FloatArray) -> FloatArray:
+    """Sum of two centred kernels of odd lengths."""
+    if a.size < b.size:
+        a, b = b, a
+    pad = (a.size - b.size) // 2
+    return a + np.pad(b, pad)
+
+
+def _kernel_polynomial(
+    u: FloatArray, coefficients: Sequence[Coefficient], start: FloatArray
+) -> FloatArray:
+    """Stencil of ``sum_j coefficients[j] u^j start`` (centred kernels, by convolution)."""
+    total = np.zeros(1)
+    power = start
+    for c in coefficients:
+        total = _centred_sum(total, float(c) * power)
+        power = np.convolve(power, u)
+    return total
+
+
+def _confluent(roots: ComplexArray) -> bool:
+    scale = float(np.max(np.abs(roots)))
+    gaps = np.abs(roots[:, None] - roots[None, :]) + np.eye(roots.size) * scale
+    return bool(np.min(gaps) <= _CONFLUENT * scale)
+
+
+def _perturbed(op: BandOperator, factor: float) -> BandOperator:
+    return BandOperator(op.K * factor)

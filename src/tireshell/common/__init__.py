@@ -1,0 +1,1 @@
+"""Input checks, the error they raise and plain-data helpers shared by every layer."""

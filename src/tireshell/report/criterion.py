@@ -1,0 +1,503 @@
+"""The report's patch-end criterion on the flat road, Eq. (16).
+
+Inside the patch the band is held on the road shape (13).  The pressure needed to hold it there
+follows from Eq. (12), ``q(theta) = L[zeta]`` on ``zeta = 1 - cos(theta0) sec(theta)``, and the
+report puts the patch end where ``q`` vanishes (Eq. 16).
+
+The band operator is ``L = E(u)`` with ``u = -d^2/dtheta^2 - 1``
+(:class:`~tireshell.band.operator.BandOperator`), and ``d^2/dtheta^2`` maps powers of
+``s = sec(theta)`` to powers of ``s`` (``(s^n)'' = n (n + 1) s^(n+2) - n^2 s^n``), so
+
+    q = E(-1) - cos(theta0) M(s),        M(s) = E(u)[sec],
+
+a polynomial equation in ``s``.  For Eq. (12), ``E(u) = K + u^2``, ``u[sec] = -2 s^3`` and
+``u^2[sec] = 24 s^5 - 16 s^3``: Eq. (16) is the quintic
+
+    cos(theta0) (24 s^5 - 16 s^3 + K s) = 1 + K.
+
+Writing ``s = 1 + v`` and ``r = H/a = 1 - cos(theta0)`` gives
+
+    Q(v) = (72 + K) v + 192 v^2 + 224 v^3 + 120 v^4 + 24 v^5 = ((8 + K) r - 7) / (1 - r),
+
+whose coefficients are all positive: ``Q`` is increasing and convex on ``v >= 0``, so the root is
+unique, exists exactly when ``(8 + K) r > 7``, and Newton's method started from an upper bound
+converges monotonically.  The threshold deflection below which Eq. (16) has no root is therefore
+
+    H_min / a = 7 / (K + 8):
+
+below it ``q`` is negative everywhere on the shape (13) (even at the centre), the criterion
+predicts no patch, and the band touches the road at one point.
+
+References
+----------
+.. [1] "An Analog for the Static Loading of a Pneumatic Tire", Section IV, Eqs. (12)-(16).
+.. [2] Dekker, T. J., "A floating-point technique for extending the available precision",
+   Numer. Math. 18 (1971) 224-242 (the error-free sums and products of the threshold test).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import dataclass
+from math import comb
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from ..band.geometry import check_theta, check_theta0, shape_derivatives
+from ..band.operator import BandOperator
+from ..common.checks import check_deflection, check_positive, check_range, scalar_or_array
+from ..common.errors import ParameterError
+
+__all__ = [
+    "K_MAX",
+    "PatchEnd",
+    "check_K",
+    "check_deflection_ratio",
+    "flat_road_polynomial",
+    "interior_pressure",
+    "min_deflection",
+    "min_deflection_ratio",
+    "report_patch_end",
+    "report_patch_length",
+    "taylor_at_one",
+]
+
+FloatArray = NDArray[np.float64]
+BoolArray = NDArray[np.bool_]
+
+#: Largest K accepted (a bound on the input range, well past any tire: measured K are in the
+#: hundreds); beyond it the band is in the rigid-foundation limit for all practical purposes.
+K_MAX = 1.0e12
+
+_SPLIT = 134217729.0  # 2**27 + 1, Dekker's splitting constant for double precision
+_NEWTON_MAX_ITERATIONS = 100
+
+
+def check_K(K: ArrayLike) -> FloatArray:
+    """Validate the foundation ratio ``K`` (Eq. 17): finite, ``0 < K <= 1e12``.
+
+    Parameters
+    ----------
+    K : array_like
+        Foundation ratio [-].
+
+    Returns
+    -------
+    ndarray
+        ``K`` as a float array.
+
+    Examples
+    --------
+    >>> float(check_K(336))
+    336.0
+    """
+    k = check_positive("K", K)
+    return check_range("K", k, 0.0, K_MAX, low_open=True)
+
+
+def check_deflection_ratio(ratio: ArrayLike) -> FloatArray:
+    """Validate the deflection ratio ``H/a``: ``0 <= H/a < 1``.
+
+    Parameters
+    ----------
+    ratio : array_like
+        ``H/a`` [-].
+
+    Returns
+    -------
+    ndarray
+        The ratio as a float array.
+
+    Examples
+    --------
+    >>> float(check_deflection_ratio(0.07))
+    0.07
+    """
+    return check_range("deflection_ratio", ratio, 0.0, 1.0, high_open=True)
+
+
+def interior_pressure(theta0: ArrayLike, K: ArrayLike, theta: ArrayLike) -> float | FloatArray:
+    """Pressure holding the band flat, ``q = pbar/alpha^2``: Eq. (12) on the shape (13).
+
+    ``q = L[zeta]`` with ``zeta`` of Eq. (13) and its derivatives (15); positive inward.  Its
+    zero in ``theta`` is the report's patch end, Eq. (16).
+
+    Parameters
+    ----------
+    theta0 : array_like
+        Geometric half-angle [rad] (Eq. 14).
+    K : array_like
+        Foundation ratio ``kbar/alpha^2`` (Eq. 17) [-].
+    theta : array_like
+        Angle from the patch centre [rad], ``|theta| < pi/2``.
+
+    Returns
+    -------
+    float or ndarray
+        ``q`` [-].
+
+    Examples
+    --------
+    At the patch centre ``q = (1 + K)(1 - cos theta0) - 7 cos theta0``:
+
+    >>> t0 = 0.4
+    >>> bool(np.isclose(interior_pressure(t0, 336.0, 0.0), 337 * (1 - np.cos(t0)) - 7 * np.cos(t0)))
+    True
+    """
+    k = check_K(K)
+    t0 = check_theta0(theta0)
+    t = check_theta(theta)
+    jet = shape_derivatives(2.0 * np.sin(0.5 * t0) ** 2, t, 4)  # 1 - cos(theta0) = H/a
+    return scalar_or_array(BandOperator(k).apply_to_jet(jet))
+
+
+def flat_road_polynomial(operator: BandOperator) -> tuple[object, list[object]]:
+    """The pressure (12) on the flat-road shape as a polynomial in ``s = sec(theta)``.
+
+    ``q = E(-1) - cos(theta0) M(s)``; returns ``E(-1)`` and the coefficients of ``M``, lowest
+    power first, each a number or an array broadcasting like ``K`` (see the module docstring).
+
+    Parameters
+    ----------
+    operator : BandOperator
+        A symmetric band operator (``K`` may be an array).
+
+    Returns
+    -------
+    (float or ndarray, list)
+        ``E(-1)`` and the coefficients ``M_n``.
+
+    Examples
+    --------
+    >>> constant, m = flat_road_polynomial(BandOperator(336.0))
+    >>> float(constant), [float(c) for c in m]
+    (337.0, [0.0, 336.0, 0.0, -16.0, 0.0, 24.0])
+    """
+    if not operator.is_symmetric:
+        raise ParameterError("operator", "with odd derivatives", "symmetric on the flat road")
+    powers = _u_powers_of_secant(len(operator.even))
+    terms = [(e, powers[j]) for j, e in enumerate(operator.even) if np.any(np.asarray(e) != 0)]
+    m = [_sum(e * float(p[n]) for e, p in terms if p[n]) for n in range(powers[0].size)]
+    constant = _sum(e * (-1.0) ** j for j, e in enumerate(operator.even))
+    return constant, m
+
+
+def _sum(terms: Iterable[object]) -> object:
+    """Sum of numbers and arrays; 0.0 when empty (keeps scalars scalar)."""
+    total: object = 0.0
+    for t in terms:
+        total = total + t  # type: ignore[operator]
+    return total
+
+
+def _u_powers_of_secant(count: int) -> list[FloatArray]:
+    """``u^j[sec]`` for ``j < count``, as coefficient rows in powers of ``s = sec(theta)``."""
+    length = 2 * count  # u raises the degree by two
+    n = np.arange(length, dtype=float)
+
+    def second(p: FloatArray) -> FloatArray:  # d^2/dtheta^2 of sum p_n s^n
+        out = -(n**2) * p
+        out[2:] += (n * (n + 1.0) * p)[:-2]
+        return out
+
+    first = np.zeros(length)
+    first[1] = 1.0
+    powers = [first]
+    for _ in range(1, count):
+        powers.append(-second(powers[-1]) - powers[-1])
+    return powers
+
+
+def taylor_at_one(m: list[object]) -> list[object]:
+    """Coefficients of ``M(1 + v)`` in ``v`` from those of ``M(s)`` (lowest first).
+
+    Parameters
+    ----------
+    m : list
+        Coefficients of a polynomial in ``s``, numbers or arrays.
+
+    Returns
+    -------
+    list
+        Coefficients of the same polynomial in ``v = s - 1``.
+
+    Examples
+    --------
+    >>> [float(c) for c in taylor_at_one([0.0, 336.0, 0.0, -16.0, 0.0, 24.0])]
+    [344.0, 408.0, 192.0, 224.0, 120.0, 24.0]
+    """
+    degree = len(m)
+    return [_sum(comb(i, j) * m[i] for i in range(j, degree) if np.any(np.asarray(m[i]) != 0))
+            for j in range(degree)]
+
+
+def min_deflection_ratio(K: ArrayLike) -> float | FloatArray:
+    """Deflection ratio below which Eq. (16) has no root: ``H_min/a = 7/(K + 8)``.
+
+    At ``H = H_min`` the pressure (12) needed at the patch centre is zero; below it the
+    pressure is negative everywhere on the shape (13).
+
+    Parameters
+    ----------
+    K : array_like
+        Foundation ratio (Eq. 17) [-].
+
+    Returns
+    -------
+    float or ndarray
+        ``H_min/a`` [-].
+
+    Examples
+    --------
+    >>> min_deflection_ratio(336.0)
+    0.020348837209302327
+    """
+    op = BandOperator(check_K(K))
+    constant, m = flat_road_polynomial(op)
+    at_one = np.asarray(_sum(m), dtype=float)  # M(1)
+    return scalar_or_array((at_one - constant) / at_one)
+
+
+def min_deflection(radius: ArrayLike, K: ArrayLike) -> float | FloatArray:
+    """Threshold deflection ``H_min = 7 a/(K + 8)`` below which Eq. (16) has no root.
+
+    Parameters
+    ----------
+    radius : array_like
+        Band radius ``a`` [m].
+    K : array_like
+        Foundation ratio (Eq. 17) [-].
+
+    Returns
+    -------
+    float or ndarray
+        ``H_min`` [m].
+
+    Examples
+    --------
+    >>> round(min_deflection(0.35, 336.0), 6)
+    0.007122
+    """
+    a = check_positive("radius", radius)
+    return scalar_or_array(a * np.asarray(min_deflection_ratio(K)))
+
+
+# ---------------------------------------------------------------------- error-free arithmetic
+
+
+def _two_sum(a: FloatArray, b: FloatArray) -> tuple[FloatArray, FloatArray]:
+    s = a + b
+    bb = s - a
+    return s, (a - (s - bb)) + (b - bb)
+
+
+def _two_product(a: FloatArray, b: FloatArray) -> tuple[FloatArray, FloatArray]:
+    p = a * b
+    ca, cb = _SPLIT * a, _SPLIT * b
+    ah, bh = ca - (ca - a), cb - (cb - b)
+    al, bl = a - ah, b - bh
+    return p, ((ah * bh - p) + ah * bl + al * bh) + al * bl
+
+
+def _excess_over_threshold(r: FloatArray, op: BandOperator) -> FloatArray:
+    """``r M(1) - (M(1) - E(-1))`` (``(8 + K) r - 7`` for Eq. 12), summed without cancellation.
+
+    ``M`` and ``E(-1)`` are linear in the coefficients ``e_j`` of ``E``; each ``e_j`` adds
+    ``e_j (r A_j - B_j)`` with ``A_j = u^j[sec](1)`` and ``B_j = A_j - (-1)^j`` (small
+    integers; ``B_0 = 0``), and the products and sums are formed error-free.
+    """
+    powers = _u_powers_of_secant(len(op.even))
+    total, error = np.zeros_like(r), np.zeros_like(r)
+    for j, e in enumerate(op.even):
+        if np.ndim(e) == 0 and e == 0.0:
+            continue
+        a_j = float(powers[j].sum())
+        b_j = a_j - (-1.0) ** j
+        p, dp = _two_product(np.broadcast_to(np.asarray(e, dtype=float) * a_j, r.shape), r)
+        total, ds = _two_sum(total, p)
+        error += dp + ds
+        if b_j:
+            total, ds = _two_sum(total, np.broadcast_to(-np.asarray(e, dtype=float) * b_j, r.shape))
+            error += ds
+    return total + error
+
+
+def _solve_v(rhs: FloatArray, q: list[object]) -> FloatArray:
+    """Positive root of ``Q(v) = sum_j q[j] v^j = rhs`` (``q[0] = 0``, all ``q[j] > 0``).
+
+    Each ``q[j]`` is a number or an array aligned with ``rhs``.  Newton's method on a convex
+    increasing function, started right of its root (the linear and the highest term alone
+    reaching ``rhs`` bound the root from above), decreases monotonically onto it; the whole
+    array is stepped in place until the largest relative step is a few ulps.
+    """
+    degree = len(q) - 1
+    top = q[degree]
+    v = np.minimum(rhs / q[1], np.power(rhs / top, 1.0 / degree))  # type: ignore[operator]
+    value, slope = np.empty_like(v), np.empty_like(v)
+    tolerance = 4.0 * np.finfo(float).eps
+    for _ in range(_NEWTON_MAX_ITERATIONS):
+        np.multiply(top, v, out=value)  # type: ignore[call-overload]
+        slope[...] = degree * top  # type: ignore[operator]
+        for j in range(degree - 1, 0, -1):
+            value += q[j]  # type: ignore[misc]
+            value *= v
+            slope *= v
+            slope += j * q[j]  # type: ignore[operator]
+        value -= rhs
+        value /= slope  # the Newton step, >= 0 up to rounding
+        v -= value
+        value /= v
+        if not np.max(value, initial=0.0) > tolerance:
+            return v
+    raise RuntimeError("Eq. (16) Newton iteration did not converge; please report this input")
+
+
+@dataclass(frozen=True)
+class PatchEnd:
+    """Solution of the report's patch-end criterion, Eq. (16).
+
+    Attributes
+    ----------
+    deflection_ratio : float or ndarray
+        ``H/a`` [-].
+    K : float or ndarray
+        Foundation ratio (Eq. 17) [-].
+    theta0 : float or ndarray
+        Geometric half-angle (Eq. 14) [rad].
+    half_angle : float or ndarray
+        Angle of the patch end from the patch centre [rad]; 0 where ``has_patch`` is False.
+    has_patch : bool or ndarray
+        Whether Eq. (16) has a root, i.e. ``H/a > 7/(K + 8)``.
+    """
+
+    deflection_ratio: float | FloatArray
+    K: float | FloatArray
+    theta0: float | FloatArray
+    half_angle: float | FloatArray
+    has_patch: bool | BoolArray
+
+    @property
+    def min_deflection_ratio(self) -> float | FloatArray:
+        """Threshold ``H_min/a = 7/(K + 8)`` below which there is no root [-]."""
+        return min_deflection_ratio(self.K)
+
+    def patch_length(self, radius: ArrayLike) -> float | FloatArray:
+        """Patch length on the road, ``2 a cos(theta0) tan(half_angle)`` [m].
+
+        Parameters
+        ----------
+        radius : array_like
+            Band radius ``a`` [m].
+        """
+        a = check_positive("radius", radius)
+        c0 = 1.0 - np.asarray(self.deflection_ratio)
+        return scalar_or_array(2.0 * a * c0 * np.tan(np.asarray(self.half_angle)))
+
+    def geometric_length(self, radius: ArrayLike) -> float | FloatArray:
+        """Chord of the undeformed circle, ``2 a sin(theta0)`` [m].
+
+        Parameters
+        ----------
+        radius : array_like
+            Band radius ``a`` [m].
+        """
+        a = check_positive("radius", radius)
+        return scalar_or_array(2.0 * a * np.sin(np.asarray(self.theta0)))
+
+    def to_dict(self, radius: float) -> dict[str, object]:
+        """SI JSON of the solution for a band of ``radius`` [m] (unit-suffixed keys)."""
+        a = float(check_positive("radius", radius))
+        return {
+            "radius_m": a,
+            "deflection_m": float(np.asarray(self.deflection_ratio)) * a,
+            "K": float(np.asarray(self.K)),
+            "theta0_rad": float(np.asarray(self.theta0)),
+            "half_angle_rad": float(np.asarray(self.half_angle)),
+            "patch_length_m": float(np.asarray(self.patch_length(a))),
+            "geometric_length_m": float(np.asarray(self.geometric_length(a))),
+            "has_patch": bool(self.has_patch),
+            "min_deflection_m": float(np.asarray(self.min_deflection_ratio)) * a,
+        }
+
+
+def report_patch_end(deflection_ratio: ArrayLike, K: ArrayLike) -> PatchEnd:
+    """Patch end on the flat road by the report's criterion, Eq. (16), vectorised.
+
+    Solves ``q(theta) = 0`` (Eq. 16) for ``theta`` in ``(0, theta0)`` as the quintic in
+    ``sec(theta)`` described in the module docstring; the result is accurate to about 1e-15 rad
+    (absolute) for every valid input.
+
+    Parameters
+    ----------
+    deflection_ratio : array_like
+        ``H/a`` [-], ``0 <= H/a < 1``.
+    K : array_like
+        Foundation ratio ``kbar/alpha^2`` (Eq. 17) [-], broadcast against ``deflection_ratio``.
+
+    Returns
+    -------
+    PatchEnd
+        ``half_angle`` is 0 and ``has_patch`` False where ``H/a <= 7/(K + 8)``.
+
+    Examples
+    --------
+    >>> end = report_patch_end(1.0 / 14.0, 336.0)
+    >>> bool(end.has_patch), round(end.half_angle, 10)
+    (True, 0.2956641974)
+    >>> report_patch_end(0.01, 336.0).has_patch
+    False
+    """
+    r0 = check_deflection_ratio(deflection_ratio)
+    k0 = check_K(K)
+    r, k = (np.array(x, dtype=float) for x in np.broadcast_arrays(r0, k0))
+    op = BandOperator(k)
+    excess = _excess_over_threshold(r, op)
+    has_patch = excess > 0.0
+    v = np.zeros(r.shape)
+    if np.any(has_patch):
+        _, m = flat_road_polynomial(op)
+        q = [row if np.ndim(row) == 0 else np.broadcast_to(row, r.shape)[has_patch]
+             for row in taylor_at_one(m)]
+        v[has_patch] = _solve_v(excess[has_patch] / (1.0 - r[has_patch]), q)
+    # sec(theta) = 1 + v  =>  sin^2(theta/2) = v / (2 (1 + v)), well conditioned at small theta
+    half_angle = 2.0 * np.arcsin(np.sqrt(v / (2.0 * (1.0 + v))))
+    theta0 = 2.0 * np.arcsin(np.sqrt(r / 2.0))
+    return PatchEnd(
+        deflection_ratio=scalar_or_array(r),
+        K=scalar_or_array(k),
+        theta0=scalar_or_array(theta0),
+        half_angle=scalar_or_array(half_angle),
+        has_patch=bool(has_patch) if has_patch.ndim == 0 else has_patch,
+    )
+
+
+def report_patch_length(
+    radius: ArrayLike, deflection: ArrayLike, K: ArrayLike
+) -> float | FloatArray:
+    """Patch length on the flat road by Eq. (16), ``2 a cos(theta0) tan(theta_end)``.
+
+    Zero where the deflection is below the threshold ``7 a/(K + 8)`` (no root).
+
+    Parameters
+    ----------
+    radius : array_like
+        Band radius ``a`` [m].
+    deflection : array_like
+        Tire deflection ``H`` [m], ``0 <= H < a``.
+    K : array_like
+        Foundation ratio (Eq. 17) [-].
+
+    Returns
+    -------
+    float or ndarray
+        Patch length on the road [m].
+
+    Examples
+    --------
+    >>> round(report_patch_length(0.3556, 0.0254, 336.0), 6)
+    0.201152
+    """
+    a = check_positive("radius", radius)
+    h = check_deflection("deflection", deflection, a)
+    return report_patch_end(h / a, K).patch_length(a)
