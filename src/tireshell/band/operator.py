@@ -48,7 +48,7 @@ from numpy.typing import ArrayLike, NDArray
 from ..common.checks import as_float_array, check_nonnegative
 from ..common.errors import ParameterError
 
-__all__ = ["BandOperator"]
+__all__ = ["BandOperator", "periodic_convolve"]
 
 FloatArray = NDArray[np.float64]
 ComplexArray = NDArray[np.complex128]
@@ -194,6 +194,25 @@ class BandOperator:
         u = (4.0 / h**2) * np.sin(0.5 * m * h) ** 2 - 1.0
         return op._evaluate(u, np.sin(m * h) / h)
 
+    @staticmethod
+    def difference_kernels(spacing: float) -> tuple[FloatArray, FloatArray]:
+        """The 3-point kernels of the difference form: ``u_h`` and ``d/dtheta``.
+
+        ``u_h v = -(v_{i+1} - 2 v_i + v_{i-1})/h^2 - v_i`` (the discrete ``u = -d^2 - 1``) and
+        ``(v_{i+1} - v_{i-1})/(2h)``, as weights of the offsets ``-1, 0, 1``.  Every difference
+        form of ``L`` (stencil, Horner application, the second-order system of the contact
+        solver) is built from these two.
+
+        Examples
+        --------
+        >>> u, d = BandOperator.difference_kernels(1.0)
+        >>> u.tolist(), d.tolist()
+        ([-1.0, 1.0, -1.0], [-0.5, 0.0, 0.5])
+        """
+        h = float(spacing)
+        u = np.array([-1.0, 2.0, -1.0]) / h**2 - np.array([0.0, 1.0, 0.0])
+        return u, np.array([-0.5, 0.0, 0.5]) / h
+
     def stencil(self, spacing: float) -> FloatArray:
         """Weights ``w_j`` of the difference form, ``(L_h v)_i = sum_j w_j v_{i+j}``.
 
@@ -204,21 +223,19 @@ class BandOperator:
         >>> BandOperator(0.0).stencil(1.0)
         array([ 1., -2.,  3., -2.,  1.])
         """
-        h = float(spacing)
         op = self._single()
-        u = np.array([-1.0, 2.0, -1.0]) / h**2 - np.array([0.0, 1.0, 0.0])  # -delta^2/h^2 - 1
+        u, d = self.difference_kernels(spacing)
         weights = _kernel_polynomial(u, op.even, np.array([1.0]))
         if not op.is_symmetric:
-            central = np.array([-0.5, 0.0, 0.5]) / h
-            weights = _centred_sum(weights, _kernel_polynomial(u, op.odd, central))
+            weights = _centred_sum(weights, _kernel_polynomial(u, op.odd, d))
         return weights
 
     def apply_stencil(self, values: ArrayLike, spacing: float) -> FloatArray:
         """``L_h[values]`` on a periodic grid of step ``spacing`` (last axis).
 
-        By :meth:`act` with the second difference: nested application (``K v + u_h[u_h[v]]``
-        for Eq. 12) keeps the rounding of the factored symbol instead of summing weights of
-        size ``1/h^4``.
+        By :meth:`act` with the kernels of :meth:`difference_kernels`: nested application
+        (``K v + u_h[u_h[v]]`` for Eq. 12) keeps the rounding of the factored symbol instead of
+        summing weights of size ``1/h^4``.
 
         Examples
         --------
@@ -229,15 +246,12 @@ class BandOperator:
         True
         """
         v = as_float_array("values", values)
-        h = float(spacing)
-
-        def second(x: FloatArray) -> FloatArray:
-            return (np.roll(x, -1, axis=-1) - 2.0 * x + np.roll(x, 1, axis=-1)) / h**2
-
-        def first(x: FloatArray) -> FloatArray:
-            return (np.roll(x, -1, axis=-1) - np.roll(x, 1, axis=-1)) / (2.0 * h)
-
-        return self._single().act(v, second, first)
+        u, d = self.difference_kernels(spacing)
+        # act() applies u = -d^2 - 1 as -second(x) - x: pass the kernel's d^2 part
+        second = -(u + np.array([0.0, 1.0, 0.0]))
+        return self._single().act(
+            v, lambda x: periodic_convolve(x, second), lambda x: periodic_convolve(x, d)
+        )
 
     def act(
         self,
@@ -424,6 +438,22 @@ class BandOperator:
 
 
 # ---------------------------------------------------------------------- polynomial helpers
+
+
+def periodic_convolve(values: FloatArray, kernel: FloatArray) -> FloatArray:
+    """``sum_j kernel[j] values[i + j - q]`` on a periodic last axis (a centred kernel).
+
+    Examples
+    --------
+    >>> periodic_convolve(np.array([1.0, 2.0, 3.0, 4.0]), np.array([0.0, 0.0, 1.0]))
+    array([2., 3., 4., 1.])
+    """
+    reach = (kernel.size - 1) // 2
+    out = np.zeros_like(values)
+    for j, weight in enumerate(kernel):
+        if weight:
+            out = out + weight * np.roll(values, reach - j, axis=-1)
+    return out
 
 
 def _horner(coefficients: Sequence[Coefficient], x: Any) -> Any:

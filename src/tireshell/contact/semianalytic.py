@@ -4,11 +4,11 @@ For the flat road and the drum the solution is symmetric about ``theta = 0`` and
 forms:
 
 * **Point contact.**  A line load ``P`` at ``theta = 0``: ``zeta = P G(theta)`` with ``G`` the
-  ring's Green's function (:func:`tireshell.ring.green_function`) and ``P = g(0)/G(0)``.  Valid
+  ring's Green's function (:meth:`tireshell.band.operator.BandOperator.green_function`) and ``P = g(0)/G(0)``.  Valid
   while the band stays off the surface near the load, ``P G''(0) >= g''(0)``.
 * **Patch** ``|theta| <= beta``.  Inside, the band lies on the surface (``zeta = g``) under the
   distributed pressure ``q = L[g]``; outside it is free (``L[zeta] = 0``), given in closed form by
-  :func:`tireshell.ring.free_arc_basis`.  At the edge ``zeta``, ``zeta'`` and ``zeta''`` are
+  :meth:`tireshell.band.operator.BandOperator.arc_basis`.  At the edge ``zeta``, ``zeta'`` and ``zeta''`` are
   continuous (no concentrated moment), which fixes the two free constants and ``beta``; the jump
   of ``zeta'''`` is the edge line load ``P = zeta'''(beta+) - g'''(beta)``.
 
@@ -26,16 +26,11 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.optimize import brentq
 
-from .contact import (
-    ContactSolution,
-    ContactSolverError,
-    LineLoad,
-    _holding_pressure,
-    intersection_half_angle,
-    road_zones,
-)
-from .ring import free_arc_basis, green_function
-from .surfaces import Surface
+from .criterion import holding_pressure
+from .intersection import intersection_half_angle
+from .solution import ContactProblem, ContactSolution, ContactSolverError, LineLoad
+
+__all__ = ["OUTPUT_POINTS", "curvature_mismatch", "solve_semianalytic"]
 
 FloatArray = NDArray[np.float64]
 
@@ -46,70 +41,104 @@ _QUADRATURE = np.polynomial.legendre.leggauss(64)
 
 
 def _matched_arc(
-    surface: Surface, beta: FloatArray, a: float, h: float, K: float
+    problem: ContactProblem, beta: FloatArray
 ) -> tuple[FloatArray, FloatArray, FloatArray]:
     """Surface jets at ``beta``, and constants and lengths of the free arcs matched there.
 
     The free arc (``L[zeta] = 0`` on ``beta <= theta <= 2 pi - beta``) is fitted to ``g`` and
     ``g'`` at ``beta`` by Cramer's rule; vectorised over ``beta``.
     """
-    g = surface.jet(beta, a, h, 4)
+    g = problem.surface.jet(problem.radius, problem.deflection, beta, problem.operator.order)
     length = 2.0 * (np.pi - beta)
-    v1, v2 = free_arc_basis(0.0, length, K, 0)
-    s1, s2 = free_arc_basis(0.0, length, K, 1)
+    v1, v2 = problem.operator.arc_basis(0.0, length, 0)
+    s1, s2 = problem.operator.arc_basis(0.0, length, 1)
     det = v1 * s2 - v2 * s1
     c = np.stack([(g[0] * s2 - v2 * g[1]) / det, (v1 * g[1] - g[0] * s1) / det])
     return g, c, length
 
 
 def _free_derivative(
-    c: FloatArray, length: FloatArray | float, K: float, x: FloatArray | float, order: int
+    problem: ContactProblem,
+    c: FloatArray,
+    length: FloatArray | float,
+    x: FloatArray | float,
+    order: int,
 ) -> FloatArray:
-    f1, f2 = free_arc_basis(x, length, K, order)
+    f1, f2 = problem.operator.arc_basis(x, length, order)
     return c[0] * f1 + c[1] * f2
 
 
-def curvature_mismatch(
-    surface: Surface, beta: FloatArray | float, a: float, h: float, K: float
-) -> FloatArray:
-    """``zeta''(beta+) - g''(beta)`` of the free arc matched in value and slope at ``beta``."""
+def curvature_mismatch(problem: ContactProblem, beta: FloatArray | float) -> FloatArray:
+    """``zeta''(beta+) - g''(beta)`` of the free arc matched in value and slope at ``beta``.
+
+    Parameters
+    ----------
+    problem : ContactProblem
+        On a smooth symmetric surface.
+    beta : float or ndarray
+        Candidate patch half-angles [rad].
+
+    Returns
+    -------
+    ndarray
+        The mismatch [-]; the patch edge is its first root.
+    """
     b = np.asarray(beta, dtype=float)
-    g, c, length = _matched_arc(surface, b, a, h, K)
-    return _free_derivative(c, length, K, 0.0, 2) - g[2]
+    g, c, length = _matched_arc(problem, b)
+    return _free_derivative(problem, c, length, 0.0, 2) - g[2]
 
 
-def solve_semianalytic(surface: Surface, a: float, h: float, K: float) -> ContactSolution:
-    """Semi-analytic solution for a symmetric smooth surface (flat road, drum)."""
-    if not surface.symmetric_smooth:
-        raise ContactSolverError(f"no semi-analytic solution for {type(surface).__name__}")
+def solve_semianalytic(problem: ContactProblem) -> ContactSolution:
+    """Semi-analytic solution for a symmetric smooth surface (flat road, drum).
+
+    Parameters
+    ----------
+    problem : ContactProblem
+        On a smooth symmetric surface, with a symmetric band operator.
+
+    Returns
+    -------
+    ContactSolution
+        Checked against the contact conditions.
+
+    Raises
+    ------
+    ContactSolverError
+        When the closed form does not cover the contact set (the caller falls back to the
+        discretised solution).
+    """
+    if not problem.surface.symmetric_smooth:
+        raise ContactSolverError(
+            f"no semi-analytic solution for {type(problem.surface).__name__}"
+        )
     theta = np.linspace(-np.pi, np.pi, OUTPUT_POINTS, endpoint=False)
-    g0 = surface.jet(np.array(0.0), a, h, 2)
+    g0 = problem.surface.jet(problem.radius, problem.deflection, np.array(0.0), 2)
+    op = problem.operator
     if g0[0] <= 0.0:
-        return _no_contact(surface, a, h, K, theta)
-    point_load = float(g0[0] / green_function(0.0, K))
-    if point_load * float(green_function(0.0, K, 2)) >= g0[2]:
-        return _point(surface, a, h, K, theta, point_load)
-    beta = _edge_angle(surface, a, h, K)
-    return _patch(surface, a, h, K, theta, beta)
+        return ContactSolution.build(problem, "exact", theta=theta, zeta=np.zeros_like(theta))
+    point_load = float(g0[0] / op.green_function(0.0))
+    if point_load * float(op.green_function(0.0, 2)) >= g0[2]:
+        return _point(problem, theta, point_load)
+    return _patch(problem, theta, _edge_angle(problem))
 
 
-def _edge_angle(surface: Surface, a: float, h: float, K: float) -> float:
+def _edge_angle(problem: ContactProblem) -> float:
     """Patch half-angle: first root of the curvature mismatch inside the intersection."""
-    edge = intersection_half_angle(surface, a, h)
+    edge = intersection_half_angle(problem.surface, problem.radius, problem.deflection)
     betas = edge * np.concatenate(([1e-9], np.linspace(0.0, 1.0, 65)[1:]))
-    mismatch = curvature_mismatch(surface, betas, a, h, K)
+    mismatch = curvature_mismatch(problem, betas)
     crossing = np.flatnonzero((mismatch[:-1] < 0.0) & (mismatch[1:] >= 0.0))
     if crossing.size == 0:
         raise ContactSolverError("no patch edge satisfies the matching conditions")
     lo, hi = betas[crossing[0]], betas[crossing[0] + 1]
     # one more vectorised pass narrows the bracket 64-fold before Brent's method
     fine = np.linspace(lo, hi, 65)
-    mismatch = curvature_mismatch(surface, fine, a, h, K)
+    mismatch = curvature_mismatch(problem, fine)
     i = int(np.flatnonzero((mismatch[:-1] < 0.0) & (mismatch[1:] >= 0.0))[0])
     lo, hi = fine[i], fine[i + 1]
     return float(
         brentq(
-            lambda b: float(curvature_mismatch(surface, b, a, h, K)),
+            lambda b: float(curvature_mismatch(problem, b)),
             lo,
             hi,
             xtol=1e-14,
@@ -119,8 +148,8 @@ def _edge_angle(surface: Surface, a: float, h: float, K: float) -> float:
 
 
 def _band(
+    problem: ContactProblem,
     gap: FloatArray,
-    K: float,
     theta: FloatArray,
     beta: float,
     c: FloatArray,
@@ -130,87 +159,48 @@ def _band(
     zeta = np.empty_like(theta)
     zeta[inside] = gap[inside]
     x = np.mod(theta[~inside] - beta, 2.0 * np.pi)
-    zeta[~inside] = _free_derivative(c, length, K, x, 0)
+    zeta[~inside] = _free_derivative(problem, c, length, x, 0)
     return zeta
 
 
-def _patch(
-    surface: Surface, a: float, h: float, K: float, theta: FloatArray, beta: float
-) -> ContactSolution:
-    g, c, length = _matched_arc(surface, np.asarray(beta), a, h, K)
-    edge_load = float(_free_derivative(c, length, K, 0.0, 3)) - float(g[3])
+def _patch(problem: ContactProblem, theta: FloatArray, beta: float) -> ContactSolution:
+    g, c, length = _matched_arc(problem, np.asarray(beta))
+    edge_load = float(_free_derivative(problem, c, length, 0.0, 3)) - float(g[3])
     q_theta = np.linspace(-beta, beta, _PRESSURE_POINTS)
-    q = _holding_pressure(surface, q_theta, a, h, K)
+    q = holding_pressure(problem, q_theta)
     x, w = _QUADRATURE
     distributed = beta * float(
-        np.sum(w * _holding_pressure(surface, beta * x, a, h, K) * np.cos(beta * x))
+        np.sum(w * holding_pressure(problem, beta * x) * np.cos(beta * x))
     )
     load = distributed + 2.0 * edge_load * np.cos(beta)
-    gap = surface._gap(theta, a, h)
-    zeta = _band(gap, K, theta, beta, c, length)
+    gap = problem.gap(theta)
+    zeta = _band(problem, gap, theta, beta, c, length)
     _check(gap, zeta, min(edge_load, float(q.min())), "patch")
-    zones = [(-beta, beta)]
-    return ContactSolution(
-        method="exact",
-        regime="patch",
-        zones=zones,
-        zones_road=road_zones(surface, zones, a, h),
+    return ContactSolution.build(
+        problem,
+        "exact",
+        theta=theta,
+        zeta=zeta,
+        zones=[(-beta, beta)],
         line_loads=[LineLoad(-beta, edge_load), LineLoad(beta, edge_load)],
         pressure_theta=q_theta,
         pressure=q,
-        theta=theta,
-        zeta=zeta,
-        load_parameter=float(load),
-        horizontal_load_parameter=0.0,
-        radius=a,
-        deflection=h,
-        K=K,
+        loads=(float(load), 0.0),
         diagnostics={"distributed_load": distributed, "edge_line_load": edge_load},
     )
 
 
-def _point(
-    surface: Surface, a: float, h: float, K: float, theta: FloatArray, load: float
-) -> ContactSolution:
-    zeta = load * green_function(theta, K)
-    _check(surface._gap(theta, a, h), zeta, load, "point")
-    zones = [(0.0, 0.0)]
-    return ContactSolution(
-        method="exact",
-        regime="point",
-        zones=zones,
-        zones_road=road_zones(surface, zones, a, h),
-        line_loads=[LineLoad(0.0, load)],
-        pressure_theta=np.zeros(0),
-        pressure=np.zeros(0),
+def _point(problem: ContactProblem, theta: FloatArray, load: float) -> ContactSolution:
+    zeta = load * problem.operator.green_function(theta)
+    _check(problem.gap(theta), zeta, load, "point")
+    return ContactSolution.build(
+        problem,
+        "exact",
         theta=theta,
         zeta=zeta,
-        load_parameter=load,
-        horizontal_load_parameter=0.0,
-        radius=a,
-        deflection=h,
-        K=K,
-    )
-
-
-def _no_contact(
-    surface: Surface, a: float, h: float, K: float, theta: FloatArray
-) -> ContactSolution:
-    return ContactSolution(
-        method="exact",
-        regime="none",
-        zones=[],
-        zones_road=[],
-        line_loads=[],
-        pressure_theta=np.zeros(0),
-        pressure=np.zeros(0),
-        theta=theta,
-        zeta=np.zeros_like(theta),
-        load_parameter=0.0,
-        horizontal_load_parameter=0.0,
-        radius=a,
-        deflection=h,
-        K=K,
+        zones=[(0.0, 0.0)],
+        line_loads=[LineLoad(0.0, load)],
+        loads=(load, 0.0),
     )
 
 

@@ -23,26 +23,37 @@ References
 from __future__ import annotations
 
 import math
-import os
 from abc import ABC, abstractmethod
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ._validation import (
-    ParameterError,
+from ..band.geometry import shape_derivatives
+from ..common.checks import (
     as_float_array,
     check_deflection,
     check_positive,
     check_scalar_positive,
 )
-from .geometry import shape_derivatives
+from ..common.errors import ParameterError
+from .jets import jet_cos_sin, jet_div, jet_mul, jet_sqrt, jet_to_derivatives
+from .rays import ray_polyline_distance
+
+__all__ = [
+    "Cleat",
+    "Drum",
+    "FlatRoad",
+    "Profile",
+    "Surface",
+    "check_setting",
+    "surface_point",
+]
 
 FloatArray = NDArray[np.float64]
 
 
-def _check_setting(radius: float, deflection: float) -> tuple[float, float]:
+def check_setting(radius: float, deflection: float) -> tuple[float, float]:
     """Scalar band radius and deflection, checked (``0 <= H < a``)."""
     a = float(check_scalar_positive("radius", radius))
     return a, float(check_deflection("deflection", deflection, a))
@@ -55,36 +66,36 @@ class Surface(ABC):
     symmetric_smooth: bool = False
 
     @abstractmethod
-    def distance(self, theta: FloatArray, radius: float, deflection: float) -> FloatArray:
+    def distance(self, radius: float, deflection: float, theta: FloatArray) -> FloatArray:
         """Distance ``s`` [m] from the axle to the surface along each ray; ``inf`` if missed."""
 
-    def gap(self, theta: ArrayLike, radius: float, deflection: float) -> FloatArray:
+    def gap(self, radius: float, deflection: float, theta: ArrayLike) -> FloatArray:
         """Gap function ``g = 1 - s/a`` [-]; ``-inf`` where the ray misses the surface.
 
         Examples
         --------
-        >>> float(FlatRoad().gap(0.0, 0.35, 0.02) * 0.35)
+        >>> float(FlatRoad().gap(0.35, 0.02, 0.0) * 0.35)
         0.02
         """
-        a, h = _check_setting(radius, deflection)
+        a, h = check_setting(radius, deflection)
         self.validate(a, h)
-        return self._gap(as_float_array("theta", theta), a, h)
+        return self.gap_values(a, h, as_float_array("theta", theta))
 
-    def _gap(self, theta: FloatArray, radius: float, deflection: float) -> FloatArray:
+    def gap_values(self, radius: float, deflection: float, theta: FloatArray) -> FloatArray:
         """:meth:`gap` without the checks (solvers call it on validated input)."""
-        return 1.0 - self.distance(theta, radius, deflection) / radius
+        return 1.0 - self.distance(radius, deflection, theta) / radius
 
     def intersection_half_angle(self, radius: float, deflection: float) -> float | None:
         """Half-angle where the undeformed circle leaves a symmetric surface, if known [rad]."""
         return None
 
-    def pieces(self, theta: FloatArray, radius: float, deflection: float) -> NDArray[np.intp]:
+    def pieces(self, radius: float, deflection: float, theta: FloatArray) -> NDArray[np.intp]:
         """Index of the smooth piece of the surface each ray meets (-1 where it misses).
 
         ``g`` is smooth along rays that meet the same piece; the report's criterion, which
         needs four derivatives of ``g``, is evaluated only there.
         """
-        hit = np.isfinite(self.distance(theta, radius, deflection))
+        hit = np.isfinite(self.distance(radius, deflection, theta))
         return np.where(hit, 0, -1)
 
     def validate(self, radius: float, deflection: float) -> None:  # noqa: B027 (optional hook)
@@ -94,57 +105,12 @@ class Surface(ABC):
         """Surface height above the level road at road position ``x`` [m] (for plots)."""
         return np.zeros_like(as_float_array("x", x))
 
-    def jet(self, theta: FloatArray, radius: float, deflection: float, order: int) -> FloatArray:
+    def jet(self, radius: float, deflection: float, theta: FloatArray, order: int) -> FloatArray:
         """``g`` and its ``theta``-derivatives up to ``order``, shape ``(order + 1, *theta)``.
 
         Only for :attr:`symmetric_smooth` surfaces.
         """
         raise ParameterError("surface", type(self).__name__, "a flat road or a drum for this")
-
-
-# ----------------------------------------------------------------------------- Taylor jets
-#
-# A jet holds the Taylor coefficients c_k (k = 0..n) of a function at a point; arithmetic on
-# jets gives exact derivatives g^(k) = k! c_k.  Enough for the closed-form surfaces.
-
-
-def _jet_mul(x: FloatArray, y: FloatArray) -> FloatArray:
-    out = np.zeros(np.broadcast_shapes(x.shape, y.shape))
-    for k in range(len(out)):
-        out[k] = sum((x[j] * y[k - j] for j in range(k + 1)), np.zeros(out.shape[1:]))
-    return out
-
-
-def _jet_sqrt(x: FloatArray) -> FloatArray:
-    y = np.zeros_like(x)
-    y[0] = np.sqrt(x[0])
-    for k in range(1, len(x)):
-        y[k] = (x[k] - sum((y[j] * y[k - j] for j in range(1, k)), np.zeros(x.shape[1:]))) / (
-            2.0 * y[0]
-        )
-    return y
-
-
-def _jet_div(x: FloatArray, y: FloatArray) -> FloatArray:
-    z = np.zeros(np.broadcast_shapes(x.shape, y.shape))
-    for k in range(len(z)):
-        z[k] = (x[k] - sum((z[j] * y[k - j] for j in range(k)), np.zeros(z.shape[1:]))) / y[0]
-    return z
-
-
-def _jet_cos_sin(theta: FloatArray, order: int) -> tuple[FloatArray, FloatArray]:
-    c, s = np.cos(theta), np.sin(theta)
-    cycle_c = [c, -s, -c, s]
-    cycle_s = [s, c, -s, -c]
-    fact = [math.factorial(k) for k in range(order + 1)]
-    jc = np.stack([cycle_c[k % 4] / fact[k] for k in range(order + 1)])
-    js = np.stack([cycle_s[k % 4] / fact[k] for k in range(order + 1)])
-    return jc, js
-
-
-def _jet_to_derivatives(jet: FloatArray) -> FloatArray:
-    fact = np.array([math.factorial(k) for k in range(jet.shape[0])], dtype=float)
-    return jet * fact.reshape((-1,) + (1,) * (jet.ndim - 1))
 
 
 # ----------------------------------------------------------------------------- surfaces
@@ -156,7 +122,7 @@ class FlatRoad(Surface):
 
     Examples
     --------
-    >>> g = FlatRoad().gap([0.0, 0.1, 2.0], 1.0, 0.1)
+    >>> g = FlatRoad().gap(1.0, 0.1, [0.0, 0.1, 2.0])
     >>> [round(float(v), 6) for v in g[:2]], bool(np.isneginf(g[2]))
     ([0.1, 0.095481], True)
     """
@@ -167,23 +133,23 @@ class FlatRoad(Surface):
         """``theta0`` of Eq. (14)."""
         return 2.0 * math.asin(math.sqrt(deflection / (2.0 * radius)))
 
-    def _gap(self, theta: FloatArray, radius: float, deflection: float) -> FloatArray:
+    def gap_values(self, radius: float, deflection: float, theta: FloatArray) -> FloatArray:
         # ((1 - c0) - (1 - cos)) / cos with 1 - cos = 2 sin^2(theta/2): no cancellation
         c = np.cos(theta)
         with np.errstate(divide="ignore", invalid="ignore"):
             g = (deflection / radius - 2.0 * np.sin(0.5 * theta) ** 2) / c
         return np.where(c > 0.0, g, -np.inf)
 
-    def distance(self, theta: FloatArray, radius: float, deflection: float) -> FloatArray:
+    def distance(self, radius: float, deflection: float, theta: FloatArray) -> FloatArray:
         c = np.cos(theta)
         with np.errstate(divide="ignore"):
             return np.where(c > 0.0, (radius - deflection) / np.where(c > 0, c, 1.0), np.inf)
 
-    def jet(self, theta: FloatArray, radius: float, deflection: float, order: int) -> FloatArray:
+    def jet(self, radius: float, deflection: float, theta: FloatArray, order: int) -> FloatArray:
         # the closed forms of Eqs. (13) and (15)
         if order > 4:
             raise ParameterError("order", order, "<= 4 for the flat road")
-        return shape_derivatives(theta, deflection / radius, order)
+        return shape_derivatives(deflection / radius, theta, order)
 
 
 @dataclass(frozen=True)
@@ -195,7 +161,7 @@ class Drum(Surface):
 
     Examples
     --------
-    >>> round(float(Drum(1.0).gap(0.0, 0.3, 0.01)[()]), 12)
+    >>> round(float(Drum(1.0).gap(0.3, 0.01, 0.0)[()]), 12)
     0.033333333333
     """
 
@@ -221,7 +187,7 @@ class Drum(Surface):
         cosine = (radius**2 + (radius - deflection) * (d + self.radius)) / (2.0 * radius * d)
         return math.acos(min(1.0, cosine))
 
-    def distance(self, theta: FloatArray, radius: float, deflection: float) -> FloatArray:
+    def distance(self, radius: float, deflection: float, theta: FloatArray) -> FloatArray:
         d = radius - deflection + self.radius  # axle to drum centre
         disc = self.radius**2 - (d * np.sin(theta)) ** 2
         hit = (disc >= 0.0) & (np.cos(theta) > 0.0)
@@ -232,57 +198,17 @@ class Drum(Surface):
             s = (radius - deflection) * (d + self.radius) / (d * np.cos(theta) + root)
         return np.where(hit, s, np.inf)
 
-    def jet(self, theta: FloatArray, radius: float, deflection: float, order: int) -> FloatArray:
+    def jet(self, radius: float, deflection: float, theta: FloatArray, order: int) -> FloatArray:
         d = radius - deflection + self.radius
-        jc, js = _jet_cos_sin(np.asarray(theta, dtype=float), order)
-        inner = -_jet_mul(d * js, d * js)
+        jc, js = jet_cos_sin(np.asarray(theta, dtype=float), order)
+        inner = -jet_mul(d * js, d * js)
         inner[0] += self.radius**2
         numerator = np.zeros_like(jc)
         numerator[0] = (radius - deflection) * (d + self.radius)
-        s = _jet_div(numerator, d * jc + _jet_sqrt(inner))
+        s = jet_div(numerator, d * jc + jet_sqrt(inner))
         jet = -s / radius
         jet[0] += 1.0
-        return _jet_to_derivatives(jet)
-
-
-def _ray_polyline_distance(
-    theta: FloatArray, px: FloatArray, py: FloatArray, segments: bool = False
-) -> FloatArray:
-    """Nearest distance along rays ``(sin t, -cos t)`` to a polyline below the axle; ``inf``
-    if missed.  With ``segments``, the index of the segment hit instead (-1 if none).
-
-    Each segment is intersected only with the rays inside the angle it subtends at the axle
-    (found by a sorted search), so the cost grows with rays plus segments, not their product.
-    """
-    t = np.asarray(theta, dtype=float)
-    flat = np.mod(t.ravel() + np.pi, 2.0 * np.pi) - np.pi
-    order = np.argsort(flat)
-    sorted_t = flat[order]
-    phi = np.arctan2(px, -py)  # angle of each vertex from the downward vertical
-    lo = np.searchsorted(sorted_t, np.minimum(phi[:-1], phi[1:]), side="left")
-    hi = np.searchsorted(sorted_t, np.maximum(phi[:-1], phi[1:]), side="right")
-    counts = hi - lo
-    segment = np.repeat(np.arange(px.size - 1), counts)
-    starts = np.repeat(lo - np.concatenate(([0], np.cumsum(counts)[:-1])), counts)
-    ray = order[np.arange(segment.size) + starts]
-    dx, dy = np.sin(flat[ray]), -np.cos(flat[ray])
-    x1, y1 = px[segment], py[segment]
-    ex, ey = px[segment + 1] - x1, py[segment + 1] - y1
-    # s d = P1 + u E  =>  [d, -E] [s, u]^T = P1
-    det = ex * dy - ey * dx
-    with np.errstate(divide="ignore", invalid="ignore"):
-        s = (ex * y1 - ey * x1) / det
-        u = (dx * y1 - dy * x1) / det
-    tol = 1e-12
-    ok = (det != 0.0) & (u >= -tol) & (u <= 1.0 + tol) & (s > 0.0)
-    out = np.full(flat.size, np.inf)
-    np.minimum.at(out, ray[ok], s[ok])
-    if segments:
-        hit = np.full(flat.size, -1.0)
-        nearest = ok & (s == out[ray])
-        hit[ray[nearest]] = segment[nearest]
-        return hit.reshape(t.shape)
-    return out.reshape(t.shape)
+        return jet_to_derivatives(jet)
 
 
 @dataclass(frozen=True)
@@ -296,7 +222,7 @@ class Cleat(Surface):
     Examples
     --------
     >>> cleat = Cleat(height=0.01, width=0.02, position=0.0)
-    >>> round(float(cleat.gap(0.0, 0.3, 0.0)[()]), 12)
+    >>> round(float(cleat.gap(0.3, 0.0, 0.0)[()]), 12)
     0.033333333333
     """
 
@@ -336,23 +262,23 @@ class Cleat(Surface):
         inside = np.abs(u) <= half
         return np.where(inside, np.sqrt(np.maximum(rho**2 - u**2, 0.0)) - (rho - self.height), 0.0)
 
-    def distance(self, theta: FloatArray, radius: float, deflection: float) -> FloatArray:
-        road = FlatRoad().distance(theta, radius, deflection)
+    def distance(self, radius: float, deflection: float, theta: FloatArray) -> FloatArray:
+        road = FlatRoad().distance(radius, deflection, theta)
         base = -(radius - deflection)
         if self.shape == "rect":
-            bump = _ray_polyline_distance(theta, *self._outline(base))
+            bump = ray_polyline_distance(theta, *self._outline(base))
         else:
             bump = self._arc_distance(theta, base)
         return np.minimum(road, bump)
 
-    def pieces(self, theta: FloatArray, radius: float, deflection: float) -> NDArray[np.intp]:
+    def pieces(self, radius: float, deflection: float, theta: FloatArray) -> NDArray[np.intp]:
         """0 for the road, 1-3 for the walls and top of a rectangular cleat, 1 for a round one."""
-        road = FlatRoad().distance(theta, radius, deflection)
+        road = FlatRoad().distance(radius, deflection, theta)
         base = -(radius - deflection)
         if self.shape == "rect":
             px, py = self._outline(base)
-            bump = _ray_polyline_distance(theta, px, py)
-            part = _ray_polyline_distance(theta, px, py, segments=True).astype(np.intp) + 1
+            bump = ray_polyline_distance(theta, px, py)
+            part = ray_polyline_distance(theta, px, py, segments=True).astype(np.intp) + 1
         else:
             bump = self._arc_distance(theta, base)
             part = np.ones(np.shape(theta), dtype=np.intp)
@@ -392,7 +318,7 @@ class Profile(Surface):
     Examples
     --------
     >>> p = Profile([-0.5, 0.5], [0.0, 0.0])
-    >>> bool(np.isclose(p.gap(0.0, 0.3, 0.01)[()], FlatRoad().gap(0.0, 0.3, 0.01)[()]))
+    >>> bool(np.isclose(p.gap(0.3, 0.01, 0.0)[()], FlatRoad().gap(0.3, 0.01, 0.0)[()]))
     True
     """
 
@@ -418,14 +344,6 @@ class Profile(Surface):
     def __repr__(self) -> str:
         return f"Profile({self.x.size} points, x in [{self.x[0]:g}, {self.x[-1]:g}] m)"
 
-    @classmethod
-    def from_csv(cls, path: str | os.PathLike[str]) -> Profile:
-        """Read a profile CSV with columns ``x [unit]`` and ``elevation [unit]``."""
-        from .tables import read_table
-
-        cols = read_table(path, {"x": "length", "elevation": "length"})
-        return cls(cols["x"], cols["elevation"])
-
     def validate(self, radius: float, deflection: float) -> None:
         top = float(self.elevation_m.max())
         if top >= radius - deflection:
@@ -446,17 +364,17 @@ class Profile(Surface):
     def elevation(self, x: ArrayLike) -> FloatArray:
         return np.interp(as_float_array("x", x), self.x, self.elevation_m)
 
-    def distance(self, theta: FloatArray, radius: float, deflection: float) -> FloatArray:
+    def distance(self, radius: float, deflection: float, theta: FloatArray) -> FloatArray:
         base = -(radius - deflection)
-        return _ray_polyline_distance(theta, self.x, base + self.elevation_m)
+        return ray_polyline_distance(theta, self.x, base + self.elevation_m)
 
-    def pieces(self, theta: FloatArray, radius: float, deflection: float) -> NDArray[np.intp]:
+    def pieces(self, radius: float, deflection: float, theta: FloatArray) -> NDArray[np.intp]:
         """Index of the straight stretch of the profile each ray meets.
 
         Consecutive collinear segments form one stretch; every real kink starts a new one.
         """
         base = -(radius - deflection)
-        segment = _ray_polyline_distance(theta, self.x, base + self.elevation_m, segments=True)
+        segment = ray_polyline_distance(theta, self.x, base + self.elevation_m, segments=True)
         slope = np.diff(self.elevation_m) / np.diff(self.x)
         kink = np.abs(np.diff(slope)) > 1e-12 * (1.0 + np.abs(slope[1:]))
         stretch = np.concatenate(([0], np.cumsum(kink)))
@@ -465,9 +383,9 @@ class Profile(Surface):
 
 
 def surface_point(
-    surface: Surface, theta: ArrayLike, radius: float, deflection: float
+    surface: Surface, radius: float, deflection: float, theta: ArrayLike
 ) -> tuple[FloatArray, FloatArray]:
     """Road position ``x`` [m] and height above the level road [m] where each ray meets it."""
     t = as_float_array("theta", theta)
-    s = surface.distance(t, radius, deflection)
+    s = surface.distance(radius, deflection, t)
     return s * np.sin(t), -s * np.cos(t) + (radius - deflection)

@@ -1,1 +1,3 @@
-"""."""
+"""Input and output at the edge: quantities with units, CSV tables with units in their header,
+measured road profiles, atomic file writing.
+"""

@@ -3,7 +3,7 @@
 Every CSV that tireshell reads or writes follows one convention: the header row names the
 columns with their unit in brackets, ``deflection [in],patch_length [in]``; ``[-]`` or no
 bracket means dimensionless.  Reading converts every column to SI; writing converts from SI and
-is atomic (a temporary file in the same folder, then a rename), so a file is complete or absent.
+is atomic (:func:`tireshell.io.files.write_atomic`), so a file is complete or absent.
 """
 
 from __future__ import annotations
@@ -13,15 +13,17 @@ import io
 import math
 import os
 import re
-import tempfile
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ._validation import ParameterError
+from ..common.errors import ParameterError
+from .files import write_atomic
 from .units import si_factor
+
+__all__ = ["parse_header", "read_table", "write_table"]
 
 FloatArray = NDArray[np.float64]
 
@@ -157,18 +159,3 @@ def write_table(
         writer.writerow([f"{v:.{precision}g}" for v in row])
     write_atomic(target, buffer.getvalue().encode())
     return target
-
-
-def write_atomic(target: Path, payload: bytes) -> None:
-    """Write ``payload`` to ``target`` through a temporary file and a rename."""
-    folder = target.parent if str(target.parent) else Path(".")
-    if not folder.is_dir():
-        raise ParameterError("output", str(target), "in an existing folder")
-    fd, tmp = tempfile.mkstemp(dir=folder, prefix=f".{target.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as handle:
-            handle.write(payload)
-        os.replace(tmp, target)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise

@@ -18,7 +18,9 @@ import math
 from functools import cache
 from typing import Any
 
-from ._validation import ParameterError
+from ..common.errors import ParameterError
+
+__all__ = ["KINDS", "from_si", "registry", "si_factor", "to_si"]
 
 #: Physical kinds accepted by the CLI and the data files, with an example unit each.
 KINDS: dict[str, tuple[str, str]] = {

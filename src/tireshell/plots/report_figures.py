@@ -18,15 +18,27 @@ References
 from __future__ import annotations
 
 import os
-import secrets
 from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
 
-from . import calibration, geometry, patch, reference, stresses
-from ._validation import ParameterError
+from ..band import geometry
+from ..common.errors import ParameterError
+from ..report import calibration, reference, stresses
+from ..report import criterion
+from .base import (
+    BLUE,
+    GREEN,
+    GREY,
+    VERMILLION,
+    YELLOW,
+    legend,
+    new_figure,
+    require_matplotlib,
+    save_as,
+)
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
@@ -41,24 +53,12 @@ __all__ = [
     "write_report_figures",
 ]
 
-_MISSING_MATPLOTLIB = 'plots need matplotlib: pip install "tireshell[plot]"'
-
 #: File stem of each report figure written by :func:`write_report_figures`.
 REPORT_FIGURES: dict[str, str] = {
     "figure5": "fig5_patch_length",
     "figure7": "fig7_footprint_length",
     "figure8": "fig8_critical_pressure",
 }
-
-_FIGSIZE = (6.4, 4.6)  # [in]
-_DPI = 200
-
-# Colour-blind-safe palette (Okabe-Ito).
-_BLUE = "#0072B2"
-_VERMILLION = "#D55E00"
-_GREY = "#555555"
-_GREEN = "#009E73"
-_YELLOW = "#E69F00"
 
 #: Upper end of the deflection axis of Fig. 5 [in].
 FIG5_MAX_DEFLECTION_IN = 2.0
@@ -68,54 +68,6 @@ FIG7_MAX_DEFLECTION_PARAMETER = 0.3
 FIG8_MAX_DEFLECTION_RATIO = 0.4
 #: Band of the critical pressure parameter quoted in Section VI, below Eq. (25) [-].
 FIG8_BAND = (0.5, 1.2)
-
-
-def _require_matplotlib() -> None:
-    """Import matplotlib or raise an ImportError that says how to install it."""
-    try:
-        import matplotlib
-        import matplotlib.backends.backend_agg
-        import matplotlib.figure  # noqa: F401
-    except ImportError as exc:
-        raise ImportError(_MISSING_MATPLOTLIB) from exc
-
-
-def _new_canvas(figsize: tuple[float, float] = _FIGSIZE) -> Figure:
-    """An empty Figure on its own Agg canvas (no pyplot, no global state)."""
-    _require_matplotlib()
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
-
-    fig = Figure(figsize=figsize, dpi=_DPI, layout="constrained")
-    FigureCanvasAgg(fig)
-    return fig
-
-
-def _new_figure(title: str) -> tuple[Figure, Axes]:
-    """A Figure on an Agg canvas with one styled Axes (no pyplot, no global state)."""
-    fig = _new_canvas()
-    ax = fig.add_subplot()
-    _style_axes(ax, title)
-    return fig, ax
-
-
-def _style_axes(ax: Axes, title: str) -> None:
-    """The house style: left title, major and minor grid, inward ticks on all four sides."""
-    ax.set_title(title, fontsize=11, loc="left")
-    ax.grid(True, which="major", color="0.85", linewidth=0.7)
-    ax.grid(True, which="minor", color="0.93", linewidth=0.5)
-    ax.minorticks_on()
-    ax.set_axisbelow(True)
-    ax.tick_params(which="both", direction="in", top=True, right=True)
-    ax.tick_params(labelsize=9)
-    for side in ("top", "right"):
-        ax.spines[side].set_color("0.4")
-
-
-def _legend(
-    ax: Axes, loc: Literal["upper left", "upper center", "lower right"] = "upper left"
-) -> None:
-    ax.legend(loc=loc, fontsize=8.5, frameon=True, framealpha=0.95, edgecolor="0.8")
 
 
 def _grid_with(
@@ -143,7 +95,7 @@ def _point(ax: Axes, x: float, y: float, label: str, gid: str, **style: Any) -> 
 _POINT_STYLE: dict[str, Any] = {
     "marker": "o",
     "markersize": 7,
-    "markerfacecolor": _VERMILLION,
+    "markerfacecolor": VERMILLION,
     "markeredgecolor": "black",
     "markeredgewidth": 0.8,
     "zorder": 5,
@@ -163,17 +115,17 @@ def _patch_curves(
     ax.plot(
         x,
         chord,
-        color=_GREY,
+        color=GREY,
         linestyle="--",
         linewidth=1.6,
         label=labels["geometric"],
         gid="geometric",
     )
-    ax.plot(x, length, color=_BLUE, linewidth=2.0, label=labels["calculation"], gid="calculation")
+    ax.plot(x, length, color=BLUE, linewidth=2.0, label=labels["calculation"], gid="calculation")
     _point(ax, *calibration_point, label=labels["calibration"], gid="calibration")
     ax.axvline(
         threshold,
-        color=_GREEN,
+        color=GREEN,
         linestyle=":",
         linewidth=1.6,
         label=labels["threshold"],
@@ -225,15 +177,15 @@ def figure5(radius: float | None = None, K: float = reference.AUTO_K) -> Figure:
     """
     a = reference.auto_radius() if radius is None else radius
     inch = reference.INCH
-    k = float(patch.check_K(K))
-    h_min = float(patch.min_deflection(a, k))
+    k = float(criterion.check_K(K))
+    h_min = float(criterion.min_deflection(a, k))
     h_cal = reference.AUTO_DEFLECTION
     h_max = FIG5_MAX_DEFLECTION_IN * inch
     h = _grid_with(0.0, h_max, 401, h_cal, dense_above=h_min)
-    length = np.asarray(patch.report_patch_length(h, a, k))
-    chord = np.asarray(geometry.geometric_length(h, a))
+    length = np.asarray(criterion.report_patch_length(a, h, k))
+    chord = np.asarray(geometry.geometric_length(a, h))
 
-    fig, ax = _new_figure(
+    fig, ax = new_figure(
         f"Fig. 5  Contact patch length, 8:00-14 tire  ($a$ = {a / inch:.2f} in, $K$ = {k:g})"
     )
     _patch_curves(
@@ -260,13 +212,13 @@ def figure5(radius: float | None = None, K: float = reference.AUTO_K) -> Figure:
         ha="right",
         va="top",
         fontsize=7.5,
-        color=_GREEN,
+        color=GREEN,
     )
     ax.set_xlim(0.0, FIG5_MAX_DEFLECTION_IN)
     ax.set_ylim(0.0, None)
     ax.set_xlabel("Vertical tire deflection $H$ [in]")
     ax.set_ylabel("Contact patch length $L$ [in]")
-    _legend(ax, loc="lower right")
+    legend(ax, loc="lower right")
     return fig
 
 
@@ -314,16 +266,16 @@ def figure7(K: float = reference.AIRCRAFT_K) -> Figure:
     >>> fig.axes[0].get_xlabel()
     'Vertical-deflection parameter $H/D$ [-]'
     """
-    k = float(patch.check_K(K))
+    k = float(criterion.check_K(K))
     d_cal = reference.AIRCRAFT_DEFLECTION_PARAMETER
-    d_min = 0.5 * float(patch.min_deflection_ratio(k))
+    d_min = 0.5 * float(criterion.min_deflection_ratio(k))
     d = _grid_with(0.0, FIG7_MAX_DEFLECTION_PARAMETER, 401, d_cal, dense_above=d_min)
     length = np.asarray(calibration.footprint_length_parameter(d, k))
     # chord 2 sqrt(H (2a - H)) over D = 2a, with d = H/(2a): 2 sqrt(d (1 - d))
-    chord = np.asarray(geometry.geometric_length(d, 0.5))
+    chord = np.asarray(geometry.geometric_length(0.5, d))
     l_cal = float(calibration.footprint_length_parameter(d_cal, k))
 
-    fig, ax = _new_figure(f"Fig. 7  Footprint length, aircraft tire  ($K$ = {k:g})")
+    fig, ax = new_figure(f"Fig. 7  Footprint length, aircraft tire  ($K$ = {k:g})")
     _patch_curves(
         ax,
         d,
@@ -342,7 +294,7 @@ def figure7(K: float = reference.AIRCRAFT_K) -> Figure:
     ax.set_ylim(0.0, None)
     ax.set_xlabel("Vertical-deflection parameter $H/D$ [-]")
     ax.set_ylabel("Footprint-length parameter $L/D$ [-]")
-    _legend(ax, loc="lower right")
+    legend(ax, loc="lower right")
     return fig
 
 
@@ -352,7 +304,7 @@ def figure8() -> Figure:
     Draws Eq. (25), ``(2/cos^2(theta0) - 1)/2`` with ``H/a = 1 - cos(theta0)`` (Eq. 14), the
     least inflation pressure that keeps the whole running band in tension.  The band 0.5-1.2
     that Section VI quotes "for most values of deflection" is shaded, with the deflection where
-    the curve leaves it (:func:`tireshell.stresses.deflection_ratio_for_parameter` of 1.2) and
+    the curve leaves it (:func:`tireshell.report.stresses.deflection_ratio_for_parameter` of 1.2) and
     the Section VI worked example (parameter 1) marked.
 
     Returns
@@ -382,14 +334,14 @@ def figure8() -> Figure:
     r_hi = float(stresses.deflection_ratio_for_parameter(hi))
     r_ex = float(stresses.deflection_ratio_for_parameter(reference.STRESS_EXAMPLE_PARAMETER))
     r = _grid_with(0.0, FIG8_MAX_DEFLECTION_RATIO, 401, r_hi, r_ex)
-    theta0 = np.asarray(geometry.theta0_from_deflection(r, 1.0))
+    theta0 = np.asarray(geometry.theta0_from_deflection(1.0, r))
     parameter = np.asarray(stresses.max_critical_pressure_parameter(theta0))
 
-    fig, ax = _new_figure("Fig. 8  Critical pressure to keep the running band in tension")
+    fig, ax = new_figure("Fig. 8  Critical pressure to keep the running band in tension")
     ax.axhspan(
         lo,
         hi,
-        color=_YELLOW,
+        color=YELLOW,
         alpha=0.18,
         linewidth=0,
         label=f"Range {lo:g}–{hi:g} quoted in Section VI",
@@ -398,7 +350,7 @@ def figure8() -> Figure:
     ax.plot(
         r,
         parameter,
-        color=_BLUE,
+        color=BLUE,
         linewidth=2.0,
         label=r"Eq. (25): $\frac{1}{2}\left(\frac{2}{\cos^2\theta_0} - 1\right)$",
         gid="critical_pressure",
@@ -406,7 +358,7 @@ def figure8() -> Figure:
     ax.plot(
         [r_hi, r_hi],
         [0.0, hi],
-        color=_VERMILLION,
+        color=VERMILLION,
         linestyle=":",
         linewidth=1.4,
         gid="band_limit_line",
@@ -424,7 +376,7 @@ def figure8() -> Figure:
         marker="s",
         markersize=6,
         markerfacecolor="white",
-        markeredgecolor=_BLUE,
+        markeredgecolor=BLUE,
         markeredgewidth=1.4,
     )
     ax.annotate(
@@ -435,13 +387,13 @@ def figure8() -> Figure:
         ha="left",
         va="bottom",
         fontsize=8,
-        color=_VERMILLION,
+        color=VERMILLION,
     )
     ax.set_xlim(0.0, FIG8_MAX_DEFLECTION_RATIO)
     ax.set_ylim(0.0, None)
     ax.set_xlabel(r"Deflection parameter $H/a = 1 - \cos\theta_0$ [-]")
     ax.set_ylabel("Critical pressure parameter $p_i a^2/(E h^2)$ [-]")
-    _legend(ax, loc="upper left")
+    legend(ax, loc="upper left")
     return fig
 
 
@@ -462,38 +414,6 @@ def _normalise_formats(formats: Sequence[str]) -> list[str]:
         if name not in supported:
             raise ParameterError("formats", name, f"one of {sorted(supported)}")
     return out
-
-
-def _save_atomically(fig: Figure, path: Path, fmt: str) -> None:
-    """Render into a temporary file next to ``path``, then rename it over ``path``.
-
-    The temporary file is opened with mode 0o666 (less the umask), like an ordinary new file,
-    so the final file gets the usual permissions.
-    """
-    from matplotlib import rc_context
-
-    while True:
-        tmp = path.with_name(f".{path.name}.{secrets.token_hex(6)}.tmp")
-        try:
-            fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666)
-        except FileExistsError:
-            continue
-        break
-    try:
-        # A fixed SVG id salt (set only for this call) makes the ids, hence the file, repeatable.
-        with os.fdopen(fd, "wb") as handle, rc_context({"svg.hashsalt": "tireshell"}):
-            fig.savefig(handle, format=fmt, metadata=_REPRODUCIBLE_METADATA.get(fmt))
-        os.replace(tmp, path)
-    except BaseException:
-        tmp.unlink(missing_ok=True)
-        raise
-
-
-#: Metadata that drops creation dates, so that re-running gives identical files.
-_REPRODUCIBLE_METADATA: dict[str, dict[str, Any]] = {
-    "svg": {"Date": None},
-    "pdf": {"CreationDate": None},
-}
 
 
 def write_report_figures(
@@ -540,7 +460,7 @@ def write_report_figures(
     ...     [p.name for p in write_report_figures(tmp, formats=["svg"])]
     ['fig5_patch_length.svg', 'fig7_footprint_length.svg', 'fig8_critical_pressure.svg']
     """
-    _require_matplotlib()
+    require_matplotlib()
     fmts = _normalise_formats(formats)
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
@@ -554,6 +474,6 @@ def write_report_figures(
         fig = makers[key]()
         for fmt in fmts:
             path = out / f"{stem}.{fmt}"
-            _save_atomically(fig, path, fmt)
+            save_as(fig, path, fmt)
             written.append(path)
     return written

@@ -1,1 +1,1 @@
-"""."""
+"""Studies that combine the models: the report's results recomputed (``tireshell reproduce``)."""

@@ -14,15 +14,29 @@ from typing import Any
 
 import numpy as np
 
-from . import reference as ref
-from .calibration import calibrate_K, footprint_length_parameter
-from .geometry import geometric_length, theta0_from_deflection
-from .patch import min_deflection, report_patch_end, report_patch_length
-from .stresses import (
+from ..band.geometry import geometric_length, theta0_from_deflection
+from ..contact.calibration import calibrate_K_exact
+from ..contact.solve import solve_contact
+from ..report import reference as ref
+from ..report.calibration import calibrate_K, footprint_length_parameter
+from ..report.criterion import min_deflection, report_patch_end, report_patch_length
+from ..report.stresses import (
     critical_pressure,
     deflection_ratio_for_parameter,
     max_critical_pressure_parameter,
 )
+
+__all__ = [
+    "DEFLECTIONS_IN",
+    "DEFLECTION_RATIOS",
+    "RADIUS_TABLE_IN",
+    "aircraft_calibration",
+    "auto_calibration",
+    "auto_patch_table",
+    "critical_pressure_table",
+    "exact_contact_table",
+    "reproduce_report",
+]
 
 #: Radii [in] of the K-versus-radius table of the 8:00-14 calibration.
 RADIUS_TABLE_IN = (13.5, 13.8, 14.0, 14.2, 14.35, 14.43, 14.6, 15.0)
@@ -44,13 +58,13 @@ def auto_calibration() -> dict[str, Any]:
         "diameter_for_report_K_m": 2.0 * a,
         "published_diameter_range_m": list(ref.AUTO_DIAMETER_RANGE),
         "K_at_published_diameters": [
-            float(calibrate_K(ref.AUTO_DEFLECTION, ref.AUTO_PATCH_LENGTH, d / 2.0))
+            float(calibrate_K(d / 2.0, ref.AUTO_DEFLECTION, ref.AUTO_PATCH_LENGTH))
             for d in ref.AUTO_DIAMETER_RANGE
         ],
         "radius_table": [
             {
                 "radius_m": float(r),
-                "K": float(calibrate_K(ref.AUTO_DEFLECTION, ref.AUTO_PATCH_LENGTH, r)),
+                "K": float(calibrate_K(r, ref.AUTO_DEFLECTION, ref.AUTO_PATCH_LENGTH)),
             }
             for r in radii
         ],
@@ -89,8 +103,8 @@ def auto_patch_table() -> dict[str, Any]:
                 h,
                 np.atleast_1d(end.has_patch),
                 np.atleast_1d(end.half_angle),
-                np.atleast_1d(report_patch_length(h, a, ref.AUTO_K)),
-                np.atleast_1d(geometric_length(h, a)),
+                np.atleast_1d(report_patch_length(a, h, ref.AUTO_K)),
+                np.atleast_1d(geometric_length(a, h)),
                 strict=True,
             )
         ],
@@ -103,14 +117,11 @@ def exact_contact_table() -> dict[str, Any]:
     The exact solution of the contact problem (12) (point contact, then a patch bounded by line
     loads) is computed semi-analytically; its patch is much shorter than the criterion's.
     """
-    from .contact import solve_contact
-    from .surfaces import FlatRoad
-
     a = ref.auto_radius()
     rows = []
     for h in np.array(DEFLECTIONS_IN) * ref.INCH:
-        exact = solve_contact(FlatRoad(), a, float(h), ref.AUTO_K)
-        report = solve_contact(FlatRoad(), a, float(h), ref.AUTO_K, method="report")
+        exact = solve_contact(a, float(h), ref.AUTO_K)
+        report = solve_contact(a, float(h), ref.AUTO_K, method="report")
         rows.append(
             {
                 "deflection_m": float(h),
@@ -118,23 +129,20 @@ def exact_contact_table() -> dict[str, Any]:
                 "exact_half_angle_rad": exact.half_angle,
                 "exact_patch_length_m": exact.patch_length,
                 "exact_load_parameter": exact.load_parameter,
-                "edge_line_load_parameter": exact.line_loads[0].magnitude
-                if exact.line_loads
-                else 0.0,
+                "edge_line_load_parameter": exact.edge_line_load if exact.regime == "patch" else None,
+                "point_load_parameter": exact.point_load if exact.regime == "point" else None,
                 "report_patch_length_m": report.patch_length,
                 "report_load_parameter": report.load_parameter,
             }
         )
-    from .loaddeflection import calibrate_K_exact
-
-    k_exact = calibrate_K_exact(ref.AUTO_DEFLECTION, ref.AUTO_PATCH_LENGTH, a)
+    k_exact = calibrate_K_exact(a, ref.AUTO_DEFLECTION, ref.AUTO_PATCH_LENGTH)
     return {"radius_m": a, "K": ref.AUTO_K, "rows": rows, "K_exact_calibration": k_exact}
 
 
 def critical_pressure_table() -> dict[str, Any]:
     """Eq. (25) against deflection (Fig. 8), the 0.5-1.2 range and the worked example."""
     ratios = np.array(DEFLECTION_RATIOS)
-    theta0 = np.asarray(theta0_from_deflection(ratios, 1.0))
+    theta0 = np.asarray(theta0_from_deflection(1.0, ratios))
     example_theta0 = float(np.arccos(np.sqrt(2.0 / (2.0 * ref.STRESS_EXAMPLE_PARAMETER + 1.0))))
     a, e = ref.STRESS_EXAMPLE_RADIUS_IN, ref.STRESS_EXAMPLE_MODULUS_PSI
     return {
@@ -153,7 +161,7 @@ def critical_pressure_table() -> dict[str, Any]:
                 "radius_m": a * ref.INCH,
                 "h2_m2": h2 * ref.INCH**2,
                 "modulus_Pa": e * ref.PSI,
-                "critical_pressure_Pa": float(critical_pressure(example_theta0, a, e, np.sqrt(h2)))
+                "critical_pressure_Pa": float(critical_pressure(a, np.sqrt(h2), e, example_theta0))
                 * ref.PSI,
             }
             for h2 in ref.STRESS_EXAMPLE_H2_IN2

@@ -1,0 +1,356 @@
+"""Calibration with the exact contact solution: ``K`` from footprints, the load scale from loads.
+
+From measurements, with the load ``F(H/a; K)`` and patch length of the exact contact solution
+(:mod:`tireshell.contact.solve`) in place of the report's criterion:
+
+* :func:`fit_K_exact`: ``K`` from (deflection, patch length) pairs, by least squares on the
+  patch length (the report's calibration, Section V, with the exact contact in place of Eq. 16);
+* :func:`fit_load_scale`: the load scale ``S = b E h^3/(12 a^2)`` (hence ``E h^3`` with ``b``,
+  and ``k`` with ``K``) from (deflection, load) pairs at a known ``K``, by linear least squares,
+  or ``K`` and ``S`` together when ``K`` is not given.
+
+References
+----------
+.. [1] "An Analog for the Static Loading of a Pneumatic Tire", Sections IV-V.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+from scipy import optimize
+
+from ..common.checks import check_deflection, check_positive
+from ..common.errors import ParameterError
+from ..report.criterion import K_MAX, check_K
+from .loaddeflection import load_deflection
+from .solve import solve_contact
+from .surfaces import Surface
+
+__all__ = [
+    "ExactKFit",
+    "LoadScaleFit",
+    "calibrate_K_exact",
+    "exact_patch_length",
+    "fit_K_exact",
+    "fit_load_scale",
+]
+
+FloatArray = NDArray[np.float64]
+
+
+def exact_patch_length(
+    radius: float, deflection: float, K: float, surface: Surface | None = None
+) -> float:
+    """Patch length of the exact contact solution (semi-analytic on smooth surfaces).
+
+    Parameters
+    ----------
+    radius : float
+        Band radius ``a`` [m].
+    deflection : float
+        Deflection ``H`` [m].
+    K : float
+        Foundation ratio (Eq. 17) [-].
+    surface : Surface, optional
+        Default the flat road.
+
+    Returns
+    -------
+    float
+        Total contact length on the road [m].
+
+    Examples
+    --------
+    >>> round(exact_patch_length(0.3665, 0.0254, 336.0) / 0.0254, 2)
+    1.5
+    """
+    return solve_contact(radius, deflection, K, surface).patch_length
+
+
+def calibrate_K_exact(
+    radius: float, deflection: float, patch_length: float, surface: Surface | None = None
+) -> float:
+    """``K`` for which the exact contact patch has the measured length (one pair).
+
+    The exact patch length grows monotonically with ``K`` towards the geometric chord.
+
+    Parameters
+    ----------
+    radius : float
+        Band radius ``a`` [m].
+    deflection : float
+        Measured deflection ``H`` [m].
+    patch_length : float
+        Measured patch length ``L`` [m].
+    surface : Surface, optional
+        Default the flat road.
+
+    Returns
+    -------
+    float
+        ``K`` [-].
+
+    Examples
+    --------
+    >>> K = calibrate_K_exact(0.3665, 0.0254, 0.1)
+    >>> round(exact_patch_length(0.3665, 0.0254, K), 9)
+    0.1
+    """
+    a = float(check_positive("radius", radius))
+    h = float(check_deflection("deflection", deflection, a))
+    length = float(check_positive("patch_length", patch_length))
+    def mismatch(log_k: float) -> float:
+        return exact_patch_length(a, h, float(np.exp(log_k)), surface) - length
+
+    lo, hi = np.log(1e-2), np.log(K_MAX)
+    if mismatch(lo) >= 0.0 or mismatch(hi) <= 0.0:
+        raise ParameterError(
+            "patch_length", length, "between the exact patch lengths at K = 0.01 and K = 1e12"
+        )
+    return float(np.exp(optimize.brentq(mismatch, lo, hi, xtol=1e-12)))
+
+
+@dataclass(frozen=True)
+class ExactKFit:
+    """``K`` fitted to patch lengths with the exact contact solution."""
+
+    K: float
+    K_stderr: float
+    rms_residual: float
+    n_points: int
+
+
+def fit_K_exact(
+    radius: float,
+    deflections: ArrayLike,
+    patch_lengths: ArrayLike,
+    surface: Surface | None = None,
+) -> ExactKFit:
+    """Least-squares ``K`` from measured (deflection, patch length) pairs, exact contact.
+
+    The exact patch is shorter than the Eq. (16) one, so the ``K`` found is larger than the
+    report's calibration of the same data (:func:`tireshell.fit_K`).
+
+    Parameters
+    ----------
+    radius : float
+        Band radius [m].
+    deflections, patch_lengths : array_like
+        Measurements [m], at least two pairs.
+    surface : Surface, optional
+        Default the flat road.
+
+    Returns
+    -------
+    ExactKFit
+
+    Examples
+    --------
+    >>> H = np.array([0.03, 0.04, 0.05])
+    >>> L = [exact_patch_length(0.35, x, 500.0) for x in H]
+    >>> round(fit_K_exact(0.35, H, L).K, 3)
+    500.0
+    """
+    a = float(check_positive("radius", radius))
+    h = np.atleast_1d(check_deflection("deflections", deflections, a))
+    length = np.atleast_1d(np.asarray(patch_lengths, dtype=float))
+    _check_pairs(h, length, "patch_lengths")
+
+    def model(log_k: float) -> FloatArray:
+        return np.array([exact_patch_length(a, x, float(np.exp(log_k)), surface) for x in h])
+
+    # start from the median single-pair calibration: a fixed start can sit where every pair is
+    # a point contact, with zero patch length and no gradient
+    singles = []
+    for x, y in zip(h, length, strict=True):
+        try:
+            singles.append(np.log(calibrate_K_exact(a, float(x), float(y), surface)))
+        except ParameterError:
+            continue
+    if not singles:
+        raise ParameterError(
+            "patch_lengths",
+            "none calibratable",
+            "with at least one pair whose exact patch can have that length",
+        )
+    fit = _scalar_least_squares(model, length, start=float(np.median(singles)))
+    return ExactKFit(
+        K=float(np.exp(fit[0])),
+        K_stderr=float(np.exp(fit[0]) * fit[1]),
+        rms_residual=fit[2],
+        n_points=int(h.size),
+    )
+
+
+@dataclass(frozen=True)
+class LoadScaleFit:
+    """Load scale fitted to load-deflection data.
+
+    Attributes
+    ----------
+    load_scale : float
+        ``S = b E h^3/(12 a^2)`` [N].
+    load_scale_stderr : float
+        Its standard error [N].
+    K : float
+        Foundation ratio used or fitted [-].
+    K_stderr : float
+        Standard error of ``K`` (0 when ``K`` was given).
+    rms_residual : float
+        Root-mean-square load residual [N].
+    """
+
+    load_scale: float
+    load_scale_stderr: float
+    K: float
+    K_stderr: float
+    rms_residual: float
+
+    def modulus_thickness_cubed(self, radius: float, width: float) -> float:
+        """``E h^3`` [N m] of the band implied by the load scale (12 times the bending stiffness
+        per unit width)."""
+        b = float(check_positive("width", width))
+        return 12.0 * float(check_positive("radius", radius)) ** 2 * self.load_scale / b
+
+    def foundation_modulus(self, radius: float, width: float) -> float:
+        """``k = K E h^3/(12 a^3)`` [Pa] implied (Eq. 17)."""
+        b = float(check_positive("width", width))
+        return self.K * self.load_scale / (float(check_positive("radius", radius)) * b)
+
+
+def fit_load_scale(
+    radius: float,
+    deflections: ArrayLike,
+    loads: ArrayLike,
+    K: float | None = None,
+    surface: Surface | None = None,
+) -> LoadScaleFit:
+    """Load scale ``S`` (and ``K`` if not given) from measured load against deflection.
+
+    With ``K`` given, ``W = S F(H)`` is linear in ``S``: ``S = sum(W F)/sum(F^2)``.  Otherwise
+    ``K`` is found by least squares on the load, ``S`` being eliminated at each ``K``.
+
+    Parameters
+    ----------
+    radius : float
+        Band radius [m].
+    deflections : array_like
+        Deflections ``H`` [m], at least two.
+    loads : array_like
+        Measured vertical loads ``W`` [N].
+    K : float, optional
+        Foundation ratio; fitted when omitted (needs three or more points).
+    surface : Surface, optional
+        Default the flat road.
+
+    Returns
+    -------
+    LoadScaleFit
+
+    Examples
+    --------
+    >>> H = np.array([0.01, 0.02, 0.03, 0.04])
+    >>> W = 250.0 * load_deflection(0.35, H, 400.0).load_parameter
+    >>> fit = fit_load_scale(0.35, H, W)
+    >>> round(fit.K, 3), round(fit.load_scale, 6)
+    (400.0, 250.0)
+    """
+    a = float(check_positive("radius", radius))
+    h = np.atleast_1d(check_deflection("deflections", deflections, a))
+    w = np.atleast_1d(np.asarray(loads, dtype=float))
+    _check_pairs(h, w, "loads")
+
+    if np.any(w < 0.0):
+        raise ParameterError(
+            "loads", float(w[w < 0.0][0]), ">= 0 (compressive, upward on the axle)"
+        )
+    unique, back = np.unique(h, return_inverse=True)  # measurements may repeat or be unsorted
+
+    def shape(k: float) -> FloatArray:
+        return load_deflection(a, unique, k, surface).load_parameter[back]
+
+    if K is not None:
+        k = float(check_K(K))
+        f = shape(k)
+        s, s_err, rms = _linear_scale(f, w)
+        return LoadScaleFit(s, s_err, k, 0.0, rms)
+    if h.size < 3:
+        raise ParameterError("deflections", f"{h.size} points", ">= 3 to fit K and the load scale")
+
+    def residual(log_k: float) -> FloatArray:
+        f = shape(float(np.exp(log_k)))
+        return _linear_scale(f, w)[0] * f
+
+    log_k, _, _ = _scalar_least_squares(residual, w, start=np.log(300.0), dof_extra=1)
+    k = float(np.exp(log_k))
+    if all(x == "point" for x in load_deflection(a, unique, k, surface).regime):
+        # F = (H/a)/G(0; K) is then linear in H: only S/G(0) can be found, not S and K
+        raise ParameterError(
+            "loads",
+            "all in the point-contact regime",
+            "reaching patch contact for K to be identified (or give K)",
+        )
+    f = shape(k)
+    s, _, rms = _linear_scale(f, w)
+    # S and K are correlated: standard errors from the covariance of both parameters
+    step = 1e-4
+    df = (shape(k * np.exp(step)) - shape(k * np.exp(-step))) / (2.0 * step)
+    jac = np.column_stack([f, s * df])
+    res = s * f - w
+    sigma2 = float(np.dot(res, res)) / max(h.size - 2, 1)
+    normal = jac.T @ jac
+    if np.linalg.cond(normal) > 1e12:
+        raise ParameterError(
+            "loads",
+            "K and the load scale not separable",
+            "spanning enough deflections to identify both (or give K)",
+        )
+    cov = sigma2 * np.linalg.inv(normal)
+    return LoadScaleFit(s, float(np.sqrt(cov[0, 0])), k, float(k * np.sqrt(cov[1, 1])), rms)
+
+
+def _check_pairs(h: FloatArray, y: FloatArray, name: str) -> None:
+    if h.shape != y.shape or h.ndim != 1:
+        raise ParameterError(name, f"shape {y.shape}", f"a 1-D array like deflections {h.shape}")
+    if h.size < 2:
+        raise ParameterError("deflections", f"{h.size} point(s)", "at least 2 points")
+    if not np.all(np.isfinite(y)):
+        raise ParameterError(name, "NaN or infinite", "finite")
+
+
+def _linear_scale(f: FloatArray, w: FloatArray) -> tuple[float, float, float]:
+    """``S`` minimising ``|S f - w|``, its standard error and the rms residual."""
+    ff = float(np.dot(f, f))
+    if ff == 0.0:
+        raise ParameterError("deflections", "all without contact", "with some load carried")
+    s = float(np.dot(f, w)) / ff
+    res = s * f - w
+    dof = max(f.size - 1, 1)
+    return s, float(np.sqrt(np.dot(res, res) / dof / ff)), float(np.sqrt(np.mean(res**2)))
+
+
+def _scalar_least_squares(
+    model: object, data: FloatArray, start: float, dof_extra: int = 0
+) -> tuple[float, float, float]:
+    """Fit one parameter ``x`` of ``model(x) ~ data``: value, standard error, rms residual."""
+
+    def residual(x: FloatArray) -> FloatArray:
+        return model(float(x[0])) - data  # type: ignore[operator]
+
+    sol = optimize.least_squares(
+        residual,
+        [start],
+        bounds=([np.log(1e-3)], [np.log(K_MAX)]),
+        diff_step=1e-6,
+        xtol=1e-12,
+        ftol=1e-12,
+    )
+    res = sol.fun
+    dof = max(data.size - 1 - dof_extra, 1)
+    jac = sol.jac[:, 0]
+    information = float(np.dot(jac, jac))
+    stderr = float(np.sqrt(np.dot(res, res) / dof / information)) if information > 0 else np.inf
+    return float(sol.x[0]), stderr, float(np.sqrt(np.mean(res**2)))

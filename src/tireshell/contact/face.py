@@ -1,0 +1,206 @@
+"""Solves on a face of the contact problem: the band with a given contact set, in ``O(N)``.
+
+With the contact set ``A`` known, the band lies on the surface there (``zeta_A = g_A``) and is
+free elsewhere (``(L_h zeta)_I = 0``), a linear problem.  Its matrix, the difference form of the
+band operator (:class:`~tireshell.band.operator.BandOperator`), is periodic and banded, but
+written directly (weights of size ``1/h^4``) it rounds like ``N^4 eps``: on fine grids the
+rounded weights misrepresent the low modes.  It is solved instead as the equivalent system of
+second-order equations for the moments ``m_0 = zeta``, ``m_(j+1) = u_h m_j`` (``u_h`` the
+discrete ``-d^2/dtheta^2 - 1``), which rounds like ``N^2 eps``: a banded LU in ``O(N)``, with the
+coupling across the cut of the circle (if any) removed by the Sherman-Morrison-Woodbury formula.
+
+References
+----------
+.. [1] Golub, G. H. and Van Loan, C. F., "Matrix Computations", 4th ed., Johns Hopkins, 2013,
+   Sections 4.3 (banded LU) and 2.1.4 (Sherman-Morrison-Woodbury).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+from scipy.linalg import solve_banded
+
+from ..band.operator import BandOperator, periodic_convolve
+from .grid import runs
+from .solution import ContactSolverError
+
+__all__ = ["band_on_contact_set", "candidate_compliance"]
+
+FloatArray = NDArray[np.float64]
+IntArray = NDArray[np.intp]
+BoolArray = NDArray[np.bool_]
+
+
+def band_on_contact_set(
+    active: BoolArray, g: FloatArray, operator: BandOperator
+) -> tuple[FloatArray, FloatArray]:
+    """The band with ``zeta = g`` on the contact set and ``L_h zeta = 0`` elsewhere, in ``O(N)``.
+
+    ``L_h = E(u_h) + O(u_h) D_h`` is solved as the second-order system of the moments
+    ``m_0 = zeta``, ``m_(j+1) = u_h m_j`` (``j < d``, ``d`` the degree of ``E``):
+
+        u_h m_j - m_(j+1) = 0,     sum_j e_j m_j + e_d u_h m_(d-1) + sum_j o_j D_h m_j = q,
+
+    an exact rewrite of the same difference operator whose condition number grows like ``N^2``
+    instead of ``N^4``, so that the pressures, second differences of the moments, keep their
+    digits on fine grids.  Unknowns and equations are taken node by node round the circle from
+    a cut inside the longest contact run, which makes the system banded (but for a coupling
+    across the cut when no run has two nodes).
+
+    Parameters
+    ----------
+    active : ndarray of bool
+        The contact set (at least one node).
+    g : ndarray
+        Gap function at the nodes (finite on the contact set).
+    operator : BandOperator
+        The band operator (``E`` of degree ``d >= 1``, ``O`` of degree below ``d``).
+
+    Returns
+    -------
+    zeta, q : ndarray
+        The band and the pressure ``L_h zeta`` at every node (zero up to rounding off the
+        contact set).
+    """
+    face = _Face(active, g, operator)
+    x = face.system.solve()[:, 0]
+    return face.moments_and_pressure(x)
+
+
+def candidate_compliance(
+    active: BoolArray, g: FloatArray, operator: BandOperator, candidates: IntArray
+) -> tuple[FloatArray, FloatArray]:
+    """The band at free ``candidates`` with the contact set held, and their compliance.
+
+    Parameters
+    ----------
+    active : ndarray of bool
+        Nodes held on the surface (at least one).
+    g : ndarray
+        Gap function at the nodes.
+    operator : BandOperator
+        The band operator.
+    candidates : ndarray of int
+        Free nodes.
+
+    Returns
+    -------
+    zeta, compliance : ndarray
+        ``zeta`` at the candidates with no load on them, and ``C[i, j]``, the deflection at
+        candidate ``i`` under a unit force (pressure ``1/h``) at candidate ``j`` with the held
+        nodes clamped.
+    """
+    face = _Face(active, g, operator, loads=candidates.size)
+    h = 2.0 * np.pi / g.size
+    face.system.rhs[face.equation[candidates, face.d - 1], 1 + np.arange(candidates.size)] = 1.0 / h
+    x = face.system.solve()
+    rows = face.pos[candidates, 0]
+    return x[rows, 0], x[rows, 1:]
+
+
+class _Face:
+    """The system of moments for one contact set (see :func:`band_on_contact_set`)."""
+
+    def __init__(
+        self, active: BoolArray, g: FloatArray, operator: BandOperator, loads: int = 0
+    ) -> None:
+        nodes = g.size
+        h = 2.0 * np.pi / nodes
+        e = [float(c) for c in operator.even]
+        o = [float(c) for c in operator.odd]
+        d = len(e) - 1
+        if d < 1 or len(o) > d:
+            raise ContactSolverError("the contact solver needs deg E >= 1 and deg O < deg E")
+        u, dh = BandOperator.difference_kernels(h)
+        # cut the circle between two contact nodes where there are two: with m_0 known on
+        # both sides no unknown couples across the cut (for d = 2), and the system is banded
+        longest = max(runs(active), key=len)
+        order = (np.arange(nodes) + int(longest[longest.size // 2])) % nodes
+        known = active[order]
+        count = d - known.astype(np.intp)
+        first = np.concatenate(([0], np.cumsum(count)[:-1]))
+        pos = np.full((nodes, d), -1, dtype=np.intp)  # unknown index of m_j at each node
+        equation = np.full((nodes, d), -1, dtype=np.intp)  # row of R_0..R_(d-2), then F
+        for j in range(d):
+            present = ~(known & (j == 0))
+            pos[order[present], j] = (first + j - known)[present]
+            if j < d - 1:
+                equation[order, j] = first + j
+        equation[order[~known], d - 1] = first[~known] + d - 1
+        system = _System(int(count.sum()), 2 * d - 1, 1 + loads)
+
+        def add(rows: IntArray, at: IntArray, moment: int, weight: float) -> None:
+            at = at % nodes
+            cols = pos[at, moment]
+            given = cols < 0  # m_0 = g on the contact set: to the right-hand side
+            system.rhs[rows[given], 0] -= weight * g[at[given]]
+            system.add(rows[~given], cols[~given], weight)
+
+        every = np.arange(nodes)
+        for j in range(d - 1):  # R_j: u_h m_j - m_(j+1) = 0 at every node
+            for offset, weight in zip((-1, 0, 1), u, strict=True):
+                add(equation[:, j], every + offset, j, weight)
+            add(equation[:, j], every, j + 1, -1.0)
+        free = np.flatnonzero(~active)  # F: the pressure vanishes off the contact set
+        row = equation[free, d - 1]
+        for j in range(d - 1):
+            add(row, free, j, e[j])
+        for offset, weight in zip((-1, 0, 1), u, strict=True):
+            add(row, free + offset, d - 1, e[d] * weight + (e[d - 1] if offset == 0 else 0.0))
+        for j, coefficient in enumerate(o):
+            for offset, weight in zip((-1, 0, 1), dh, strict=True):
+                if weight:
+                    add(row, free + offset, j, coefficient * weight)
+        self.system, self.pos, self.equation, self.d = system, pos, equation, d
+        self._active, self._g, self._e, self._o, self._u, self._dh = active, g, e, o, u, dh
+
+    def moments_and_pressure(self, x: FloatArray) -> tuple[FloatArray, FloatArray]:
+        """``zeta`` and ``q = L_h zeta`` at every node from the solution ``x``."""
+        d, e, o = self.d, self._e, self._o
+        m = np.zeros((d, self._g.size))
+        for j in range(d):
+            present = self.pos[:, j] >= 0
+            m[j, present] = x[self.pos[present, j]]
+        m[0, self._active] = self._g[self._active]
+        q = sum(e[j] * m[j] for j in range(d)) + e[d] * periodic_convolve(m[d - 1], self._u)
+        for j, coefficient in enumerate(o):
+            q = q + coefficient * periodic_convolve(m[j], self._dh)
+        return m[0], q
+
+
+class _System:
+    """A sparse system that is banded but for a few entries, solved in ``O(n)``.
+
+    Entries within ``bandwidth`` of the diagonal go to a banded LU (LAPACK ``gbsv``); the rest
+    (the coupling across the cut of a periodic chain) are a low-rank term removed by the
+    Sherman-Morrison-Woodbury formula.
+    """
+
+    def __init__(self, size: int, bandwidth: int, columns: int) -> None:
+        self.bandwidth = bandwidth
+        self.band = np.zeros((2 * bandwidth + 1, size))
+        self.rhs = np.zeros((size, columns))
+        self.outside: list[tuple[IntArray, IntArray, FloatArray]] = []
+
+    def add(self, rows: IntArray, cols: IntArray, weight: float) -> None:
+        """Add ``weight`` at the entries ``(rows, cols)`` (distinct pairs)."""
+        inside = np.abs(rows - cols) <= self.bandwidth
+        self.band[self.bandwidth + rows[inside] - cols[inside], cols[inside]] += weight
+        if not inside.all():
+            out = ~inside
+            self.outside.append((rows[out], cols[out], np.full(int(out.sum()), weight)))
+
+    def solve(self) -> FloatArray:
+        """The solution, one column per right-hand side."""
+        banded = (self.bandwidth, self.bandwidth)
+        if not self.outside:
+            return solve_banded(banded, self.band, self.rhs, check_finite=False)
+        rows, cols, values = (np.concatenate(part) for part in zip(*self.outside, strict=True))
+        # A = B + P Q' with P[:, t] = v_t e_(r_t), Q[:, t] = e_(c_t)
+        p = np.zeros((self.rhs.shape[0], rows.size))
+        p[rows, np.arange(rows.size)] = values
+        k = self.rhs.shape[1]
+        solved = solve_banded(banded, self.band, np.column_stack([self.rhs, p]), check_finite=False)
+        y, z = solved[:, :k], solved[:, k:]
+        return y - z @ np.linalg.solve(np.eye(rows.size) + z[cols], y[cols])
