@@ -4,7 +4,9 @@ from __future__ import annotations
 
 from typing import Any
 
-from .reference import INCH, PSI
+from ..report.reference import INCH, PSI
+
+__all__ = ["format_report"]
 
 
 def _inch(x: float) -> str:
@@ -98,9 +100,11 @@ def _exact_table(t: dict[str, Any]) -> str:
 
 
 def _edge(row: dict[str, Any]) -> float:
-    """The edge line load of a patch, or the single load of a point contact."""
-    edge = row["edge_line_load_parameter"]
-    return float(row["point_load_parameter"] if edge is None else edge)
+    """The edge line load of a patch, or the single load of a point contact (0 for none)."""
+    for key in ("edge_line_load_parameter", "point_load_parameter"):
+        if row.get(key) is not None:
+            return float(row[key])
+    return 0.0
 
 
 def _stresses(s: dict[str, Any]) -> str:

@@ -122,6 +122,15 @@ class ExactKFit:
     rms_residual: float
     n_points: int
 
+    def to_dict(self) -> dict[str, object]:
+        """SI JSON of the fit (unit-suffixed keys)."""
+        return {
+            "K": self.K,
+            "K_stderr": self.K_stderr,
+            "rms_residual_m": self.rms_residual,
+            "n_points": self.n_points,
+        }
+
 
 def fit_K_exact(
     radius: float,
@@ -208,6 +217,16 @@ class LoadScaleFit:
     K: float
     K_stderr: float
     rms_residual: float
+
+    def to_dict(self) -> dict[str, object]:
+        """SI JSON of the fit (unit-suffixed keys)."""
+        return {
+            "K": self.K,
+            "K_stderr": self.K_stderr,
+            "load_scale_N": self.load_scale,
+            "load_scale_stderr_N": self.load_scale_stderr,
+            "rms_residual_N": self.rms_residual,
+        }
 
     def modulus_thickness_cubed(self, radius: float, width: float) -> float:
         """``E h^3`` [N m] of the band implied by the load scale (12 times the bending stiffness

@@ -70,6 +70,34 @@ class LoadDeflectionCurve:
         """Vertical stiffness ``dW/dH`` [N/m]."""
         return self.stiffness_parameter * float(check_positive("load_scale", load_scale))
 
+    def to_dict(self, load_scale: float | None = None) -> dict[str, object]:
+        """SI JSON of the curve (unit-suffixed keys; a slope that cannot be formed is None).
+
+        Parameters
+        ----------
+        load_scale : float, optional
+            ``b E h^3/(12 a^2)`` [N]; adds the loads and stiffnesses in newtons.
+        """
+
+        def finite(values: FloatArray) -> list[float | None]:
+            return [float(v) if np.isfinite(v) else None for v in values]
+
+        return {
+            "radius_m": self.radius,
+            "K": self.K,
+            "points": int(self.deflection.size),
+            "deflection_m": self.deflection.tolist(),
+            "load_parameter": self.load_parameter.tolist(),
+            "stiffness_parameter_per_m": finite(self.stiffness_parameter),
+            "patch_length_m": self.patch_length.tolist(),
+            "regime": list(self.regime),
+            "load_scale_N": load_scale,
+            "load_N": None if load_scale is None else self.load(load_scale).tolist(),
+            "stiffness_N_per_m": (
+                None if load_scale is None else finite(self.stiffness(load_scale))
+            ),
+        }
+
 
 def load_deflection(
     radius: float,

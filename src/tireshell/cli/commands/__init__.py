@@ -1,0 +1,1 @@
+"""One module per command: ``configure`` adds its options, ``run`` returns its Output."""

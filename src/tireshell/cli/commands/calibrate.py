@@ -1,0 +1,66 @@
+"""``tireshell calibrate``: K from measured deflection and patch length (Eq. 16 or exact)."""
+
+from __future__ import annotations
+
+import argparse
+
+from ...common.errors import ParameterError
+from ...contact.calibration import calibrate_K_exact, fit_K_exact
+from ...io.tables import read_table
+from ...report.calibration import calibrate_K, fit_K
+from ..options import Parser, length
+from ..output import Output, Row, format_value
+
+HELP = "Calibrate K from measured deflection and patch length"
+#: Library names read from the data file.
+ALIASES = {"deflections": "--data", "patch_lengths": "--data"}
+
+
+def configure(p: Parser) -> None:
+    p.add_argument("--radius", required=True, type=length("--radius"), help="band radius a")
+    p.add_argument("--deflection", type=length("--deflection"), help="measured deflection H")
+    p.add_argument("--patch-length", type=length("--patch-length"), help="measured patch length")
+    p.add_argument("--data", help="CSV with columns 'deflection [unit]' and 'patch_length [unit]'")
+    p.add_argument(
+        "--method",
+        choices=("report", "exact"),
+        default="report",
+        help="report: the Eq. (16) criterion (default); exact: the exact contact solution",
+    )
+
+
+def run(args: argparse.Namespace) -> Output:
+    exact = args.method == "exact"
+    label = "exact contact" if exact else "Eq. 16"
+    if args.data is not None:
+        if args.deflection is not None or args.patch_length is not None:
+            raise ParameterError("--data", args.data, "used without --deflection/--patch-length")
+        cols = read_table(args.data, {"deflection": "length", "patch_length": "length"})
+        fitter = fit_K_exact if exact else fit_K
+        fit = fitter(args.radius, cols["deflection"], cols["patch_length"])
+        payload = {"method": args.method, "radius_m": args.radius, **fit.to_dict()}
+        return Output(
+            payload,
+            f"Least-squares K from {fit.n_points} footprints ({label}), "
+            f"radius {format_value('radius_m', args.radius)}",
+            [Row("K", "K"), Row("standard error of K", "K_stderr"),
+             Row("rms patch-length residual", "rms_residual_m")],
+        )
+    if args.deflection is None or args.patch_length is None:
+        raise ParameterError(
+            "--deflection/--patch-length", None, "both given, or --data FILE.csv instead"
+        )
+    single = calibrate_K_exact if exact else calibrate_K
+    K = float(single(args.radius, args.deflection, args.patch_length))
+    payload = {
+        "method": args.method,
+        "radius_m": args.radius,
+        "deflection_m": args.deflection,
+        "patch_length_m": args.patch_length,
+        "K": K,
+    }
+    return Output(
+        payload,
+        f"K reproducing one footprint ({label}), radius {format_value('radius_m', args.radius)}",
+        [Row("deflection", "deflection_m"), Row("patch length", "patch_length_m"), Row("K", "K")],
+    )

@@ -1,0 +1,55 @@
+"""``tireshell calibrate-load``: the load scale (and K) from measured load and deflection."""
+
+from __future__ import annotations
+
+import argparse
+from typing import Any
+
+from ...common.checks import check_positive
+from ...contact.calibration import fit_load_scale
+from ...io.tables import read_table
+from ..options import Parser, length, number
+from ..output import Output, Row, format_value
+
+HELP = "Fit the load scale b E h^3/(12 a^2) (and K) to measured load against deflection"
+ALIASES = {"deflections": "--data", "loads": "--data"}
+
+
+def configure(p: Parser) -> None:
+    p.add_argument("--radius", required=True, type=length("--radius"), help="band radius a")
+    p.add_argument(
+        "--data", required=True, help="CSV with columns 'deflection [unit]' and 'load [unit]'"
+    )
+    p.add_argument("--K", type=number("--K"), help="foundation ratio; fitted when omitted")
+    p.add_argument(
+        "--width", type=length("--width"), help="band width b: also report E h^3 and k"
+    )
+
+
+def run(args: argparse.Namespace) -> Output:
+    if args.width is not None:
+        check_positive("width", args.width)
+    cols = read_table(args.data, {"deflection": "length", "load": "force"})
+    fit = fit_load_scale(args.radius, cols["deflection"], cols["load"], K=args.K)
+    payload: dict[str, Any] = {
+        "radius_m": args.radius,
+        "n_points": int(cols["load"].size),
+        **fit.to_dict(),
+    }
+    rows: list[Row | str] = [
+        Row("K" + (" (given)" if args.K is not None else " (fitted)"), "K"),
+        Row("standard error of K", "K_stderr"),
+        Row("load scale b E h^3/(12 a^2)", "load_scale_N"),
+        Row("its standard error", "load_scale_stderr_N"),
+        Row("rms load residual", "rms_residual_N"),
+    ]
+    if args.width is not None:
+        payload["E_h3_Nm"] = fit.modulus_thickness_cubed(args.radius, args.width)
+        payload["foundation_modulus_Pa"] = fit.foundation_modulus(args.radius, args.width)
+        rows += [Row("E h^3 [N m]", "E_h3_Nm"), Row("k (Eq. 17)", "foundation_modulus_Pa")]
+    return Output(
+        payload,
+        f"Load scale from {payload['n_points']} loads (exact contact), "
+        f"radius {format_value('radius_m', args.radius)}",
+        rows,
+    )

@@ -1,0 +1,188 @@
+"""``tireshell load-deflection``: load, stiffness and patch length against deflection."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ...common.errors import ParameterError
+from ...contact.intersection import intersection_length
+from ...contact.loaddeflection import load_deflection
+from ...contact.solution import REGIMES, ContactSolverError
+from ...io.tables import write_table
+from ...io.units import to_si
+from ...plots.contact import describe_surface
+from ..contact_options import (
+    add_contact_options,
+    check_plot_targets,
+    load_scale_from,
+    solver_failed,
+)
+from ..options import Parser, length, surface_from
+from ..output import Output, format_value
+
+HELP = "Load, stiffness and patch length against deflection (exact contact)"
+#: Regime codes of the ``regime_code`` column of ``--out``.
+REGIME_CODES = {name: code for code, name in enumerate(REGIMES)}
+
+
+def _length_list(text: str) -> list[float]:
+    try:
+        return [to_si(item, "length", "--deflections") for item in text.split(",") if item.strip()]
+    except ParameterError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+
+
+def configure(p: Parser) -> None:
+    add_contact_options(p, with_deflection=False)
+    group = p.add_mutually_exclusive_group(required=True)
+    group.add_argument(
+        "--max-deflection",
+        type=length("--max-deflection"),
+        help="deflections 0 .. H in --points equal steps",
+    )
+    group.add_argument(
+        "--deflections",
+        type=_length_list,
+        nargs="+",
+        help="deflections, comma- or space-separated, e.g. 5mm,10mm,0.75in",
+    )
+    p.add_argument("--points", type=int, help="number of deflections with --max-deflection (51)")
+    p.add_argument(
+        "--out",
+        required=True,
+        help="CSV to write, units in the header; regime_code 0 none, 1 point, 2 patch, 3 multiple",
+    )
+    p.add_argument("--plot", help="write load and stiffness against deflection; .png, .svg, .pdf")
+    p.add_argument(
+        "--patch-plot",
+        help="write patch length against deflection: exact, report criterion, geometric",
+    )
+
+
+def _deflections(args: argparse.Namespace) -> Any:
+    if args.deflections is not None:
+        if args.points is not None:
+            raise ParameterError("--points", args.points, "used only with --max-deflection")
+        values = [v for group in args.deflections for v in group]
+        if not values:
+            raise ParameterError("--deflections", "", "a comma-separated list such as 5mm,10mm")
+        return np.array(values)
+    points = 51 if args.points is None else args.points
+    if points < 2:
+        raise ParameterError("--points", points, ">= 2")
+    if not args.max_deflection > 0.0:
+        raise ParameterError("--max-deflection", args.max_deflection, "> 0")
+    return np.linspace(0.0, args.max_deflection, points)
+
+
+def run(args: argparse.Namespace) -> Output:
+    check_plot_targets(("--plot", args.plot), ("--patch-plot", args.patch_plot))
+    if not str(args.out).lower().endswith(".csv"):
+        raise ParameterError("--out", args.out, "a file name ending in .csv")
+    if not Path(args.out).resolve().parent.is_dir():
+        raise ParameterError("--out", args.out, "in an existing folder")
+    surface, info = surface_from(args)
+    scale = load_scale_from(args)
+    h = _deflections(args)
+    try:
+        curve = load_deflection(
+            args.radius, h, args.K, surface, method=args.method, nodes=args.nodes
+        )
+    except ContactSolverError as exc:
+        raise solver_failed(exc) from None
+    chord = np.array([intersection_length(surface, args.radius, float(x)) for x in h])
+    out = write_table(args.out, _columns(curve, scale, chord))  # data first: a failing plot
+    plots = _plots(args, curve, scale, surface, h)  # leaves it intact
+    payload: dict[str, Any] = {
+        "method": args.method,
+        "surface": info,
+        **curve.to_dict(scale),
+        "geometric_length_m": chord.tolist(),
+        "regime_codes": REGIME_CODES,
+        "out": str(out),
+        "plots": [str(p) for p in plots],
+    }
+    return Output(payload, *_table(args, curve, scale, surface, out, plots))
+
+
+def _columns(curve: Any, scale: float | None, chord: Any) -> dict[str, tuple[str, Any]]:
+    columns: dict[str, tuple[str, Any]] = {"deflection": ("mm", curve.deflection)}
+    columns["load_parameter"] = ("-", curve.load_parameter)
+    if curve.deflection.size > 1:  # no slope from one point: no column rather than NaN
+        if scale is not None:
+            columns["load"] = ("N", curve.load(scale))
+            columns["stiffness"] = ("N/m", curve.stiffness(scale))
+        else:
+            columns["stiffness_parameter"] = ("1/m", curve.stiffness_parameter)
+    elif scale is not None:
+        columns["load"] = ("N", curve.load(scale))
+    columns["patch_length"] = ("mm", curve.patch_length)
+    columns["geometric_length"] = ("mm", chord)
+    columns["regime_code"] = ("-", [REGIME_CODES[r] for r in curve.regime])
+    return columns
+
+
+def _plots(
+    args: argparse.Namespace, curve: Any, scale: float | None, surface: Any, h: Any
+) -> list[Path]:
+    from ...plots.base import save_figure
+
+    plots = []
+    if args.plot is not None:
+        from ...plots.curves import load_deflection_figure
+
+        fig = load_deflection_figure(curve, load_scale=scale, surface=surface)
+        plots.append(save_figure(fig, args.plot, "--plot"))
+    if args.patch_plot is not None:
+        from ...plots.curves import patch_length_figure
+
+        try:
+            fig = patch_length_figure(
+                args.radius,
+                h,
+                args.K,
+                surface,
+                nodes=args.nodes,
+                exact=curve if args.method == "exact" else None,
+            )
+        except ContactSolverError as exc:
+            raise solver_failed(exc) from None
+        plots.append(save_figure(fig, args.patch_plot, "--patch-plot"))
+    return plots
+
+
+def _table(
+    args: argparse.Namespace,
+    curve: Any,
+    scale: float | None,
+    surface: Any,
+    out: Path,
+    plots: list[Path],
+) -> tuple[str, list[str]]:
+    h = curve.deflection
+    title = (
+        f"Load against deflection on a {describe_surface(surface)} ({args.method}), "
+        f"K = {args.K:g}, radius {format_value('radius_m', curve.radius)}"
+    )
+    load_head = "load [N]" if scale is not None else "F [-]"
+    rows = [
+        f"{h.size} deflections from {format_value('h_m', float(h[0]))} "
+        f"to {format_value('h_m', float(h[-1]))}",
+        f"{'H [mm]':>9} {load_head:>12} {'patch [mm]':>11}  regime",
+    ]
+    shown = range(h.size) if h.size <= 12 else np.unique(np.linspace(0, h.size - 1, 11).round())
+    for i in (int(j) for j in shown):
+        value = curve.load(scale)[i] if scale is not None else curve.load_parameter[i]
+        rows.append(
+            f"{h[i] * 1000:9.3f} {value:12.6g} {curve.patch_length[i] * 1000:11.3f}  "
+            f"{curve.regime[i]}"
+        )
+    if h.size > 12:
+        rows.append(f"({h.size - 11} more rows in the file)")
+    rows.append(f"wrote {out}")
+    rows += [f"wrote {p}" for p in plots]
+    return title, rows

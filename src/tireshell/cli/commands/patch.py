@@ -1,0 +1,44 @@
+"""``tireshell patch``: patch end and length on a flat road by the report's Eq. (16)."""
+
+from __future__ import annotations
+
+import argparse
+
+from ...common.checks import check_deflection, check_positive
+from ...report.criterion import report_patch_end
+from ..options import Parser, length, number
+from ..output import Output, Row, format_value
+
+HELP = "Patch end and length on a flat road by the report's Eq. (16)"
+
+
+def configure(p: Parser) -> None:
+    p.add_argument("--radius", required=True, type=length("--radius"), help="band radius a")
+    p.add_argument("--deflection", required=True, type=length("--deflection"), help="H")
+    p.add_argument("--K", required=True, type=number("--K"), help="kbar/alpha^2, Eq. (17)")
+
+
+def run(args: argparse.Namespace) -> Output:
+    a = float(check_positive("radius", args.radius))
+    h = float(check_deflection("deflection", args.deflection, a))
+    end = report_patch_end(h / a, args.K)
+    payload = end.to_dict(a)
+    payload["deflection_m"] = h  # as given, not recomputed from the ratio
+    out = Output(
+        payload,
+        f"Eq. (16) patch end, K = {args.K:g}, radius {format_value('radius_m', a)}",
+        [
+            Row("deflection", "deflection_m"),
+            Row("theta0 (Eq. 14)", "theta0_rad"),
+            Row("patch half-angle", "half_angle_rad"),
+            Row("patch length", "patch_length_m"),
+            Row("geometric chord", "geometric_length_m"),
+            Row("threshold 7a/(K+8)", "min_deflection_m"),
+        ],
+    )
+    if not end.has_patch:
+        out.notes.append(
+            "  no patch: the deflection is at or below the threshold, where Eq. (16) has "
+            "no root (the band touches the road at a point)"
+        )
+    return out

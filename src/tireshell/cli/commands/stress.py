@@ -1,0 +1,71 @@
+"""``tireshell stress``: running-band stresses and the critical inflation pressure."""
+
+from __future__ import annotations
+
+import argparse
+from typing import Any
+
+from ...band.geometry import theta0_from_deflection
+from ...common.checks import check_deflection, check_positive
+from ...common.errors import ParameterError
+from ...report.stresses import (
+    critical_pressure,
+    inflation_stress,
+    max_critical_pressure_parameter,
+    outer_fibre_bending_stress,
+    tension_margin,
+)
+from ..options import Parser, length, pressure
+from ..output import Output, Row, format_value
+
+HELP = "Running-band stresses and critical inflation pressure, Eqs. (18)-(25)"
+
+
+def configure(p: Parser) -> None:
+    p.add_argument("--radius", required=True, type=length("--radius"), help="band radius a")
+    p.add_argument("--thickness", required=True, type=length("--thickness"), help="band h")
+    p.add_argument("--modulus", required=True, type=pressure("--modulus"), help="Young's E")
+    p.add_argument("--deflection", required=True, type=length("--deflection"), help="H")
+    p.add_argument(
+        "--pressure", type=pressure("--pressure"), help="inflation pressure (gauge)"
+    )
+
+
+def run(args: argparse.Namespace) -> Output:
+    a = float(check_positive("radius", args.radius))
+    check_deflection("deflection", args.deflection, a)
+    if args.thickness >= a:
+        raise ParameterError("thickness", args.thickness, f"< radius = {a:g}")
+    t0 = float(theta0_from_deflection(a, args.deflection))
+    dims = (a, args.thickness, args.modulus)
+    payload: dict[str, Any] = {
+        "radius_m": a,
+        "thickness_m": args.thickness,
+        "modulus_Pa": args.modulus,
+        "deflection_m": args.deflection,
+        "theta0_rad": t0,
+        "critical_pressure_parameter": float(max_critical_pressure_parameter(t0)),
+        "critical_pressure_Pa": float(critical_pressure(*dims, t0)),
+        "max_compressive_bending_stress_Pa": float(outer_fibre_bending_stress(*dims, t0, t0)),
+    }
+    rows: list[Row | str] = [
+        Row("critical pressure parameter p a^2/(E h^2) (Eq. 25)", "critical_pressure_parameter"),
+        Row("critical inflation pressure", "critical_pressure_Pa"),
+        Row("outer-fibre bending stress at the patch end (Eq. 22)", "max_compressive_bending_stress_Pa"),
+    ]
+    if args.pressure is not None:
+        margin = float(tension_margin(*dims, args.pressure, t0))
+        payload["pressure_Pa"] = args.pressure
+        payload["inflation_stress_Pa"] = float(inflation_stress(a, args.thickness, args.pressure))
+        payload["tension_margin_Pa"] = margin
+        payload["in_tension"] = margin >= 0.0
+        rows += [
+            Row("inflation stress (Eq. 18)", "inflation_stress_Pa"),
+            Row("tension margin (Eq. 23)", "tension_margin_Pa"),
+            "band in tension" if margin >= 0 else "outer fibre in COMPRESSION",
+        ]
+    return Output(
+        payload,
+        f"Running-band stresses (Eqs. 18-25) at deflection {format_value('deflection_m', args.deflection)}",
+        rows,
+    )

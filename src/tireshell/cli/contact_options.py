@@ -1,0 +1,85 @@
+"""Options and helpers of the contact commands (``contact``, ``load-deflection``)."""
+
+from __future__ import annotations
+
+import argparse
+
+from ..band.parameters import load_scale
+from ..common.errors import ParameterError
+from ..contact.solution import ContactSolverError
+from .options import Parser, add_band_options, add_surface_options, length, number
+
+__all__ = [
+    "CommandError",
+    "add_contact_options",
+    "check_plot_targets",
+    "load_scale_from",
+    "solver_failed",
+]
+
+
+class CommandError(Exception):
+    """A command failed for a reason other than bad input (exit status 1)."""
+
+
+def solver_failed(exc: ContactSolverError) -> CommandError:
+    """The one-line error for a contact solver that failed."""
+    return CommandError(f"contact solver failed: {' '.join(str(exc).split())}")
+
+
+def add_contact_options(p: Parser, with_deflection: bool) -> None:
+    """Options shared by ``contact`` and ``load-deflection``."""
+    p.add_argument("--radius", required=True, type=length("--radius"), help="band radius a")
+    if with_deflection:
+        p.add_argument(
+            "--deflection", required=True, type=length("--deflection"), help="deflection H"
+        )
+    p.add_argument("--K", required=True, type=number("--K"), help="kbar/alpha^2, Eq. (17)")
+    add_surface_options(p)
+    p.add_argument(
+        "--method",
+        choices=("exact", "report", "discrete"),
+        default="exact",
+        help="exact: semi-analytic on flat road and drum, discretised otherwise (default)",
+    )
+    p.add_argument("--nodes", type=int, help="grid of the discretised solution (default 4096)")
+    add_band_options(p)
+
+
+def load_scale_from(args: argparse.Namespace) -> float | None:
+    """``b E h^3/(12 a^2)`` [N] from the band options; None when none is given."""
+    dims = (args.width, args.thickness, args.modulus, args.foundation_modulus)
+    if all(v is None for v in dims):
+        return None
+    try:
+        return load_scale(
+            args.radius,
+            args.width,
+            thickness=args.thickness,
+            modulus=args.modulus,
+            foundation_modulus=args.foundation_modulus,
+            K=args.K,
+        )
+    except ParameterError as exc:
+        if exc.value is None:  # a missing option: say which ones go together
+            raise ParameterError(
+                "--" + exc.name.replace("_", "-"),
+                None,
+                "given: forces need --width with --thickness and --modulus, or --width with "
+                "--foundation-modulus",
+            ) from None
+        raise
+
+
+def check_plot_targets(*targets: tuple[str, str | None]) -> None:
+    """Check ``--plot``-style options before any work (extension, folder, matplotlib)."""
+    from ..plots.base import check_plot_path, require_matplotlib
+
+    wanted = [(name, path) for name, path in targets if path is not None]
+    for name, path in wanted:
+        check_plot_path(path, name)
+    if wanted:
+        try:
+            require_matplotlib()
+        except ImportError as exc:
+            raise ParameterError(wanted[0][0], wanted[0][1], f"matplotlib installed ({exc})") from None

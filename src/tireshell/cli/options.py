@@ -1,0 +1,213 @@
+"""Options shared by the commands, and how the library's parameter names map to them.
+
+Quantities take units (``14.4in``, ``366mm``, ``24psi``, ``165kPa``); a bare number is SI.  An
+error from the library names its parameter (``deflection``); the command line names the option
+that set it (``--deflection``), found from the parser's own actions, so the two never drift.
+"""
+
+from __future__ import annotations
+
+import argparse
+from collections.abc import Callable, Mapping
+from typing import Any, NoReturn
+
+from ..common.errors import ParameterError
+from ..contact.surfaces import Cleat, Drum, FlatRoad, Profile, Surface
+from ..io.profiles import read_profile
+
+__all__ = [
+    "SURFACES",
+    "Parser",
+    "add_band_options",
+    "add_surface_options",
+    "as_option",
+    "length",
+    "number",
+    "pressure",
+    "surface_from",
+]
+
+SURFACES = ("flat", "drum", "cleat", "profile")
+_SURFACE_OPTIONS = {
+    "drum": ("drum_radius",),
+    "cleat": ("cleat_height", "cleat_width", "cleat_position", "cleat_shape"),
+    "profile": ("profile",),
+}
+
+
+class Parser(argparse.ArgumentParser):
+    """argparse with a one-line error message (no usage block) and status 2.
+
+    It records the option that sets each destination (:attr:`options`), so that errors from the
+    library can name the option.
+    """
+
+    def __init__(self, *args: Any, **kwargs: Any) -> None:
+        self.options: dict[str, str] = {}
+        super().__init__(*args, **kwargs)
+
+    def add_argument(self, *args: Any, **kwargs: Any) -> argparse.Action:  # type: ignore[override]
+        return self._recorded(super().add_argument(*args, **kwargs))
+
+    def add_mutually_exclusive_group(self, **kwargs: Any) -> Any:
+        group = super().add_mutually_exclusive_group(**kwargs)
+        add = group.add_argument
+
+        def recorded(*args: Any, **kw: Any) -> argparse.Action:
+            return self._recorded(add(*args, **kw))
+
+        group.add_argument = recorded  # type: ignore[method-assign]
+        return group
+
+    def _recorded(self, action: argparse.Action) -> argparse.Action:
+        if action.option_strings:
+            self.options[action.dest] = action.option_strings[-1]
+        return action
+
+    def error(self, message: str) -> NoReturn:
+        self.exit(2, f"{self.prog}: error: {message}\n")
+
+
+def _quantity(kind: str, name: str) -> Callable[[str], float]:
+    def convert(text: str) -> float:
+        from ..io.units import to_si
+
+        try:
+            return to_si(text, kind, name)
+        except ParameterError as exc:
+            raise argparse.ArgumentTypeError(str(exc)) from None
+
+    convert.__name__ = kind  # argparse names the type in some messages
+    return convert
+
+
+def length(name: str) -> Callable[[str], float]:
+    """Option type: a length (``14.4in``, ``366mm``; bare numbers in metres)."""
+    return _quantity("length", name)
+
+
+def pressure(name: str) -> Callable[[str], float]:
+    """Option type: a pressure or modulus (``24psi``, ``165kPa``; bare numbers in pascals)."""
+    return _quantity("pressure", name)
+
+
+def number(name: str) -> Callable[[str], float]:
+    """Option type: a dimensionless number."""
+    return _quantity("dimensionless", name)
+
+
+def add_band_options(p: argparse.ArgumentParser) -> None:
+    """``--width``, ``--thickness``, ``--modulus``, ``--foundation-modulus``: forces in newtons."""
+    p.add_argument("--width", type=length("--width"), help="band width b, for forces")
+    p.add_argument("--thickness", type=length("--thickness"), help="band thickness h")
+    p.add_argument("--modulus", type=pressure("--modulus"), help="Young's modulus E of the band")
+    p.add_argument(
+        "--foundation-modulus",
+        type=pressure("--foundation-modulus"),
+        help="foundation modulus k [pressure per unit w/a], instead of --thickness/--modulus",
+    )
+
+
+def add_surface_options(p: argparse.ArgumentParser) -> None:
+    """The surface: ``--surface`` and the options of each kind."""
+    p.add_argument(
+        "--surface", choices=SURFACES, help="default: the one whose options are given, else flat"
+    )
+    p.add_argument(
+        "--drum-radius", type=length("--drum-radius"), help="test wheel under the tire"
+    )
+    p.add_argument(
+        "--cleat-height", type=length("--cleat-height"), help="bar across the road"
+    )
+    p.add_argument("--cleat-width", type=length("--cleat-width"), help="its width")
+    p.add_argument(
+        "--cleat-position",
+        type=length("--cleat-position"),
+        help="centre of the cleat ahead of the axle (default 0)",
+    )
+    p.add_argument("--cleat-shape", choices=("rect", "round"), help="default rect")
+    p.add_argument("--profile", help="CSV with columns 'x [unit]' and 'elevation [unit]'")
+
+
+def _option(dest: str) -> str:
+    return "--" + dest.replace("_", "-")
+
+
+def _surface_kind(args: argparse.Namespace) -> str:
+    """The surface asked for: ``--surface``, or the one whose options are given (else flat)."""
+    given = {
+        kind: [o for o in opts if getattr(args, o) is not None]
+        for kind, opts in _SURFACE_OPTIONS.items()
+    }
+    kinds = [k for k, opts in given.items() if opts]
+    if args.surface is None:
+        if len(kinds) > 1:
+            dest = given[kinds[1]][0]
+            raise ParameterError(
+                _option(dest),
+                getattr(args, dest),
+                f"not mixed with {_option(given[kinds[0]][0])} (options of another surface)",
+            )
+        return kinds[0] if kinds else "flat"
+    for kind in kinds:
+        if kind != args.surface:
+            dest = given[kind][0]
+            raise ParameterError(
+                _option(dest),
+                getattr(args, dest),
+                f"used only with --surface {kind}, not --surface {args.surface}",
+            )
+    return str(args.surface)
+
+
+def surface_from(args: argparse.Namespace) -> tuple[Surface, dict[str, Any]]:
+    """The surface from the options and its JSON description."""
+    kind = _surface_kind(args)
+    info: dict[str, Any] = {"type": kind}
+    if kind == "flat":
+        return FlatRoad(), info
+    if kind == "drum":
+        if args.drum_radius is None:
+            raise ParameterError("--drum-radius", None, "given with --surface drum")
+        info["drum_radius_m"] = args.drum_radius
+        return Drum(args.drum_radius), info
+    if kind == "cleat":
+        for dest in ("cleat_height", "cleat_width"):
+            if getattr(args, dest) is None:
+                raise ParameterError(_option(dest), None, "given with --surface cleat")
+        position = 0.0 if args.cleat_position is None else args.cleat_position
+        shape = "rect" if args.cleat_shape is None else args.cleat_shape
+        info.update(
+            cleat_height_m=args.cleat_height,
+            cleat_width_m=args.cleat_width,
+            cleat_position_m=position,
+            cleat_shape=shape,
+        )
+        return Cleat(args.cleat_height, args.cleat_width, position, shape), info
+    if args.profile is None:
+        raise ParameterError("--profile", None, "a CSV file given with --surface profile")
+    surface: Profile = read_profile(args.profile)
+    info.update(profile=str(args.profile), profile_points=int(surface.x.size))
+    return surface, info
+
+
+def as_option(
+    exc: ParameterError, options: Mapping[str, str], aliases: Mapping[str, str] = {}
+) -> ParameterError:
+    """The same error naming the option that set the parameter.
+
+    ``options`` maps destinations to options (:attr:`Parser.options`); ``aliases`` maps library
+    names that differ from a destination (``patch_lengths`` read from ``--data``) to the option.
+    """
+    if exc.name.startswith("-"):
+        return exc
+    name = exc.name.split(" ", 1)[0]
+    if name in aliases:
+        return exc.renamed(aliases[name] + exc.name[len(name) :])
+    if exc.name.replace(" ", "_") in options:
+        return exc.renamed(options[exc.name.replace(" ", "_")])
+    if name.startswith("profile") and "profile" in options:
+        return exc.renamed(f"--profile ({exc.name})")
+    if name.startswith("cleat_") or name == "drum_radius":
+        return exc.renamed(_option(name))
+    return exc

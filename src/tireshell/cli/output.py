@@ -1,0 +1,101 @@
+"""What a command prints: one SI JSON object, or the same numbers as text in engineering units.
+
+A command returns an :class:`Output`: the payload (SI numbers, each key suffixed by its unit, as
+the results' ``to_dict`` give them), a title and the rows to show as text.  The formatter picks
+the display from the key's suffix: lengths in inches and millimetres, pressures in pascals and
+psi, forces in newtons and pounds-force, so that no command writes a unit conversion of its own.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+from ..common.errors import ParameterError
+from ..common.records import first_non_finite, plain
+from ..io.units import from_si
+
+__all__ = ["Output", "Row", "Text", "emit", "format_value"]
+
+
+@dataclass(frozen=True)
+class Row:
+    """One line of the text: a label and the payload key whose value it shows."""
+
+    label: str
+    key: str
+
+
+@dataclass(frozen=True)
+class Text:
+    """One line of the text: a label and text already written."""
+
+    label: str
+    text: str
+
+
+@dataclass
+class Output:
+    """A command's result: SI payload, title, rows of the text and free lines after them."""
+
+    payload: dict[str, Any]
+    title: str
+    rows: Sequence[Row | Text | str] = ()
+    notes: list[str] = field(default_factory=list)
+
+    def text(self) -> str:
+        """The human summary."""
+        labelled = [r for r in self.rows if not isinstance(r, str)]
+        width = max((len(r.label) for r in labelled), default=0)
+        lines = [self.title]
+        for row in self.rows:
+            if isinstance(row, Row):
+                value = self.payload.get(row.key)
+                if value is not None:
+                    lines.append(f"  {row.label:<{width}}  {format_value(row.key, value)}")
+            elif isinstance(row, Text):
+                lines.append(f"  {row.label:<{width}}  {row.text}")
+            else:
+                lines.append(f"  {row}")
+        return "\n".join(lines + self.notes)
+
+
+def format_value(key: str, value: Any) -> str:
+    """A payload value for people, in the units its key's suffix names.
+
+    Examples
+    --------
+    >>> format_value("patch_length_m", 0.2032)
+    '8.0000 in (203.20 mm)'
+    >>> format_value("critical_pressure_Pa", 689475.7293168361)
+    '689476 Pa (100 psi)'
+    """
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        return str(value)
+    number = float(value)
+    if key.endswith("_m"):
+        return f"{from_si(number, 'in'):.4f} in ({from_si(number, 'mm'):.2f} mm)"
+    if key.endswith("_Pa"):
+        return f"{number:.6g} Pa ({from_si(number, 'psi'):.4g} psi)"
+    if key.endswith("_N_per_m"):
+        return f"{number:.6g} N/m ({from_si(number, 'lbf/in'):.5g} lbf/in)"
+    if key.endswith("_N"):
+        return f"{number:.6g} N ({from_si(number, 'lbf'):.5g} lbf)"
+    if key.endswith("_rad"):
+        return f"{number:.6f} rad"
+    if key.endswith("_seconds"):
+        return f"{number * 1000.0:.2f} ms"
+    return f"{number:.6g}"
+
+
+def emit(output: Output, as_json: bool) -> None:
+    """Print ``output`` as JSON or text; a non-finite number is bad input, never printed."""
+    payload = plain(output.payload)
+    bad = first_non_finite(payload)
+    if bad is not None:
+        raise ParameterError(
+            "input", "out of range", f"values giving a finite result (the result '{bad}' is not)"
+        )
+    print(json.dumps(payload, indent=2) if as_json else output.text())

@@ -1,0 +1,51 @@
+"""The ``tireshell`` argument parser, assembled from the command modules."""
+
+from __future__ import annotations
+
+from types import ModuleType
+
+from .commands import (
+    calibrate,
+    calibrate_load,
+    contact,
+    figures,
+    load_deflection,
+    patch,
+    reproduce,
+    stress,
+)
+from .options import Parser
+
+__all__ = ["COMMANDS", "build_parser"]
+
+#: Command name -> its module (``configure``, ``run``, ``HELP``, optional ``ALIASES``).
+COMMANDS: dict[str, ModuleType] = {
+    "patch": patch,
+    "calibrate": calibrate,
+    "calibrate-load": calibrate_load,
+    "stress": stress,
+    "contact": contact,
+    "load-deflection": load_deflection,
+    "figures": figures,
+    "reproduce": reproduce,
+}
+
+
+def build_parser() -> tuple[Parser, dict[str, Parser]]:
+    """The parser and each command's subparser (whose ``options`` name the options)."""
+    from .. import __version__
+
+    parser = Parser(
+        prog="tireshell",
+        description="Pneumatic tire mechanics from the cylindrical-shell analog. Quantities take "
+        "units (14.4in, 366mm, 24psi, 165kPa); a bare number is SI.",
+    )
+    parser.add_argument("--version", action="version", version=f"tireshell {__version__}")
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=Parser)
+    subparsers: dict[str, Parser] = {}
+    for name, module in COMMANDS.items():
+        p = sub.add_parser(name, help=module.HELP, description=module.HELP)
+        p.add_argument("--json", action="store_true", help="print one JSON object (SI units)")
+        module.configure(p)
+        subparsers[name] = p
+    return parser, subparsers
