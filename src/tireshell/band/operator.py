@@ -294,7 +294,9 @@ class BandOperator:
         out = _horner_apply(u, self.even, value)
         if not self.is_symmetric:
             if first_derivative is None:
-                raise ParameterError("first_derivative", None, "given for an operator with odd terms")
+                raise ParameterError(
+                    "first_derivative", None, "given for an operator with odd terms"
+                )
             out = out + _horner_apply(u, self.odd, first_derivative(value))
         return out
 

@@ -94,8 +94,16 @@ def kbar(
     >>> kbar(0.35, 0.01, 1.0e8, 1.0e5)
     0.035
     """
-    a, h, e, k = _band("radius", radius, "thickness", thickness, "modulus", modulus,
-                       "foundation_modulus", foundation_modulus)
+    a, h, e, k = _band(
+        "radius",
+        radius,
+        "thickness",
+        thickness,
+        "modulus",
+        modulus,
+        "foundation_modulus",
+        foundation_modulus,
+    )
     return scalar_or_array(k * a / (e * h))
 
 
@@ -156,8 +164,16 @@ def foundation_ratio(
     >>> round(foundation_ratio(0.35, 0.01, 1.0e8, 1.0e5), 6)
     514.5
     """
-    a, h, e, k = _band("radius", radius, "thickness", thickness, "modulus", modulus,
-                       "foundation_modulus", foundation_modulus)
+    a, h, e, k = _band(
+        "radius",
+        radius,
+        "thickness",
+        thickness,
+        "modulus",
+        modulus,
+        "foundation_modulus",
+        foundation_modulus,
+    )
     return scalar_or_array(12.0 * (k / e) * (a / h) ** 3)
 
 

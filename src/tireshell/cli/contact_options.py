@@ -82,4 +82,6 @@ def check_plot_targets(*targets: tuple[str, str | None]) -> None:
         try:
             require_matplotlib()
         except ImportError as exc:
-            raise ParameterError(wanted[0][0], wanted[0][1], f"matplotlib installed ({exc})") from None
+            raise ParameterError(
+                wanted[0][0], wanted[0][1], f"matplotlib installed ({exc})"
+            ) from None

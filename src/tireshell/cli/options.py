@@ -113,12 +113,8 @@ def add_surface_options(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--surface", choices=SURFACES, help="default: the one whose options are given, else flat"
     )
-    p.add_argument(
-        "--drum-radius", type=length("--drum-radius"), help="test wheel under the tire"
-    )
-    p.add_argument(
-        "--cleat-height", type=length("--cleat-height"), help="bar across the road"
-    )
+    p.add_argument("--drum-radius", type=length("--drum-radius"), help="test wheel under the tire")
+    p.add_argument("--cleat-height", type=length("--cleat-height"), help="bar across the road")
     p.add_argument("--cleat-width", type=length("--cleat-width"), help="its width")
     p.add_argument(
         "--cleat-position",

@@ -102,6 +102,7 @@ def calibrate_K_exact(
     a = float(check_positive("radius", radius))
     h = float(check_deflection("deflection", deflection, a))
     length = float(check_positive("patch_length", patch_length))
+
     def mismatch(log_k: float) -> float:
         return exact_patch_length(a, h, float(np.exp(log_k)), surface) - length
 

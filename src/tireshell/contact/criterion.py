@@ -116,9 +116,7 @@ def _smooth(problem: ContactProblem, theta: FloatArray) -> ContactSolution:
     inside = np.abs(theta) < beta
     pressure = np.where(inside, holding_pressure(problem, np.where(inside, theta, 0.0)), 0.0)
     x, w = _QUADRATURE
-    vertical = float(
-        beta * np.sum(w * holding_pressure(problem, beta * x) * np.cos(beta * x))
-    )
+    vertical = float(beta * np.sum(w * holding_pressure(problem, beta * x) * np.cos(beta * x)))
     q_theta = np.linspace(-beta, beta, _PRESSURE_POINTS)
     return ContactSolution.build(
         problem,

@@ -149,9 +149,7 @@ def pressure_noise(g: FloatArray, operator: BandOperator) -> float:
     return float(np.finfo(float).eps * np.sum(np.abs(operator.stencil(h))) * h * reach)
 
 
-def solve_lcp(
-    g: FloatArray, operator: BandOperator, active: IntArray | None = None
-) -> LcpResult:
+def solve_lcp(g: FloatArray, operator: BandOperator, active: IntArray | None = None) -> LcpResult:
     """Nodal forces ``f`` and gaps ``w = zeta - g`` of the LCP, in ``O(N)``.
 
     Coarse to fine (see the module docstring); with a starting set ``active`` the grid itself

@@ -149,5 +149,3 @@ def load_deflection(
         radius=a,
         K=float(check_K(K)),
     )
-
-

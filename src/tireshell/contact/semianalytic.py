@@ -4,13 +4,14 @@ For the flat road and the drum the solution is symmetric about ``theta = 0`` and
 forms:
 
 * **Point contact.**  A line load ``P`` at ``theta = 0``: ``zeta = P G(theta)`` with ``G`` the
-  ring's Green's function (:meth:`tireshell.band.operator.BandOperator.green_function`) and ``P = g(0)/G(0)``.  Valid
-  while the band stays off the surface near the load, ``P G''(0) >= g''(0)``.
+  ring's Green's function (:meth:`~tireshell.band.operator.BandOperator.green_function`) and
+  ``P = g(0)/G(0)``.  Valid while the band stays off the surface near the load,
+  ``P G''(0) >= g''(0)``.
 * **Patch** ``|theta| <= beta``.  Inside, the band lies on the surface (``zeta = g``) under the
   distributed pressure ``q = L[g]``; outside it is free (``L[zeta] = 0``), given in closed form by
-  :meth:`tireshell.band.operator.BandOperator.arc_basis`.  At the edge ``zeta``, ``zeta'`` and ``zeta''`` are
-  continuous (no concentrated moment), which fixes the two free constants and ``beta``; the jump
-  of ``zeta'''`` is the edge line load ``P = zeta'''(beta+) - g'''(beta)``.
+  :meth:`~tireshell.band.operator.BandOperator.arc_basis`.  At the edge ``zeta``, ``zeta'`` and
+  ``zeta''`` are continuous (no concentrated moment), which fixes the two free constants and
+  ``beta``; the jump of ``zeta'''`` is the edge line load ``P = zeta'''(beta+) - g'''(beta)``.
 
 Every solution is checked against the contact conditions (``P >= 0``, ``q >= 0``, ``zeta >= g``)
 before it is returned.
@@ -108,9 +109,7 @@ def solve_semianalytic(problem: ContactProblem) -> ContactSolution:
         discretised solution).
     """
     if not problem.surface.symmetric_smooth:
-        raise ContactSolverError(
-            f"no semi-analytic solution for {type(problem.surface).__name__}"
-        )
+        raise ContactSolverError(f"no semi-analytic solution for {type(problem.surface).__name__}")
     theta = np.linspace(-np.pi, np.pi, OUTPUT_POINTS, endpoint=False)
     g0 = problem.surface.jet(problem.radius, problem.deflection, np.array(0.0), 2)
     op = problem.operator
@@ -169,9 +168,7 @@ def _patch(problem: ContactProblem, theta: FloatArray, beta: float) -> ContactSo
     q_theta = np.linspace(-beta, beta, _PRESSURE_POINTS)
     q = holding_pressure(problem, q_theta)
     x, w = _QUADRATURE
-    distributed = beta * float(
-        np.sum(w * holding_pressure(problem, beta * x) * np.cos(beta * x))
-    )
+    distributed = beta * float(np.sum(w * holding_pressure(problem, beta * x) * np.cos(beta * x)))
     load = distributed + 2.0 * edge_load * np.cos(beta)
     gap = problem.gap(theta)
     zeta = _band(problem, gap, theta, beta, c, length)

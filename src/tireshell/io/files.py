@@ -13,7 +13,7 @@ from ..common.errors import ParameterError
 __all__ = ["write_atomic", "write_atomic_with"]
 
 
-def write_atomic_with(target: Path, write: Callable[[BinaryIO], None]) -> None:
+def write_atomic_with(target: Path, write: Callable[[BinaryIO], object]) -> None:
     """Call ``write`` on a temporary file next to ``target``, then rename it over ``target``.
 
     The temporary file is opened with mode 0o666 (less the umask), like an ordinary new file, so

@@ -208,5 +208,3 @@ def _band_window(solution: ContactSolution, surface: Surface) -> tuple[float, fl
 
 
 # ----------------------------------------------------------------------------- figures
-
-

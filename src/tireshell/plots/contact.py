@@ -102,5 +102,3 @@ def contact_figure(
         )
     fig.suptitle(title, fontsize=10)
     return fig
-
-

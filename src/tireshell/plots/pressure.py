@@ -7,9 +7,8 @@ axis of its own (``q`` is per radian, ``P`` is not), not a spike of the distribu
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
 import math
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import NDArray
@@ -181,5 +180,3 @@ def _vertical(solution: ContactSolution) -> float:
 
 
 # ----------------------------------------------------------------------------- panel (b)
-
-

@@ -20,14 +20,13 @@ from __future__ import annotations
 import os
 from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Literal
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from ..band import geometry
 from ..common.errors import ParameterError
-from ..report import calibration, reference, stresses
-from ..report import criterion
+from ..report import calibration, criterion, reference, stresses
 from .base import (
     BLUE,
     GREEN,
@@ -304,8 +303,8 @@ def figure8() -> Figure:
     Draws Eq. (25), ``(2/cos^2(theta0) - 1)/2`` with ``H/a = 1 - cos(theta0)`` (Eq. 14), the
     least inflation pressure that keeps the whole running band in tension.  The band 0.5-1.2
     that Section VI quotes "for most values of deflection" is shaded, with the deflection where
-    the curve leaves it (:func:`tireshell.report.stresses.deflection_ratio_for_parameter` of 1.2) and
-    the Section VI worked example (parameter 1) marked.
+    the curve leaves it (:func:`~tireshell.report.stresses.deflection_ratio_for_parameter` of
+    1.2) and the Section VI worked example (parameter 1) marked.
 
     Returns
     -------

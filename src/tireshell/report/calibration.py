@@ -24,6 +24,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -67,7 +68,7 @@ def _sec_minus_one(tan_theta: FloatArray) -> FloatArray:
     return tan_theta**2 / (np.sqrt(1.0 + tan_theta**2) + 1.0)
 
 
-def _polynomial(coefficients: list[object], x: FloatArray) -> FloatArray:
+def _polynomial(coefficients: list[Any], x: FloatArray) -> FloatArray:
     """``sum_j c_j x^j`` by Horner's rule (coefficients lowest first)."""
     out = np.zeros_like(x)
     for c in reversed(coefficients):
@@ -75,11 +76,11 @@ def _polynomial(coefficients: list[object], x: FloatArray) -> FloatArray:
     return out
 
 
-def _derivative(coefficients: list[object]) -> list[object]:
+def _derivative(coefficients: list[Any]) -> list[Any]:
     return [j * c for j, c in enumerate(coefficients)][1:]  # type: ignore[operator]
 
 
-def _in_v(K: object) -> tuple[object, list[object]]:
+def _in_v(K: object) -> tuple[Any, list[Any]]:
     """``E(-1)`` and the coefficients of ``M(1 + v)`` for the band operator of ``K``."""
     constant, m = flat_road_polynomial(BandOperator(K))
     return constant, taylor_at_one(m)

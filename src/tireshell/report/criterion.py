@@ -40,6 +40,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 from dataclasses import dataclass
 from math import comb
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -152,7 +153,7 @@ def interior_pressure(theta0: ArrayLike, K: ArrayLike, theta: ArrayLike) -> floa
     return scalar_or_array(BandOperator(k).apply_to_jet(jet))
 
 
-def flat_road_polynomial(operator: BandOperator) -> tuple[object, list[object]]:
+def flat_road_polynomial(operator: BandOperator) -> tuple[Any, list[Any]]:
     """The pressure (12) on the flat-road shape as a polynomial in ``s = sec(theta)``.
 
     ``q = E(-1) - cos(theta0) M(s)``; returns ``E(-1)`` and the coefficients of ``M``, lowest
@@ -183,9 +184,9 @@ def flat_road_polynomial(operator: BandOperator) -> tuple[object, list[object]]:
     return constant, m
 
 
-def _sum(terms: Iterable[object]) -> object:
+def _sum(terms: Iterable[Any]) -> Any:
     """Sum of numbers and arrays; 0.0 when empty (keeps scalars scalar)."""
-    total: object = 0.0
+    total: Any = 0.0
     for t in terms:
         total = total + t  # type: ignore[operator]
     return total
@@ -209,7 +210,7 @@ def _u_powers_of_secant(count: int) -> list[FloatArray]:
     return powers
 
 
-def taylor_at_one(m: list[object]) -> list[object]:
+def taylor_at_one(m: list[Any]) -> list[Any]:
     """Coefficients of ``M(1 + v)`` in ``v`` from those of ``M(s)`` (lowest first).
 
     Parameters
@@ -228,8 +229,10 @@ def taylor_at_one(m: list[object]) -> list[object]:
     [344.0, 408.0, 192.0, 224.0, 120.0, 24.0]
     """
     degree = len(m)
-    return [_sum(comb(i, j) * m[i] for i in range(j, degree) if np.any(np.asarray(m[i]) != 0))
-            for j in range(degree)]
+    return [
+        _sum(comb(i, j) * m[i] for i in range(j, degree) if np.any(np.asarray(m[i]) != 0))
+        for j in range(degree)
+    ]
 
 
 def min_deflection_ratio(K: ArrayLike) -> float | FloatArray:
@@ -323,7 +326,7 @@ def _excess_over_threshold(r: FloatArray, op: BandOperator) -> FloatArray:
     return total + error
 
 
-def _solve_v(rhs: FloatArray, q: list[object]) -> FloatArray:
+def _solve_v(rhs: FloatArray, q: list[Any]) -> FloatArray:
     """Positive root of ``Q(v) = sum_j q[j] v^j = rhs`` (``q[0] = 0``, all ``q[j] > 0``).
 
     Each ``q[j]`` is a number or an array aligned with ``rhs``.  Newton's method on a convex
@@ -457,8 +460,10 @@ def report_patch_end(deflection_ratio: ArrayLike, K: ArrayLike) -> PatchEnd:
     v = np.zeros(r.shape)
     if np.any(has_patch):
         _, m = flat_road_polynomial(op)
-        q = [row if np.ndim(row) == 0 else np.broadcast_to(row, r.shape)[has_patch]
-             for row in taylor_at_one(m)]
+        q = [
+            row if np.ndim(row) == 0 else np.broadcast_to(row, r.shape)[has_patch]
+            for row in taylor_at_one(m)
+        ]
         v[has_patch] = _solve_v(excess[has_patch] / (1.0 - r[has_patch]), q)
     # sec(theta) = 1 + v  =>  sin^2(theta/2) = v / (2 (1 + v)), well conditioned at small theta
     half_angle = 2.0 * np.arcsin(np.sqrt(v / (2.0 * (1.0 + v))))

@@ -129,7 +129,9 @@ def exact_contact_table() -> dict[str, Any]:
                 "exact_half_angle_rad": exact.half_angle,
                 "exact_patch_length_m": exact.patch_length,
                 "exact_load_parameter": exact.load_parameter,
-                "edge_line_load_parameter": exact.edge_line_load if exact.regime == "patch" else None,
+                "edge_line_load_parameter": exact.edge_line_load
+                if exact.regime == "patch"
+                else None,
                 "point_load_parameter": exact.point_load if exact.regime == "point" else None,
                 "report_patch_length_m": report.patch_length,
                 "report_load_parameter": report.load_parameter,

@@ -43,8 +43,11 @@ def run(args: argparse.Namespace) -> Output:
             payload,
             f"Least-squares K from {fit.n_points} footprints ({label}), "
             f"radius {format_value('radius_m', args.radius)}",
-            [Row("K", "K"), Row("standard error of K", "K_stderr"),
-             Row("rms patch-length residual", "rms_residual_m")],
+            [
+                Row("K", "K"),
+                Row("standard error of K", "K_stderr"),
+                Row("rms patch-length residual", "rms_residual_m"),
+            ],
         )
     if args.deflection is None or args.patch_length is None:
         raise ParameterError(

@@ -21,9 +21,7 @@ def configure(p: Parser) -> None:
         "--data", required=True, help="CSV with columns 'deflection [unit]' and 'load [unit]'"
     )
     p.add_argument("--K", type=number("--K"), help="foundation ratio; fitted when omitted")
-    p.add_argument(
-        "--width", type=length("--width"), help="band width b: also report E h^3 and k"
-    )
+    p.add_argument("--width", type=length("--width"), help="band width b: also report E h^3 and k")
 
 
 def run(args: argparse.Namespace) -> Output:

@@ -45,7 +45,7 @@ def run(args: argparse.Namespace) -> Output:
         raise solver_failed(exc) from None
     payload = sol.to_dict(scale)
     payload.update(method=args.method, solver=_solver(sol.method), surface=info, plot=args.plot)
-    rows: list[Row | str] = [
+    rows: list[Row | Text | str] = [
         Row("radius", "radius_m"),
         Row("deflection", "deflection_m"),
         Text(
@@ -54,7 +54,9 @@ def run(args: argparse.Namespace) -> Output:
         ),
     ]
     for (t0, t1), (x0, x1) in list(zip(sol.zones, sol.zones_road, strict=True))[:_SHOWN]:
-        where = f"x = {x0 * 1000:.2f} mm" if t0 == t1 else f"x = {x0 * 1000:.2f} to {x1 * 1000:.2f} mm"
+        where = (
+            f"x = {x0 * 1000:.2f} mm" if t0 == t1 else f"x = {x0 * 1000:.2f} to {x1 * 1000:.2f} mm"
+        )
         rows.append(Text("contact zone", f"{where}, theta = {t0:.5f} to {t1:.5f} rad"))
     if len(sol.zones) > _SHOWN:
         rows.append(f"({len(sol.zones) - _SHOWN} more zones; --json lists them all)")

@@ -26,9 +26,7 @@ def configure(p: Parser) -> None:
     p.add_argument("--thickness", required=True, type=length("--thickness"), help="band h")
     p.add_argument("--modulus", required=True, type=pressure("--modulus"), help="Young's E")
     p.add_argument("--deflection", required=True, type=length("--deflection"), help="H")
-    p.add_argument(
-        "--pressure", type=pressure("--pressure"), help="inflation pressure (gauge)"
-    )
+    p.add_argument("--pressure", type=pressure("--pressure"), help="inflation pressure (gauge)")
 
 
 def run(args: argparse.Namespace) -> Output:
@@ -51,7 +49,10 @@ def run(args: argparse.Namespace) -> Output:
     rows: list[Row | str] = [
         Row("critical pressure parameter p a^2/(E h^2) (Eq. 25)", "critical_pressure_parameter"),
         Row("critical inflation pressure", "critical_pressure_Pa"),
-        Row("outer-fibre bending stress at the patch end (Eq. 22)", "max_compressive_bending_stress_Pa"),
+        Row(
+            "outer-fibre bending stress at the patch end (Eq. 22)",
+            "max_compressive_bending_stress_Pa",
+        ),
     ]
     if args.pressure is not None:
         margin = float(tension_margin(*dims, args.pressure, t0))
@@ -66,6 +67,7 @@ def run(args: argparse.Namespace) -> Output:
         ]
     return Output(
         payload,
-        f"Running-band stresses (Eqs. 18-25) at deflection {format_value('deflection_m', args.deflection)}",
+        "Running-band stresses (Eqs. 18-25) at deflection "
+        + format_value("deflection_m", args.deflection),
         rows,
     )
