@@ -1,4 +1,4 @@
-"""Run the doctest examples of every module of the installed package.
+"""The doctest examples of every module, and the numpydoc sections of every public function.
 
 Collected from the installed ``tireshell`` (not from ``src/``), so the examples are checked
 against what ``pip install`` put in place.
@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import doctest
 import importlib
+import inspect
 import pkgutil
 
 import pytest
@@ -15,7 +16,7 @@ import pytest
 import tireshell
 
 MODULES = sorted(m.name for m in pkgutil.walk_packages(tireshell.__path__, "tireshell."))
-NEEDS_MATPLOTLIB = {"tireshell.figures", "tireshell.contact_plots"}
+NEEDS_MATPLOTLIB = {m for m in MODULES if m.startswith("tireshell.plots.")}
 
 
 @pytest.mark.parametrize("name", MODULES)
@@ -37,3 +38,35 @@ def test_every_public_function_has_an_example() -> None:
         and ">>>" not in (getattr(tireshell, n).__doc__ or "")
     ]
     assert missing == []
+
+
+def _public_functions() -> list[tuple[str, object]]:
+    found = []
+    for name in MODULES:
+        module = importlib.import_module(name)
+        assert hasattr(module, "__all__"), f"{name} has no __all__"
+        for attr in module.__all__:
+            obj = getattr(module, attr)
+            if inspect.isfunction(obj) and obj.__module__ == name:
+                found.append((f"{name}.{attr}", obj))
+    return found
+
+
+def test_every_public_function_documents_parameters_and_returns() -> None:
+    """numpydoc Parameters (when it takes any) and Returns (when it returns) sections."""
+    missing = []
+    for qualified, func in _public_functions():
+        doc = inspect.getdoc(func) or ""
+        signature = inspect.signature(func)  # type: ignore[arg-type]
+        if signature.parameters and "Parameters\n---" not in doc:
+            missing.append(f"{qualified}: Parameters")
+        if signature.return_annotation not in ("None", None) and "Returns\n---" not in doc:
+            missing.append(f"{qualified}: Returns")
+    assert missing == []
+
+
+def test_everything_listed_in_all_exists() -> None:
+    for name in MODULES:
+        module = importlib.import_module(name)
+        absent = [a for a in getattr(module, "__all__", []) if not hasattr(module, a)]
+        assert absent == [], f"{name}.__all__ lists {absent}"

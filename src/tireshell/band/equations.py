@@ -52,6 +52,17 @@ def periodic_derivative(values: ArrayLike, order: int = 1) -> FloatArray:
     order : int
         Derivative order, >= 0.
 
+    Returns
+    -------
+    ndarray
+        The ``order``-th derivative at the same points, same shape as ``values`` (unit of
+        ``values`` per [rad]^order).
+
+    Raises
+    ------
+    ParameterError
+        If ``order`` is negative.
+
     Examples
     --------
     >>> theta = 2 * np.pi * np.arange(16) / 16
@@ -131,6 +142,24 @@ def goodier_mcivor_first(
     (4a) ``zeta_tt + alpha^2 (zeta'''' + 2 zeta'' + zeta) - (psi' - zeta)
     - [zeta''(psi' - zeta) - zeta^2 + zeta' psi'' - zeta'^2/2] - pbar``;
     (4b) ``psi_tt - (psi'' - zeta') - (zeta' zeta'' - 2 zeta' psi') + zeta' pbar``.
+
+    Parameters
+    ----------
+    f : BandFields
+        The band's fields ``zeta``, ``psi`` and their ``theta``-derivatives [-].
+    alpha2 : float
+        ``alpha^2 = h^2/(12 a^2)`` [-].
+    pbar : array_like
+        External pressure ``p a/(E h)`` [-], positive inward.
+    zeta_tt, psi_tt : array_like
+        Second ``tau``-derivatives of ``zeta`` and ``psi`` [-].
+
+    Returns
+    -------
+    radial : ndarray
+        The residual of Eq. (4a) [-].
+    tangential : ndarray
+        The residual of Eq. (4b) [-].
     """
     quadratic = f.z2 * f.membrane_strain() - f.zeta**2 + f.z1 * f.p2 - 0.5 * f.z1**2
     return _shell_residuals(f, alpha2, pbar, zeta_tt, psi_tt, quadratic, _tangential_quadratic(f))
@@ -148,6 +177,24 @@ def goodier_mcivor_second(
     (5a) ``zeta_tt + alpha^2 (...) - (psi' - zeta)
     - [zeta''(psi' - zeta) + psi'^2 - 2 zeta psi' + zeta' psi'' - zeta'^2/2] - pbar``;
     (5b) is (4b).
+
+    Parameters
+    ----------
+    f : BandFields
+        The band's fields ``zeta``, ``psi`` and their ``theta``-derivatives [-].
+    alpha2 : float
+        ``alpha^2 = h^2/(12 a^2)`` [-].
+    pbar : array_like
+        External pressure ``p a/(E h)`` [-], positive inward.
+    zeta_tt, psi_tt : array_like
+        Second ``tau``-derivatives of ``zeta`` and ``psi`` [-].
+
+    Returns
+    -------
+    radial : ndarray
+        The residual of Eq. (5a) [-].
+    tangential : ndarray
+        The residual of Eq. (5b) [-].
     """
     quadratic = (
         f.z2 * f.membrane_strain() + f.p1**2 - 2.0 * f.zeta * f.p1 + f.z1 * f.p2 - 0.5 * f.z1**2
@@ -167,6 +214,24 @@ def linear_shell(
     (6a) ``zeta_tt + alpha^2 (zeta'''' + 2 zeta'' + zeta) - (psi' - zeta) - pbar``;
     (6b) ``psi_tt - (psi'' - zeta') + zeta' pbar``: Eqs. (4) and (5) without their products of
     displacements.
+
+    Parameters
+    ----------
+    f : BandFields
+        The band's fields ``zeta``, ``psi`` and their ``theta``-derivatives [-].
+    alpha2 : float
+        ``alpha^2 = h^2/(12 a^2)`` [-].
+    pbar : array_like
+        External pressure ``p a/(E h)`` [-], positive inward.
+    zeta_tt, psi_tt : array_like
+        Second ``tau``-derivatives of ``zeta`` and ``psi`` [-].
+
+    Returns
+    -------
+    radial : ndarray
+        The residual of Eq. (6a) [-].
+    tangential : ndarray
+        The residual of Eq. (6b) [-].
     """
     return _shell_residuals(f, alpha2, pbar, zeta_tt, psi_tt, 0.0, 0.0)
 

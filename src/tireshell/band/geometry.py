@@ -98,12 +98,44 @@ def deflection_from_theta0(radius: ArrayLike, theta0: ArrayLike) -> float | Floa
 
 
 def check_theta(theta: ArrayLike) -> FloatArray:
-    """``theta`` [rad] as a float array, checked to lie on the road side, ``|theta| < pi/2``."""
+    """``theta`` [rad] as a float array, checked to lie on the road side, ``|theta| < pi/2``.
+
+    Parameters
+    ----------
+    theta : array_like
+        Angle from the patch centre [rad].
+
+    Returns
+    -------
+    ndarray
+        ``theta`` as a float array [rad].
+
+    Raises
+    ------
+    ParameterError
+        If ``theta`` is not finite or ``|theta| >= pi/2``.
+    """
     return check_range("theta", theta, -HALF_PI, HALF_PI, low_open=True, high_open=True)
 
 
 def check_theta0(theta0: ArrayLike) -> FloatArray:
-    """``theta0`` [rad] as a float array, checked: ``0 <= theta0 < pi/2``."""
+    """``theta0`` [rad] as a float array, checked: ``0 <= theta0 < pi/2``.
+
+    Parameters
+    ----------
+    theta0 : array_like
+        Geometric half-angle [rad].
+
+    Returns
+    -------
+    ndarray
+        ``theta0`` as a float array [rad].
+
+    Raises
+    ------
+    ParameterError
+        If ``theta0`` is not finite or outside ``[0, pi/2)``.
+    """
     return check_range("theta0", theta0, 0.0, HALF_PI, high_open=True)
 
 

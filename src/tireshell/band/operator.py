@@ -445,6 +445,20 @@ class BandOperator:
 def periodic_convolve(values: FloatArray, kernel: FloatArray) -> FloatArray:
     """``sum_j kernel[j] values[i + j - q]`` on a periodic last axis (a centred kernel).
 
+    Parameters
+    ----------
+    values : ndarray
+        Samples on a uniform periodic grid (last axis), any unit.
+    kernel : ndarray
+        Weights for the offsets ``-q..q``, ``q = (kernel.size - 1) // 2`` (odd length), e.g. a
+        finite-difference stencil (unit of the result per unit of ``values``).
+
+    Returns
+    -------
+    ndarray
+        The periodic convolution, same shape as ``values`` (unit of ``values`` times that of
+        ``kernel``).
+
     Examples
     --------
     >>> periodic_convolve(np.array([1.0, 2.0, 3.0, 4.0]), np.array([0.0, 0.0, 1.0]))

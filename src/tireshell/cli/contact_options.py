@@ -23,12 +23,35 @@ class CommandError(Exception):
 
 
 def solver_failed(exc: ContactSolverError) -> CommandError:
-    """The one-line error for a contact solver that failed."""
+    """The one-line error for a contact solver that failed.
+
+    Parameters
+    ----------
+    exc : ContactSolverError
+        The solver's error; its message is joined onto one line.
+
+    Returns
+    -------
+    CommandError
+        The error to raise (exit status 1).
+    """
     return CommandError(f"contact solver failed: {' '.join(str(exc).split())}")
 
 
 def add_contact_options(p: Parser, with_deflection: bool) -> None:
-    """Options shared by ``contact`` and ``load-deflection``."""
+    """Options shared by ``contact`` and ``load-deflection``.
+
+    Adds ``--radius``, ``--K``, the surface options, ``--method``, ``--nodes`` and the band
+    options (lengths in metres, pressures in pascals unless a unit is given).
+
+    Parameters
+    ----------
+    p : Parser
+        The command's subparser, modified in place.
+    with_deflection : bool
+        If True, also add the required ``--deflection`` (``contact``; ``load-deflection`` takes
+        its deflections otherwise).
+    """
     p.add_argument("--radius", required=True, type=length("--radius"), help="band radius a")
     if with_deflection:
         p.add_argument(
@@ -47,7 +70,25 @@ def add_contact_options(p: Parser, with_deflection: bool) -> None:
 
 
 def load_scale_from(args: argparse.Namespace) -> float | None:
-    """``b E h^3/(12 a^2)`` [N] from the band options; None when none is given."""
+    """``b E h^3/(12 a^2)`` [N] from the band options; None when none is given.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options: ``radius`` [m], ``K`` [-] and the band options ``width``,
+        ``thickness`` [m], ``modulus``, ``foundation_modulus`` [Pa] (each possibly None).
+
+    Returns
+    -------
+    float or None
+        Load scale [N] that turns a load parameter into a force, or None when no band option
+        is given.
+
+    Raises
+    ------
+    ParameterError
+        If the band options given are not enough for a force, or are out of range.
+    """
     dims = (args.width, args.thickness, args.modulus, args.foundation_modulus)
     if all(v is None for v in dims):
         return None
@@ -72,7 +113,20 @@ def load_scale_from(args: argparse.Namespace) -> float | None:
 
 
 def check_plot_targets(*targets: tuple[str, str | None]) -> None:
-    """Check ``--plot``-style options before any work (extension, folder, matplotlib)."""
+    """Check ``--plot``-style options before any work (extension, folder, matplotlib).
+
+    Parameters
+    ----------
+    *targets : tuple of (str, str or None)
+        Pairs of an option name (``"--plot"``) and the figure path it gave (None when the
+        option is not given, which is not checked).
+
+    Raises
+    ------
+    ParameterError
+        If a path has an unsupported extension or no existing folder, or matplotlib is
+        missing while a figure is asked for.
+    """
     from ..plots.base import check_plot_path, require_matplotlib
 
     wanted = [(name, path) for name, path in targets if path is not None]

@@ -8,7 +8,8 @@ that set it (``--deflection``), found from the parser's own actions, so the two 
 from __future__ import annotations
 
 import argparse
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterator, Mapping
+from contextlib import contextmanager
 from typing import Any, NoReturn
 
 from ..common.errors import ParameterError
@@ -24,6 +25,7 @@ __all__ = [
     "length",
     "number",
     "pressure",
+    "profile_errors",
     "surface_from",
 ]
 
@@ -82,22 +84,64 @@ def _quantity(kind: str, name: str) -> Callable[[str], float]:
 
 
 def length(name: str) -> Callable[[str], float]:
-    """Option type: a length (``14.4in``, ``366mm``; bare numbers in metres)."""
+    """Option type: a length (``14.4in``, ``366mm``; bare numbers in metres).
+
+    Parameters
+    ----------
+    name : str
+        Option name (``"--radius"``), used in the error message.
+
+    Returns
+    -------
+    callable
+        Converter from the option's text to the length [m]; raises
+        ``argparse.ArgumentTypeError`` for bad text.
+    """
     return _quantity("length", name)
 
 
 def pressure(name: str) -> Callable[[str], float]:
-    """Option type: a pressure or modulus (``24psi``, ``165kPa``; bare numbers in pascals)."""
+    """Option type: a pressure or modulus (``24psi``, ``165kPa``; bare numbers in pascals).
+
+    Parameters
+    ----------
+    name : str
+        Option name (``"--modulus"``), used in the error message.
+
+    Returns
+    -------
+    callable
+        Converter from the option's text to the pressure [Pa]; raises
+        ``argparse.ArgumentTypeError`` for bad text.
+    """
     return _quantity("pressure", name)
 
 
 def number(name: str) -> Callable[[str], float]:
-    """Option type: a dimensionless number."""
+    """Option type: a dimensionless number.
+
+    Parameters
+    ----------
+    name : str
+        Option name (``"--K"``), used in the error message.
+
+    Returns
+    -------
+    callable
+        Converter from the option's text to the number [-]; raises
+        ``argparse.ArgumentTypeError`` for bad text.
+    """
     return _quantity("dimensionless", name)
 
 
 def add_band_options(p: argparse.ArgumentParser) -> None:
-    """``--width``, ``--thickness``, ``--modulus``, ``--foundation-modulus``: forces in newtons."""
+    """``--width``, ``--thickness``, ``--modulus``, ``--foundation-modulus``: forces in newtons.
+
+    Parameters
+    ----------
+    p : argparse.ArgumentParser
+        The command's subparser, modified in place.
+    """
     p.add_argument("--width", type=length("--width"), help="band width b, for forces")
     p.add_argument("--thickness", type=length("--thickness"), help="band thickness h")
     p.add_argument("--modulus", type=pressure("--modulus"), help="Young's modulus E of the band")
@@ -109,7 +153,13 @@ def add_band_options(p: argparse.ArgumentParser) -> None:
 
 
 def add_surface_options(p: argparse.ArgumentParser) -> None:
-    """The surface: ``--surface`` and the options of each kind."""
+    """The surface: ``--surface`` and the options of each kind.
+
+    Parameters
+    ----------
+    p : argparse.ArgumentParser
+        The command's subparser, modified in place.
+    """
     p.add_argument(
         "--surface", choices=SURFACES, help="default: the one whose options are given, else flat"
     )
@@ -157,7 +207,28 @@ def _surface_kind(args: argparse.Namespace) -> str:
 
 
 def surface_from(args: argparse.Namespace) -> tuple[Surface, dict[str, Any]]:
-    """The surface from the options and its JSON description."""
+    """The surface from the options and its JSON description.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options: ``surface`` and the options of each kind (``drum_radius``,
+        ``cleat_height``, ``cleat_width``, ``cleat_position`` [m], ``cleat_shape``,
+        ``profile``).
+
+    Returns
+    -------
+    surface : Surface
+        The road surface (lengths [m]).
+    info : dict
+        Its description for the JSON payload: ``"type"`` and its dimensions (keys suffixed
+        ``_m`` [m]), or the profile's file and number of points.
+
+    Raises
+    ------
+    ParameterError
+        If options of two surfaces are mixed, or an option the surface needs is missing.
+    """
     kind = _surface_kind(args)
     info: dict[str, Any] = {"type": kind}
     if kind == "flat":
@@ -182,9 +253,31 @@ def surface_from(args: argparse.Namespace) -> tuple[Surface, dict[str, Any]]:
         return Cleat(args.cleat_height, args.cleat_width, position, shape), info
     if args.profile is None:
         raise ParameterError("--profile", None, "a CSV file given with --surface profile")
-    surface: Profile = read_profile(args.profile)
+    with profile_errors(args.profile):
+        surface: Profile = read_profile(args.profile)
     info.update(profile=str(args.profile), profile_points=int(surface.x.size))
     return surface, info
+
+
+@contextmanager
+def profile_errors(path: str | None) -> Iterator[None]:
+    """Name ``--profile`` and its file in errors about the profile raised inside the block.
+
+    Parameters
+    ----------
+    path : str or None
+        The ``--profile`` file (None: errors pass unchanged).
+    """
+    try:
+        yield
+    except ParameterError as exc:
+        if path is None or exc.name.startswith("-"):
+            raise
+        if exc.name.startswith(str(path)):
+            raise exc.renamed(f"--profile {exc.name}") from None
+        if exc.name.startswith("profile") or exc.name == "data file":
+            raise exc.renamed(f"--profile {path}: {exc.name}") from None
+        raise
 
 
 def as_option(
@@ -194,6 +287,21 @@ def as_option(
 
     ``options`` maps destinations to options (:attr:`Parser.options`); ``aliases`` maps library
     names that differ from a destination (``patch_lengths`` read from ``--data``) to the option.
+
+    Parameters
+    ----------
+    exc : ParameterError
+        The error from the library, naming a parameter.
+    options : mapping of str to str
+        Destination -> option (``"deflection"`` -> ``"--deflection"``).
+    aliases : mapping of str to str
+        Library parameter name -> option, for names that are not a destination.
+
+    Returns
+    -------
+    ParameterError
+        A copy naming the option, or ``exc`` itself when it already names an option or no
+        option set the parameter.
     """
     if exc.name.startswith("-"):
         return exc
@@ -202,8 +310,6 @@ def as_option(
         return exc.renamed(aliases[name] + exc.name[len(name) :])
     if exc.name.replace(" ", "_") in options:
         return exc.renamed(options[exc.name.replace(" ", "_")])
-    if name.startswith("profile") and "profile" in options:
-        return exc.renamed(f"--profile ({exc.name})")
     if name.startswith("cleat_") or name == "drum_radius":
         return exc.renamed(_option(name))
     return exc

@@ -65,6 +65,20 @@ class Output:
 def format_value(key: str, value: Any) -> str:
     """A payload value for people, in the units its key's suffix names.
 
+    Parameters
+    ----------
+    key : str
+        Payload key; its suffix names the SI unit of ``value`` (``_m``, ``_Pa``, ``_N_per_m``,
+        ``_N``, ``_rad``, ``_seconds``), no suffix for a dimensionless number.
+    value : object
+        The value in SI units; anything but a real number is shown with ``str``.
+
+    Returns
+    -------
+    str
+        The value as text: lengths in inches and millimetres, pressures in pascals and psi,
+        forces in newtons and pounds-force, times in milliseconds.
+
     Examples
     --------
     >>> format_value("patch_length_m", 0.2032)
@@ -91,7 +105,20 @@ def format_value(key: str, value: Any) -> str:
 
 
 def emit(output: Output, as_json: bool) -> None:
-    """Print ``output`` as JSON or text; a non-finite number is bad input, never printed."""
+    """Print ``output`` as JSON or text; a non-finite number is bad input, never printed.
+
+    Parameters
+    ----------
+    output : Output
+        The command's result (SI payload and its text rows).
+    as_json : bool
+        If True, print the payload as one JSON object (SI units); else print the text.
+
+    Raises
+    ------
+    ParameterError
+        If the payload holds a NaN or infinite number.
+    """
     payload = plain(output.payload)
     bad = first_non_finite(payload)
     if bad is not None:

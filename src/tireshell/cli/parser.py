@@ -32,7 +32,15 @@ COMMANDS: dict[str, ModuleType] = {
 
 
 def build_parser() -> tuple[Parser, dict[str, Parser]]:
-    """The parser and each command's subparser (whose ``options`` name the options)."""
+    """The parser and each command's subparser (whose ``options`` name the options).
+
+    Returns
+    -------
+    parser : Parser
+        The ``tireshell`` parser, one subcommand per entry of :data:`COMMANDS`.
+    subparsers : dict of str to Parser
+        Command name -> its subparser.
+    """
     from .. import __version__
 
     parser = Parser(

@@ -1,4 +1,5 @@
-"""Plain-text presentation of :func:`tireshell.report.reproduce_report` (engineering units)."""
+"""Plain-text presentation of :func:`tireshell.studies.reproduce.reproduce_report` (engineering
+units)."""
 
 from __future__ import annotations
 
@@ -14,7 +15,19 @@ def _inch(x: float) -> str:
 
 
 def format_report(results: dict[str, Any]) -> str:
-    """Format the reproduced results as the tables printed by ``tireshell reproduce``."""
+    """Format the reproduced results as the tables printed by ``tireshell reproduce``.
+
+    Parameters
+    ----------
+    results : dict
+        The results of :func:`tireshell.studies.reproduce.reproduce_report` (SI units: keys
+        suffixed ``_m`` in [m], ``_Pa`` in [Pa]).
+
+    Returns
+    -------
+    str
+        The five tables in engineering units (inches, psi), separated by blank lines.
+    """
     return "\n\n".join(
         [
             _auto_calibration(results["automotive_calibration"]),

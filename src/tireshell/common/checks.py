@@ -36,12 +36,41 @@ def _bad_element(name: str, arr: NDArray[np.float64], bad: NDArray[np.bool_], va
 
 
 def scalar_or_array(x: NDArray[Any]) -> Any:
-    """A 0-d result as a Python scalar, anything else unchanged (results follow their inputs)."""
+    """A 0-d result as a Python scalar, anything else unchanged (results follow their inputs).
+
+    Parameters
+    ----------
+    x : ndarray
+        A result array, any unit.
+
+    Returns
+    -------
+    scalar or ndarray
+        ``x.item()`` if ``x`` is 0-d, otherwise ``x`` itself (same unit as ``x``).
+    """
     return x.item() if np.ndim(x) == 0 else x
 
 
 def as_float_array(name: str, value: ArrayLike) -> NDArray[np.float64]:
-    """Convert to a float array, rejecting non-numeric input and NaN or infinite values."""
+    """Convert to a float array, rejecting non-numeric input and NaN or infinite values.
+
+    Parameters
+    ----------
+    name : str
+        Parameter name, used in the error message.
+    value : array_like
+        The value to convert, any unit.
+
+    Returns
+    -------
+    ndarray
+        ``value`` as a float array (same unit as ``value``).
+
+    Raises
+    ------
+    ParameterError
+        If ``value`` is not numeric or has a NaN or infinite element.
+    """
     try:
         arr = np.asarray(value, dtype=float)
     except (TypeError, ValueError):
@@ -51,14 +80,50 @@ def as_float_array(name: str, value: ArrayLike) -> NDArray[np.float64]:
 
 
 def check_positive(name: str, value: ArrayLike) -> NDArray[np.float64]:
-    """Return ``value`` as a float array after checking it is finite and > 0."""
+    """Return ``value`` as a float array after checking it is finite and > 0.
+
+    Parameters
+    ----------
+    name : str
+        Parameter name, used in the error message.
+    value : array_like
+        The value to check, any unit.
+
+    Returns
+    -------
+    ndarray
+        ``value`` as a float array (same unit as ``value``).
+
+    Raises
+    ------
+    ParameterError
+        If ``value`` is not numeric or has a NaN or infinite element, or an element <= 0.
+    """
     arr = as_float_array(name, value)
     _bad_element(name, arr, arr <= 0, "> 0")
     return arr
 
 
 def check_nonnegative(name: str, value: ArrayLike) -> NDArray[np.float64]:
-    """Return ``value`` as a float array after checking it is finite and >= 0."""
+    """Return ``value`` as a float array after checking it is finite and >= 0.
+
+    Parameters
+    ----------
+    name : str
+        Parameter name, used in the error message.
+    value : array_like
+        The value to check, any unit.
+
+    Returns
+    -------
+    ndarray
+        ``value`` as a float array (same unit as ``value``).
+
+    Raises
+    ------
+    ParameterError
+        If ``value`` is not numeric or has a NaN or infinite element, or an element < 0.
+    """
     arr = as_float_array(name, value)
     _bad_element(name, arr, arr < 0, ">= 0")
     return arr
@@ -76,6 +141,27 @@ def check_range(
     """Return ``value`` as a float array after checking ``low <= value <= high``.
 
     ``low_open`` / ``high_open`` make the corresponding bound strict.
+
+    Parameters
+    ----------
+    name : str
+        Parameter name, used in the error message.
+    value : array_like
+        The value to check, in the unit of the bounds.
+    low, high : float
+        Lower and upper bounds, in the unit of ``value``.
+    low_open, high_open : bool
+        If True, the lower (upper) bound itself is excluded.
+
+    Returns
+    -------
+    ndarray
+        ``value`` as a float array (same unit as ``value``).
+
+    Raises
+    ------
+    ParameterError
+        If ``value`` is not numeric or has a NaN or infinite element, or an element out of range.
     """
     arr = as_float_array(name, value)
     below = arr <= low if low_open else arr < low
@@ -87,7 +173,25 @@ def check_range(
 
 
 def check_scalar_positive(name: str, value: float) -> float:
-    """Scalar version of :func:`check_positive` returning a Python float."""
+    """Scalar version of :func:`check_positive` returning a Python float.
+
+    Parameters
+    ----------
+    name : str
+        Parameter name, used in the error message.
+    value : float
+        The value to check, any unit.
+
+    Returns
+    -------
+    float
+        ``value`` as a Python float (same unit as ``value``).
+
+    Raises
+    ------
+    ParameterError
+        If ``value`` is not a single finite number, or is <= 0.
+    """
     arr = check_positive(name, value)
     if arr.ndim != 0:
         raise ParameterError(name, value, "a single number, not an array")
@@ -95,7 +199,25 @@ def check_scalar_positive(name: str, value: float) -> float:
 
 
 def check_scalar_nonnegative(name: str, value: float) -> float:
-    """Scalar version of :func:`check_nonnegative` returning a Python float."""
+    """Scalar version of :func:`check_nonnegative` returning a Python float.
+
+    Parameters
+    ----------
+    name : str
+        Parameter name, used in the error message.
+    value : float
+        The value to check, any unit.
+
+    Returns
+    -------
+    float
+        ``value`` as a Python float (same unit as ``value``).
+
+    Raises
+    ------
+    ParameterError
+        If ``value`` is not a single finite number, or is < 0.
+    """
     arr = check_nonnegative(name, value)
     if arr.ndim != 0:
         raise ParameterError(name, value, "a single number, not an array")
@@ -103,7 +225,27 @@ def check_scalar_nonnegative(name: str, value: float) -> float:
 
 
 def check_deflection(name: str, deflection: ArrayLike, radius: ArrayLike) -> NDArray[np.float64]:
-    """Check ``0 <= deflection < radius`` element-wise (broadcasting with ``radius``)."""
+    """Check ``0 <= deflection < radius`` element-wise (broadcasting with ``radius``).
+
+    Parameters
+    ----------
+    name : str
+        Parameter name, used in the error message.
+    deflection : array_like
+        Tire deflection ``H`` [m].
+    radius : array_like
+        Band radius ``a`` [m], broadcast against ``deflection``.
+
+    Returns
+    -------
+    ndarray
+        ``deflection`` as a float array [m] (its own shape, not broadcast).
+
+    Raises
+    ------
+    ParameterError
+        If ``deflection`` is not finite, is negative, or is not below ``radius``.
+    """
     h = check_nonnegative(name, deflection)
     a = np.broadcast_to(
         np.asarray(radius, dtype=float), np.broadcast_shapes(h.shape, np.shape(radius))

@@ -18,6 +18,20 @@ __all__ = ["first_non_finite", "plain"]
 def plain(value: Any) -> Any:
     """``value`` with NumPy numbers and arrays turned into Python ones, ``-0.0`` into ``0.0``.
 
+    Mappings become dicts with string keys; arrays, lists and tuples become lists; anything
+    else that is not a number is returned unchanged.
+
+    Parameters
+    ----------
+    value : object
+        A number, array, string or a nested mapping or sequence of them (SI units).
+
+    Returns
+    -------
+    object
+        The same data built from Python ``dict``, ``list``, ``str``, ``bool``, ``int`` and
+        ``float`` (units unchanged).
+
     Examples
     --------
     >>> plain({"x_m": np.float64(-0.0), "v": np.array([1.0, 2.0]), "ok": np.bool_(True)})
@@ -42,6 +56,19 @@ def plain(value: Any) -> Any:
 
 def first_non_finite(value: Any, key: str = "") -> str | None:
     """Key of the first NaN or infinite number in a nested payload (None if all are finite).
+
+    Parameters
+    ----------
+    value : object
+        A nested payload of mappings, lists, tuples and numbers.
+    key : str
+        Key reported for a non-finite ``value`` that is not inside a mapping.
+
+    Returns
+    -------
+    str or None
+        The key of the innermost mapping entry holding the first NaN or infinite float, or
+        None if all are finite.
 
     Examples
     --------

@@ -2,3 +2,5 @@
 semi-analytic, discretised and criterion solvers, load-deflection curves and the calibrations
 that use the exact solution.
 """
+
+__all__: list[str] = []

@@ -64,6 +64,16 @@ def report_half_angle(problem: ContactProblem) -> float:
     """Root of ``L[g] = 0`` inside the geometric intersection (Eq. 16 on the flat road) [rad].
 
     0 where ``L[g] <= 0`` at the centre (no patch by the criterion).
+
+    Parameters
+    ----------
+    problem : ContactProblem
+        On a :attr:`~tireshell.contact.surfaces.Surface.symmetric_smooth` surface.
+
+    Returns
+    -------
+    float
+        Half-angle ``beta`` of the criterion's patch [rad], 0 for no patch.
     """
     if problem.deflection == 0.0 or holding_pressure(problem, np.array(0.0)) <= 0.0:
         return 0.0
@@ -80,7 +90,22 @@ def report_half_angle(problem: ContactProblem) -> float:
 
 
 def solve_report(problem: ContactProblem, nodes: int) -> ContactSolution:
-    """The report's criterion on any surface (see the module docstring)."""
+    """The report's criterion on any surface (see the module docstring).
+
+    Parameters
+    ----------
+    problem : ContactProblem
+        The band, its deflection and the surface.
+    nodes : int
+        Number of points ``N`` of the periodic grid of the band shape (and, off the smooth
+        symmetric surfaces, of the difference form of ``L[g]``).
+
+    Returns
+    -------
+    ContactSolution
+        The criterion's solution (``method="report"``): a patch where ``L[g] > 0``, a point
+        contact, or no contact.
+    """
     theta = grid(nodes)
     if problem.surface.symmetric_smooth:
         return _smooth(problem, theta)

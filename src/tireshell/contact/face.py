@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.linalg import solve_banded
+from scipy.linalg import get_lapack_funcs
 
 from ..band.operator import BandOperator, periodic_convolve
 from .grid import runs
@@ -193,14 +193,25 @@ class _System:
 
     def solve(self) -> FloatArray:
         """The solution, one column per right-hand side."""
-        banded = (self.bandwidth, self.bandwidth)
         if not self.outside:
-            return solve_banded(banded, self.band, self.rhs, check_finite=False)
+            return self._banded(self.rhs)
         rows, cols, values = (np.concatenate(part) for part in zip(*self.outside, strict=True))
         # A = B + P Q' with P[:, t] = v_t e_(r_t), Q[:, t] = e_(c_t)
         p = np.zeros((self.rhs.shape[0], rows.size))
         p[rows, np.arange(rows.size)] = values
         k = self.rhs.shape[1]
-        solved = solve_banded(banded, self.band, np.column_stack([self.rhs, p]), check_finite=False)
+        solved = self._banded(np.column_stack([self.rhs, p]))
         y, z = solved[:, :k], solved[:, k:]
         return y - z @ np.linalg.solve(np.eye(rows.size) + z[cols], y[cols])
+
+    def _banded(self, rhs: FloatArray) -> FloatArray:
+        """LU with partial pivoting of the band (LAPACK gbtrf), then the solves (gbtrs)."""
+        bw = self.bandwidth
+        lu = np.zeros((3 * bw + 1, self.band.shape[1]), order="F")
+        lu[bw:] = self.band  # gbtrf's layout: bw more rows above for the fill of pivoting
+        gbtrf, gbtrs = get_lapack_funcs(("gbtrf", "gbtrs"), (lu,))
+        factors, pivots, info = gbtrf(lu, bw, bw, overwrite_ab=True)
+        if info != 0:
+            raise ContactSolverError(f"the band on its contact set is singular (gbtrf {info})")
+        x, info = gbtrs(factors, bw, bw, np.asfortranarray(rhs), pivots, overwrite_b=True)
+        return np.asarray(x)

@@ -26,6 +26,17 @@ FloatArray = NDArray[np.float64]
 def jet_mul(x: FloatArray, y: FloatArray) -> FloatArray:
     """Jet of the product ``x y`` (rows: Taylor coefficients).
 
+    Parameters
+    ----------
+    x, y : ndarray
+        Jets of the factors, broadcastable, each of shape ``(n + 1, ...)``: row ``k`` is the
+        coefficient ``c_k``, the trailing axes the points.
+
+    Returns
+    -------
+    ndarray
+        Jet of ``x y`` to the same order (unit of ``x`` times unit of ``y``).
+
     Examples
     --------
     >>> jet_mul(np.array([1.0, 1.0]), np.array([1.0, 1.0]))  # (1 + t)^2 = 1 + 2t + ...
@@ -39,6 +50,17 @@ def jet_mul(x: FloatArray, y: FloatArray) -> FloatArray:
 
 def jet_sqrt(x: FloatArray) -> FloatArray:
     """Jet of ``sqrt(x)`` (``x[0] > 0``).
+
+    Parameters
+    ----------
+    x : ndarray
+        Jet of the argument, shape ``(n + 1, ...)``: row ``k`` is the coefficient ``c_k``, the
+        trailing axes the points; ``x[0] > 0``.
+
+    Returns
+    -------
+    ndarray
+        Jet of ``sqrt(x)``, same shape (square root of the unit of ``x``).
 
     Examples
     --------
@@ -57,6 +79,17 @@ def jet_sqrt(x: FloatArray) -> FloatArray:
 def jet_div(x: FloatArray, y: FloatArray) -> FloatArray:
     """Jet of ``x / y`` (``y[0] != 0``).
 
+    Parameters
+    ----------
+    x, y : ndarray
+        Jets of the numerator and denominator, broadcastable, each of shape ``(n + 1, ...)``:
+        row ``k`` is the coefficient ``c_k``, the trailing axes the points; ``y[0] != 0``.
+
+    Returns
+    -------
+    ndarray
+        Jet of ``x / y`` to the same order (unit of ``x`` over unit of ``y``).
+
     Examples
     --------
     >>> jet_div(np.array([1.0, 0.0, 0.0]), np.array([1.0, -1.0, 0.0]))  # 1/(1 - t)
@@ -70,6 +103,19 @@ def jet_div(x: FloatArray, y: FloatArray) -> FloatArray:
 
 def jet_cos_sin(theta: FloatArray, order: int) -> tuple[FloatArray, FloatArray]:
     """Jets of ``cos`` and ``sin`` at ``theta`` up to ``order``.
+
+    Parameters
+    ----------
+    theta : ndarray
+        Angles at which to expand [rad], any shape.
+    order : int
+        Highest Taylor coefficient ``n``, >= 0.
+
+    Returns
+    -------
+    cos_jet, sin_jet : ndarray
+        Jets of ``cos`` and ``sin`` in powers of the angle increment [rad], each of shape
+        ``(order + 1,) + theta.shape`` (row ``k``: ``c_k`` [rad^-k]).
 
     Examples
     --------
@@ -88,6 +134,18 @@ def jet_cos_sin(theta: FloatArray, order: int) -> tuple[FloatArray, FloatArray]:
 
 def jet_to_derivatives(jet: FloatArray) -> FloatArray:
     """Derivatives ``f^(k) = k! c_k`` from a jet.
+
+    Parameters
+    ----------
+    jet : ndarray
+        Taylor coefficients, shape ``(n + 1, ...)``: row ``k`` is the coefficient ``c_k``, the
+        trailing axes the points.
+
+    Returns
+    -------
+    ndarray
+        Derivatives ``f^(k)``, same shape (row ``k``: unit of ``f`` per [rad]^k when the jet is
+        in ``theta``).
 
     Examples
     --------

@@ -52,6 +52,7 @@ __all__ = [
     "COARSEST",
     "GAP_TOLERANCE",
     "LcpResult",
+    "UnsettledError",
     "compliance_column",
     "pivot",
     "pressure_noise",
@@ -200,12 +201,24 @@ def solve_lcp(g: FloatArray, operator: BandOperator, active: IntArray | None = N
     return result._replace(iterations=total)
 
 
+class UnsettledError(ContactSolverError):
+    """Pivoting did not settle; carries its best contact set and the nodes wrong there."""
+
+    def __init__(self, message: str, contact: BoolArray, wrong: BoolArray) -> None:
+        super().__init__(message)
+        self.contact = contact
+        self.wrong = wrong
+
+
 def _finish(g: FloatArray, operator: BandOperator, start: BoolArray) -> LcpResult:
-    """A few pivoting steps from ``start``, then the window solve if they do not settle."""
+    """A few pivoting steps from ``start``, then the window solve round the nodes still wrong."""
     try:
         return pivot(g, operator, start, PIVOT_STEPS)
-    except ContactSolverError:
-        result = solve_window(g, operator, start)
+    except UnsettledError as exc:
+        try:
+            result = solve_window(g, operator, exc.contact, exc.wrong)
+        except ContactSolverError:  # the focused window did not settle: every zone end
+            result = solve_window(g, operator, start)
         return result._replace(iterations=result.iterations + PIVOT_STEPS)
 
 
@@ -281,8 +294,9 @@ def pivot(g: FloatArray, operator: BandOperator, start: BoolArray, steps: int) -
 
     Raises
     ------
-    ContactSolverError
-        If the contact set does not settle in ``steps`` solves.
+    UnsettledError
+        If the contact set does not settle in ``steps`` solves (a ContactSolverError that
+        carries the best contact set and the nodes wrong there).
     """
     empty = _empty(g)
     if empty is not None:
@@ -290,6 +304,7 @@ def pivot(g: FloatArray, operator: BandOperator, start: BoolArray, steps: int) -
     finite = np.isfinite(g)
     in_set = start & finite
     best, chances = g.size + 1, _BLOCK_CHANCES
+    best_set, best_wrong = in_set.copy(), np.zeros_like(in_set)
     for iteration in range(1, steps + 1):
         if not in_set.any():
             in_set = finite & (g >= np.max(g))  # an empty set: start from the first touch
@@ -300,6 +315,7 @@ def pivot(g: FloatArray, operator: BandOperator, start: BoolArray, steps: int) -
             return _result(check, iteration)
         if count < best:
             best, chances = count, _BLOCK_CHANCES
+            best_set, best_wrong = in_set.copy(), wrong
         elif chances > 0:
             chances -= 1
         else:
@@ -311,7 +327,9 @@ def pivot(g: FloatArray, operator: BandOperator, start: BoolArray, steps: int) -
             in_set &= ~check.leave
         else:
             in_set |= check.enter
-    raise ContactSolverError(f"active-set iteration did not settle in {steps} steps")
+    raise UnsettledError(
+        f"active-set iteration did not settle in {steps} steps", best_set, best_wrong
+    )
 
 
 def _near(mask: BoolArray, margin: int) -> BoolArray:
@@ -322,11 +340,14 @@ def _near(mask: BoolArray, margin: int) -> BoolArray:
     return out
 
 
-def solve_window(g: FloatArray, operator: BandOperator, start: BoolArray) -> LcpResult:
+def solve_window(
+    g: FloatArray, operator: BandOperator, start: BoolArray, focus: BoolArray | None = None
+) -> LcpResult:
     """The LCP solved exactly on a window of candidates round the zone ends of ``start``.
 
     See the module docstring.  Each round costs one factorisation and one ``O(N)`` solve per
-    candidate.
+    candidate.  With ``focus``, the window starts round those nodes only (the rest of
+    ``start`` is taken as it is) and grows where the result violates a contact condition.
 
     Parameters
     ----------
@@ -336,6 +357,8 @@ def solve_window(g: FloatArray, operator: BandOperator, start: BoolArray) -> Lcp
         The band operator (symmetric: the candidates' compliance is then symmetric).
     start : ndarray of bool
         An approximate contact set.
+    focus : ndarray of bool, optional
+        Nodes where ``start`` is known to be wrong.
 
     Returns
     -------
@@ -357,10 +380,11 @@ def solve_window(g: FloatArray, operator: BandOperator, start: BoolArray) -> Lcp
     contact = start & finite
     if not contact.any():
         contact = finite & (g >= np.max(g))
-    ends = np.zeros(nodes, dtype=bool)
-    for run in runs(contact):
-        ends[run[0]] = ends[run[-1]] = True
-    window = _near(ends, WINDOW_MARGIN) & finite
+    if focus is None:
+        focus = np.zeros(nodes, dtype=bool)
+        for run in runs(contact):
+            focus[run[0]] = focus[run[-1]] = True
+    window = _near(focus, WINDOW_MARGIN) & finite
     for round_ in range(1, WINDOW_ROUNDS + 1):
         candidates = np.flatnonzero(window)
         if candidates.size > MAX_WINDOW:

@@ -54,7 +54,25 @@ FloatArray = NDArray[np.float64]
 
 
 def check_setting(radius: float, deflection: float) -> tuple[float, float]:
-    """Scalar band radius and deflection, checked (``0 <= H < a``)."""
+    """Scalar band radius and deflection, checked (``0 <= H < a``).
+
+    Parameters
+    ----------
+    radius : float
+        Band radius ``a`` [m], > 0.
+    deflection : float
+        Tire deflection ``H`` [m], ``0 <= H < a``.
+
+    Returns
+    -------
+    radius, deflection : float
+        The same as Python floats [m].
+
+    Raises
+    ------
+    ParameterError
+        If ``radius`` is not a single positive number or ``deflection`` is out of range.
+    """
     a = float(check_scalar_positive("radius", radius))
     return a, float(check_deflection("deflection", deflection, a))
 
@@ -385,7 +403,26 @@ class Profile(Surface):
 def surface_point(
     surface: Surface, radius: float, deflection: float, theta: ArrayLike
 ) -> tuple[FloatArray, FloatArray]:
-    """Road position ``x`` [m] and height above the level road [m] where each ray meets it."""
+    """Road position ``x`` [m] and height above the level road [m] where each ray meets it.
+
+    Parameters
+    ----------
+    surface : Surface
+        The surface under the tire.
+    radius : float
+        Band radius ``a`` [m] (not checked).
+    deflection : float
+        Tire deflection ``H`` [m] (not checked); the level road is ``a - H`` below the axle.
+    theta : array_like
+        Angles of the rays from the downward vertical, positive forward [rad].
+
+    Returns
+    -------
+    x : ndarray
+        Position along the road from below the axle, positive forward [m].
+    height : ndarray
+        Height of the surface above the level road [m]; not finite where a ray misses it.
+    """
     t = as_float_array("theta", theta)
     s = surface.distance(radius, deflection, t)
     return s * np.sin(t), -s * np.cos(t) + (radius - deflection)

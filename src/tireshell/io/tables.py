@@ -33,6 +33,25 @@ _HEADER = re.compile(r"^\s*([A-Za-z_][A-Za-z0-9_ ]*?)\s*(?:\[([^\]]*)\])?\s*$")
 def parse_header(cell: str, where: str) -> tuple[str, str]:
     """Split ``"patch_length [in]"`` into ``("patch_length", "in")``.
 
+    Parameters
+    ----------
+    cell : str
+        A header cell: a column name with an optional unit in brackets.
+    where : str
+        The file, named in the error message.
+
+    Returns
+    -------
+    name : str
+        The column name.
+    unit : str
+        The unit inside the brackets, ``""`` when there are none.
+
+    Raises
+    ------
+    ParameterError
+        If the cell is not a column name with an optional ``[unit]``.
+
     Examples
     --------
     >>> parse_header("deflection [in]", "data.csv")
@@ -134,6 +153,16 @@ def write_table(
         Column name -> (unit, SI values).  Use ``""`` or ``"-"`` for dimensionless.
     precision : int
         Significant digits written.
+
+    Returns
+    -------
+    pathlib.Path
+        The file written.
+
+    Raises
+    ------
+    ParameterError
+        If the columns differ in length or a unit is unknown.
 
     Examples
     --------

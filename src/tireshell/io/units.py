@@ -34,7 +34,13 @@ KINDS: dict[str, tuple[str, str]] = {
 
 @cache
 def registry() -> Any:
-    """The shared pint registry (created on first use)."""
+    """The shared pint registry (created on first use).
+
+    Returns
+    -------
+    pint.UnitRegistry
+        The registry, with the short pretty format by default.
+    """
     import pint
 
     ureg: Any = pint.UnitRegistry()
@@ -59,6 +65,11 @@ def to_si(text: str | float, kind: str, name: str) -> float:
         One of :data:`KINDS` (``"length"``, ``"pressure"``, ...).
     name : str
         Parameter name, for the error message.
+
+    Returns
+    -------
+    float
+        The value in SI units of ``kind``: [m], [Pa], [N], [N/m] or [-].
 
     Raises
     ------
@@ -108,6 +119,23 @@ def _has_dimensionality(quantity: Any, dimensionality: str) -> bool:
 def from_si(value: float, unit: str) -> float:
     """Convert an SI value to ``unit`` of the same kind.
 
+    Parameters
+    ----------
+    value : float
+        The value in SI units ([m], [Pa], [N], ...).
+    unit : str
+        Target unit (``"in"``, ``"mm"``, ``"psi"``, ``"lbf"``, ...).
+
+    Returns
+    -------
+    float
+        ``value`` in ``unit``.
+
+    Raises
+    ------
+    ParameterError
+        If ``unit`` is unknown.
+
     Examples
     --------
     >>> round(from_si(0.0254, "in"), 12)
@@ -120,6 +148,25 @@ def si_factor(unit: str, kind: str | None, name: str) -> float:
     """SI value of one ``unit`` (``"in"`` -> 0.0254), checking it is of ``kind`` if given.
 
     An empty unit, ``-`` or ``1`` means dimensionless.
+
+    Parameters
+    ----------
+    unit : str
+        The unit (``"in"``, ``"kPa"``, ``""`` for dimensionless).
+    kind : str or None
+        One of :data:`KINDS` that ``unit`` must be of; None accepts any unit.
+    name : str
+        Parameter name, for the error message.
+
+    Returns
+    -------
+    float
+        The SI value of one ``unit`` ([m], [Pa], [N], [N/m] or [-] per unit).
+
+    Raises
+    ------
+    ParameterError
+        If ``unit`` is unknown or not of ``kind``.
 
     Examples
     --------

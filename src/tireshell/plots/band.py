@@ -75,6 +75,22 @@ def plot_band(
     on the surface where it touches it and never crosses it.  ``E = 1`` is the true geometry
     (the vertical axis is stretched by the aspect of the panel).  Contact zones are marked on the
     surface, line loads by triangles.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        The Axes to draw on, styled and labelled in place.
+    solution : ContactSolution
+        The contact solution (radius and deflection [m], ``zeta`` [-]).
+    surface : Surface
+        The surface it was solved on.
+    exaggeration : float
+        Magnification ``E`` of radial departures from the undeformed circle [-], > 0.
+
+    Raises
+    ------
+    ParameterError
+        If ``exaggeration`` is not positive.
     """
     factor = float(check_positive("exaggeration", exaggeration))
     a, h = solution.radius, solution.deflection

@@ -79,6 +79,16 @@ def new_canvas(figsize: tuple[float, float] = FIGSIZE) -> Figure:
     ----------
     figsize : (float, float)
         Width and height [in].
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The empty figure, constrained layout, at the house resolution.
+
+    Raises
+    ------
+    ImportError
+        If matplotlib is not installed.
     """
     require_matplotlib()
     from matplotlib.backends.backend_agg import FigureCanvasAgg
@@ -90,7 +100,25 @@ def new_canvas(figsize: tuple[float, float] = FIGSIZE) -> Figure:
 
 
 def new_figure(title: str) -> tuple[Figure, Axes]:
-    """A Figure on an Agg canvas with one styled Axes."""
+    """A Figure on an Agg canvas with one styled Axes.
+
+    Parameters
+    ----------
+    title : str
+        Title of the Axes.
+
+    Returns
+    -------
+    fig : matplotlib.figure.Figure
+        The figure, of the default size.
+    ax : matplotlib.axes.Axes
+        Its one Axes, in the house style.
+
+    Raises
+    ------
+    ImportError
+        If matplotlib is not installed.
+    """
     fig = new_canvas()
     ax = fig.add_subplot()
     style_axes(ax, title)
@@ -98,7 +126,15 @@ def new_figure(title: str) -> tuple[Figure, Axes]:
 
 
 def style_axes(ax: Axes, title: str) -> None:
-    """The house style: left title, major and minor grid, inward ticks on all four sides."""
+    """The house style: left title, major and minor grid, inward ticks on all four sides.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        The Axes to style, modified in place.
+    title : str
+        Its title, set at the left.
+    """
     ax.set_title(title, fontsize=11, loc="left")
     ax.grid(True, which="major", color="0.85", linewidth=0.7)
     ax.grid(True, which="minor", color="0.93", linewidth=0.5)
@@ -113,7 +149,15 @@ def style_axes(ax: Axes, title: str) -> None:
 def legend(
     ax: Axes, loc: Literal["upper left", "upper center", "lower right"] = "upper left"
 ) -> None:
-    """The house legend."""
+    """The house legend.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        The Axes whose labelled artists the legend shows.
+    loc : {"upper left", "upper center", "lower right"}
+        Legend position.
+    """
     ax.legend(loc=loc, fontsize=8.5, frameon=True, framealpha=0.95, edgecolor="0.8")
 
 

@@ -26,6 +26,16 @@ __all__ = ["contact_figure", "describe_surface", "solver_name"]
 def describe_surface(surface: Surface) -> str:
     """A short description of a surface for titles and summaries.
 
+    Parameters
+    ----------
+    surface : Surface
+        The surface (lengths [m]).
+
+    Returns
+    -------
+    str
+        Its kind and dimensions, lengths in millimetres.
+
     Examples
     --------
     >>> describe_surface(Drum(0.85))
@@ -55,7 +65,18 @@ def _capital(text: str) -> str:
 
 
 def solver_name(solution: ContactSolution) -> str:
-    """How the solution was found, for titles and summaries."""
+    """How the solution was found, for titles and summaries.
+
+    Parameters
+    ----------
+    solution : ContactSolution
+        The contact solution.
+
+    Returns
+    -------
+    str
+        The solver described in words (its ``method`` itself when unknown).
+    """
     return {
         "exact": "exact, semi-analytic",
         "discrete": f"exact, discretised on {solution.nodes} nodes",
@@ -82,6 +103,16 @@ def contact_figure(
         Magnification ``E`` of radial departures from the undeformed circle in panel (b).
     title : str, optional
         Figure title; default names the surface, the solver and the problem.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure, on its own Agg canvas (lengths shown in millimetres).
+
+    Raises
+    ------
+    ImportError
+        If matplotlib is not installed.
 
     Examples
     --------

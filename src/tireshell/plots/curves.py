@@ -48,6 +48,27 @@ def load_deflection_figure(
     (the dimensionless ``F`` on a right-hand axis); otherwise both are dimensionless.  Deflection
     ranges where the contact is a point, or several zones, are shaded.
 
+    Parameters
+    ----------
+    curve : LoadDeflectionCurve
+        From :func:`tireshell.contact.loaddeflection.load_deflection` (deflections [m]).
+    load_scale : float, optional
+        ``b E h^3/(12 a^2)`` [N], > 0; default None plots the dimensionless load.
+    surface : Surface, optional
+        The surface the curve was computed on, named in the title; default the flat road.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The two-panel figure (deflection in millimetres).
+
+    Raises
+    ------
+    ParameterError
+        If ``load_scale`` is not positive.
+    ImportError
+        If matplotlib is not installed.
+
     Examples
     --------
     >>> from tireshell.contact.loaddeflection import load_deflection
@@ -147,6 +168,34 @@ def patch_length_figure(
     one elsewhere (``nodes``); pass ``exact`` to reuse a curve already computed at the same
     deflections.  The report criterion is Eq. (16) on the flat road, its generalisation
     (conformity where the holding pressure is positive) elsewhere.
+
+    Parameters
+    ----------
+    radius : float
+        Band radius ``a`` [m].
+    deflections : array_like
+        Deflections ``H`` [m], increasing, ``0 <= H < a``.
+    K : float
+        Foundation ratio (Eq. 17) [-].
+    surface : Surface, optional
+        Default the flat road.
+    nodes : int, optional
+        Grid of the discretised solutions, as in
+        :func:`tireshell.contact.solve.solve_contact`.
+    exact : LoadDeflectionCurve, optional
+        Exact curve already computed at ``deflections`` (default: computed here).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure (deflection and patch length in millimetres).
+
+    Raises
+    ------
+    ParameterError
+        If ``exact`` was computed at other deflections, or an input is out of range.
+    ImportError
+        If matplotlib is not installed.
 
     Examples
     --------

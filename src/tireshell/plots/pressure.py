@@ -50,6 +50,21 @@ def plot_pressure(ax: Axes, solution: ContactSolution, surface: Surface) -> Axes
     load is an arrow whose height is its magnitude ``P`` [-], labelled with it.  With both, the
     line loads have a right-hand axis of their own (``q`` is per radian, ``P`` is not), which is
     returned; otherwise None.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        The Axes to draw on, styled and labelled in place.
+    solution : ContactSolution
+        The contact solution (pressure ``q`` [-] and line loads ``P`` [-]).
+    surface : Surface
+        The surface it was solved on, which places each angle on the road (positions [m]).
+
+    Returns
+    -------
+    matplotlib.axes.Axes or None
+        The right-hand axis of the line loads when there are both a distributed pressure and
+        line loads, else None.
     """
     a, h = solution.radius, solution.deflection
     style_axes(ax, "(a) Contact pressure")

@@ -219,12 +219,18 @@ def fit_K(radius: float, deflections: ArrayLike, patch_lengths: ArrayLike) -> KF
 
     Parameters
     ----------
+    radius : float
+        Band radius ``a`` [m].
     deflections : array_like
         Measured deflections ``H`` [m] (at least two).
     patch_lengths : array_like
         Measured patch lengths ``L`` [m], same length.
-    radius : float
-        Band radius ``a`` [m].
+
+    Returns
+    -------
+    KFit
+        Best-fit ``K`` [-], its standard error [-], the RMS patch-length residual [m] and the
+        number of pairs.
 
     Examples
     --------

@@ -304,24 +304,42 @@ def _two_product(a: FloatArray, b: FloatArray) -> tuple[FloatArray, FloatArray]:
 
 
 def _excess_over_threshold(r: FloatArray, op: BandOperator) -> FloatArray:
-    """``r M(1) - (M(1) - E(-1))`` (``(8 + K) r - 7`` for Eq. 12), summed without cancellation.
+    """``r M(1) - (M(1) - E(-1))`` (``(8 + K) r - 7`` for Eq. 12), its sign exact.
 
     ``M`` and ``E(-1)`` are linear in the coefficients ``e_j`` of ``E``; each ``e_j`` adds
     ``e_j (r A_j - B_j)`` with ``A_j = u^j[sec](1)`` and ``B_j = A_j - (-1)^j`` (small
-    integers; ``B_0 = 0``), and the products and sums are formed error-free.
+    integers; ``B_0 = 0``).  Summed in floating point first; where the terms cancel by more
+    than half (towards the threshold, where the sign and the relative accuracy of the sum
+    matter) the products and sums are formed error-free.
     """
     powers = _u_powers_of_secant(len(op.even))
+    terms = [
+        (np.asarray(e, dtype=float), float(powers[j].sum()), float(powers[j].sum()) - (-1.0) ** j)
+        for j, e in enumerate(op.even)
+        if not (np.ndim(e) == 0 and e == 0.0)
+    ]
+    total: FloatArray = np.asarray(sum(e * (a * r - b) for e, a, b in terms), dtype=float)
+    size = sum(np.abs(e) * (np.abs(a) * r + np.abs(b)) for e, a, b in terms)
+    near = np.abs(total) <= 0.5 * size
+    if np.any(near):
+        total = np.array(np.broadcast_to(total, r.shape))
+        total[near] = _exact_excess(r[near], [(_at(e, near), a, b) for e, a, b in terms])
+    return total
+
+
+def _at(e: FloatArray, where: BoolArray) -> FloatArray:
+    return e if e.ndim == 0 else np.broadcast_to(e, where.shape)[where]
+
+
+def _exact_excess(r: FloatArray, terms: list[tuple[FloatArray, float, float]]) -> FloatArray:
+    """``sum_j e_j (r A_j - B_j)`` with error-free products and sums (Dekker)."""
     total, error = np.zeros_like(r), np.zeros_like(r)
-    for j, e in enumerate(op.even):
-        if np.ndim(e) == 0 and e == 0.0:
-            continue
-        a_j = float(powers[j].sum())
-        b_j = a_j - (-1.0) ** j
-        p, dp = _two_product(np.broadcast_to(np.asarray(e, dtype=float) * a_j, r.shape), r)
+    for e, a, b in terms:
+        p, dp = _two_product(np.broadcast_to(e * a, r.shape), r)
         total, ds = _two_sum(total, p)
         error += dp + ds
-        if b_j:
-            total, ds = _two_sum(total, np.broadcast_to(-np.asarray(e, dtype=float) * b_j, r.shape))
+        if b:
+            total, ds = _two_sum(total, np.broadcast_to(-e * b, r.shape))
             error += ds
     return total + error
 

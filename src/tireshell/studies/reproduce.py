@@ -47,7 +47,16 @@ DEFLECTION_RATIOS = (0.0, 0.02, 0.05, 0.1, 0.15, 0.2, 0.233, 0.3, 0.4)
 
 
 def auto_calibration() -> dict[str, Any]:
-    """The 8:00-14 calibration: radius reproducing K = 336, and K against the radius assumed."""
+    """The 8:00-14 calibration: radius reproducing K = 336, and K against the radius assumed.
+
+    Returns
+    -------
+    dict
+        The measured ``deflection_m`` and ``patch_length_m`` [m], ``K_report`` [-], the
+        ``radius_for_report_K_m`` and ``diameter_for_report_K_m`` [m], the
+        ``published_diameter_range_m`` [m] with the ``K_at_published_diameters`` [-], and the
+        ``radius_table`` rows (``radius_m`` [m], ``K`` [-]).
+    """
     a = ref.auto_radius()
     radii = np.array(RADIUS_TABLE_IN) * ref.INCH
     return {
@@ -72,7 +81,14 @@ def auto_calibration() -> dict[str, Any]:
 
 
 def aircraft_calibration() -> dict[str, Any]:
-    """Footprint-length parameter of the aircraft tire at H/D = 0.06 with K = 284."""
+    """Footprint-length parameter of the aircraft tire at H/D = 0.06 with K = 284.
+
+    Returns
+    -------
+    dict
+        ``K_report`` [-], ``deflection_parameter`` ``H/D`` [-], and the
+        ``footprint_length_parameter`` and ``geometric_length_parameter`` ``L/D`` [-].
+    """
     d = ref.AIRCRAFT_DEFLECTION_PARAMETER
     return {
         "K_report": ref.AIRCRAFT_K,
@@ -83,7 +99,15 @@ def aircraft_calibration() -> dict[str, Any]:
 
 
 def auto_patch_table() -> dict[str, Any]:
-    """Patch length against deflection for the 8:00-14 (Fig. 5), K = 336."""
+    """Patch length against deflection for the 8:00-14 (Fig. 5), K = 336.
+
+    Returns
+    -------
+    dict
+        ``radius_m`` [m], ``K`` [-], ``min_deflection_m`` [m] (below it Eq. (16) has no root),
+        and ``rows``, one per deflection: ``deflection_m`` [m], ``has_patch``,
+        ``half_angle_rad`` [rad], ``patch_length_m`` and ``geometric_length_m`` [m].
+    """
     a = ref.auto_radius()
     h = np.array(DEFLECTIONS_IN) * ref.INCH
     end = report_patch_end(h / a, ref.AUTO_K)
@@ -116,6 +140,16 @@ def exact_contact_table() -> dict[str, Any]:
 
     The exact solution of the contact problem (12) (point contact, then a patch bounded by line
     loads) is computed semi-analytically; its patch is much shorter than the criterion's.
+
+    Returns
+    -------
+    dict
+        ``radius_m`` [m], ``K`` [-], ``K_exact_calibration`` [-] (K from the measured pair with
+        the exact solution), and ``rows``, one per deflection: ``deflection_m`` [m],
+        ``regime``, ``exact_half_angle_rad`` [rad], ``exact_patch_length_m`` [m],
+        ``exact_load_parameter`` [-], ``edge_line_load_parameter`` [-] (None unless a patch),
+        ``point_load_parameter`` [-] (None unless a point contact), ``report_patch_length_m``
+        [m] and ``report_load_parameter`` [-].
     """
     a = ref.auto_radius()
     rows = []
@@ -142,7 +176,16 @@ def exact_contact_table() -> dict[str, Any]:
 
 
 def critical_pressure_table() -> dict[str, Any]:
-    """Eq. (25) against deflection (Fig. 8), the 0.5-1.2 range and the worked example."""
+    """Eq. (25) against deflection (Fig. 8), the 0.5-1.2 range and the worked example.
+
+    Returns
+    -------
+    dict
+        ``rows``, one per deflection ratio: ``deflection_ratio`` ``H/a`` [-], ``theta0_rad``
+        [rad], ``critical_pressure_parameter`` ``p_i a^2/(E h^2)`` [-]; the
+        ``parameter_range`` [-]; ``deflection_ratio_at_1_2`` [-]; and the ``example`` rows
+        (``radius_m`` [m], ``h2_m2`` [m^2], ``modulus_Pa`` and ``critical_pressure_Pa`` [Pa]).
+    """
     ratios = np.array(DEFLECTION_RATIOS)
     theta0 = np.asarray(theta0_from_deflection(1.0, ratios))
     example_theta0 = float(np.arccos(np.sqrt(2.0 / (2.0 * ref.STRESS_EXAMPLE_PARAMETER + 1.0))))
@@ -173,6 +216,14 @@ def critical_pressure_table() -> dict[str, Any]:
 
 def reproduce_report() -> dict[str, Any]:
     """All the report's numerical results, recomputed.
+
+    Returns
+    -------
+    dict
+        ``automotive_calibration`` (:func:`auto_calibration`), ``aircraft_calibration``
+        (:func:`aircraft_calibration`), ``automotive_patch_lengths`` (:func:`auto_patch_table`),
+        ``exact_contact`` (:func:`exact_contact_table`) and ``stresses``
+        (:func:`critical_pressure_table`); SI numbers, keys suffixed by their unit.
 
     Examples
     --------

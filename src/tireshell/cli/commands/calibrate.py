@@ -11,12 +11,21 @@ from ...report.calibration import calibrate_K, fit_K
 from ..options import Parser, length
 from ..output import Output, Row, format_value
 
+__all__ = ["ALIASES", "HELP", "configure", "run"]
+
 HELP = "Calibrate K from measured deflection and patch length"
 #: Library names read from the data file.
 ALIASES = {"deflections": "--data", "patch_lengths": "--data"}
 
 
 def configure(p: Parser) -> None:
+    """Add the options of ``tireshell calibrate``: ``--radius``, a footprint or ``--data``.
+
+    Parameters
+    ----------
+    p : Parser
+        The command's subparser, modified in place.
+    """
     p.add_argument("--radius", required=True, type=length("--radius"), help="band radius a")
     p.add_argument("--deflection", type=length("--deflection"), help="measured deflection H")
     p.add_argument("--patch-length", type=length("--patch-length"), help="measured patch length")
@@ -30,6 +39,26 @@ def configure(p: Parser) -> None:
 
 
 def run(args: argparse.Namespace) -> Output:
+    """K from one footprint (``--deflection``, ``--patch-length``) or a fit to ``--data``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options: ``radius``, ``deflection``, ``patch_length`` [m], ``data`` (a CSV
+        path or None) and ``method`` (``"report"`` or ``"exact"``).
+
+    Returns
+    -------
+    Output
+        ``K`` [-] with the inputs [m], or for ``--data`` the fit (``K``, ``K_stderr`` [-],
+        ``rms_residual_m`` [m], ``n_points``).
+
+    Raises
+    ------
+    ParameterError
+        If ``--data`` is mixed with a single footprint, one of the pair is missing, or an
+        input is out of range.
+    """
     exact = args.method == "exact"
     label = "exact contact" if exact else "Eq. 16"
     if args.data is not None:

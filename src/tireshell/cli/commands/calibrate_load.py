@@ -11,11 +11,20 @@ from ...io.tables import read_table
 from ..options import Parser, length, number
 from ..output import Output, Row, format_value
 
+__all__ = ["ALIASES", "HELP", "configure", "run"]
+
 HELP = "Fit the load scale b E h^3/(12 a^2) (and K) to measured load against deflection"
 ALIASES = {"deflections": "--data", "loads": "--data"}
 
 
 def configure(p: Parser) -> None:
+    """Add the options of ``tireshell calibrate-load``: ``--radius``, ``--data``, ``--K``.
+
+    Parameters
+    ----------
+    p : Parser
+        The command's subparser, modified in place.
+    """
     p.add_argument("--radius", required=True, type=length("--radius"), help="band radius a")
     p.add_argument(
         "--data", required=True, help="CSV with columns 'deflection [unit]' and 'load [unit]'"
@@ -25,6 +34,25 @@ def configure(p: Parser) -> None:
 
 
 def run(args: argparse.Namespace) -> Output:
+    """The load scale ``b E h^3/(12 a^2)`` (and ``K`` unless given) fitted to ``--data``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options: ``radius`` [m], ``data`` (CSV of deflection and load), ``K`` [-]
+        or None to fit it, and ``width`` [m] or None.
+
+    Returns
+    -------
+    Output
+        The fit: ``K`` [-], ``load_scale_N`` [N], their standard errors, ``rms_residual_N``
+        [N], and with ``--width`` also ``E_h3_Nm`` [N m] and ``foundation_modulus_Pa`` [Pa].
+
+    Raises
+    ------
+    ParameterError
+        If the data file or an input is bad.
+    """
     if args.width is not None:
         check_positive("width", args.width)
     cols = read_table(args.data, {"deflection": "length", "load": "force"})

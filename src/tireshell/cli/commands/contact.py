@@ -14,14 +14,23 @@ from ..contact_options import (
     load_scale_from,
     solver_failed,
 )
-from ..options import Parser, number, surface_from
+from ..options import Parser, number, profile_errors, surface_from
 from ..output import Output, Row, Text
+
+__all__ = ["HELP", "configure", "run"]
 
 HELP = "Exact contact of the band with a surface: regime, zones, line loads, load"
 _SHOWN = 8  # zones and line loads listed in the text
 
 
 def configure(p: Parser) -> None:
+    """Add the options of ``tireshell contact``: the contact options and the plot.
+
+    Parameters
+    ----------
+    p : Parser
+        The command's subparser, modified in place.
+    """
     add_contact_options(p, with_deflection=True)
     p.add_argument("--plot", help="write a figure (pressure and deformed band); .png, .svg, .pdf")
     p.add_argument(
@@ -33,14 +42,38 @@ def configure(p: Parser) -> None:
 
 
 def run(args: argparse.Namespace) -> Output:
+    """Solve the contact problem for the options given, and draw it with ``--plot``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options: ``radius``, ``deflection`` [m], ``K`` [-], the surface and band
+        options, ``method``, ``nodes``, ``plot`` (a figure path or None) and
+        ``exaggeration`` [-].
+
+    Returns
+    -------
+    Output
+        The solution (:meth:`~tireshell.contact.solution.ContactSolution.to_dict`: regime,
+        zones, line loads, load parameters [-], lengths [m], forces [N] when the band options
+        give a load scale) with the method, solver, surface and plot path.
+
+    Raises
+    ------
+    ParameterError
+        If an input or the plot path is bad.
+    CommandError
+        If the contact solver fails.
+    """
     check_plot_targets(("--plot", args.plot))
     check_positive("exaggeration", args.exaggeration)
     surface, info = surface_from(args)
     scale = load_scale_from(args)
     try:
-        sol = solve_contact(
-            args.radius, args.deflection, args.K, surface, method=args.method, nodes=args.nodes
-        )
+        with profile_errors(args.profile):
+            sol = solve_contact(
+                args.radius, args.deflection, args.K, surface, method=args.method, nodes=args.nodes
+            )
     except ContactSolverError as exc:
         raise solver_failed(exc) from None
     payload = sol.to_dict(scale)

@@ -9,16 +9,41 @@ from ...common.errors import ParameterError
 from ..options import Parser
 from ..output import Output
 
+__all__ = ["DEFAULT_OUT", "HELP", "configure", "run", "write_figures"]
+
 HELP = "Write the report's Figs. 5, 7 and 8 (PNG and SVG)"
 DEFAULT_OUT = "tireshell-output"
 
 
 def configure(p: Parser) -> None:
+    """Add the options of ``tireshell figures``: ``--out``.
+
+    Parameters
+    ----------
+    p : Parser
+        The command's subparser, modified in place.
+    """
     p.add_argument("--out", default=DEFAULT_OUT, help=f"output folder (default {DEFAULT_OUT})")
 
 
 def write_figures(out: Path) -> list[Path]:
-    """Write the figures into the folder ``out`` (created if needed)."""
+    """Write the figures into the folder ``out`` (created if needed).
+
+    Parameters
+    ----------
+    out : pathlib.Path
+        Output folder.
+
+    Returns
+    -------
+    list of pathlib.Path
+        The files written (PNG and SVG of Figs. 5, 7 and 8).
+
+    Raises
+    ------
+    ParameterError
+        If matplotlib is missing or ``out`` is a file.
+    """
     try:
         from ...plots.report_figures import write_report_figures
     except ImportError as exc:  # pragma: no cover - depends on the install
@@ -30,5 +55,22 @@ def write_figures(out: Path) -> list[Path]:
 
 
 def run(args: argparse.Namespace) -> Output:
+    """Write the report's figures into the folder ``--out``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options: ``out``, the output folder.
+
+    Returns
+    -------
+    Output
+        The paths written (``figures``).
+
+    Raises
+    ------
+    ParameterError
+        If matplotlib is missing or ``--out`` is a file.
+    """
     paths = write_figures(Path(args.out))
     return Output({"figures": [str(p) for p in paths]}, "Figures", [f"wrote {p}" for p in paths])

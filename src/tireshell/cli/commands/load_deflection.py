@@ -21,8 +21,10 @@ from ..contact_options import (
     load_scale_from,
     solver_failed,
 )
-from ..options import Parser, length, surface_from
+from ..options import Parser, length, profile_errors, surface_from
 from ..output import Output, format_value
+
+__all__ = ["HELP", "REGIME_CODES", "configure", "run"]
 
 HELP = "Load, stiffness and patch length against deflection (exact contact)"
 #: Regime codes of the ``regime_code`` column of ``--out``.
@@ -37,6 +39,14 @@ def _length_list(text: str) -> list[float]:
 
 
 def configure(p: Parser) -> None:
+    """Add the options of ``tireshell load-deflection``: the contact options, the deflections,
+    ``--out``, ``--plot``, ``--patch-plot``.
+
+    Parameters
+    ----------
+    p : Parser
+        The command's subparser, modified in place.
+    """
     add_contact_options(p, with_deflection=False)
     group = p.add_mutually_exclusive_group(required=True)
     group.add_argument(
@@ -80,6 +90,30 @@ def _deflections(args: argparse.Namespace) -> Any:
 
 
 def run(args: argparse.Namespace) -> Output:
+    """The load-deflection curve for the options given, written to ``--out`` (and plotted).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options: ``radius`` [m], ``K`` [-], the surface and band options,
+        ``method``, ``nodes``, ``max_deflection`` [m] with ``points``, or ``deflections``
+        [m], ``out`` (a CSV path), ``plot`` and ``patch_plot`` (figure paths or None).
+
+    Returns
+    -------
+    Output
+        The curve (:meth:`~tireshell.contact.loaddeflection.LoadDeflectionCurve.to_dict`:
+        deflections and patch lengths [m], load parameters [-], loads [N] when the band
+        options give a load scale), the ``geometric_length_m`` [m], the regime codes and the
+        files written.
+
+    Raises
+    ------
+    ParameterError
+        If an input, the CSV path or a plot path is bad.
+    CommandError
+        If the contact solver fails.
+    """
     check_plot_targets(("--plot", args.plot), ("--patch-plot", args.patch_plot))
     if not str(args.out).lower().endswith(".csv"):
         raise ParameterError("--out", args.out, "a file name ending in .csv")
@@ -89,9 +123,10 @@ def run(args: argparse.Namespace) -> Output:
     scale = load_scale_from(args)
     h = _deflections(args)
     try:
-        curve = load_deflection(
-            args.radius, h, args.K, surface, method=args.method, nodes=args.nodes
-        )
+        with profile_errors(args.profile):
+            curve = load_deflection(
+                args.radius, h, args.K, surface, method=args.method, nodes=args.nodes
+            )
     except ContactSolverError as exc:
         raise solver_failed(exc) from None
     chord = np.array([intersection_length(surface, args.radius, float(x)) for x in h])

@@ -9,16 +9,43 @@ from ...report.criterion import report_patch_end
 from ..options import Parser, length, number
 from ..output import Output, Row, format_value
 
+__all__ = ["HELP", "configure", "run"]
+
 HELP = "Patch end and length on a flat road by the report's Eq. (16)"
 
 
 def configure(p: Parser) -> None:
+    """Add the options of ``tireshell patch``: ``--radius``, ``--deflection``, ``--K``.
+
+    Parameters
+    ----------
+    p : Parser
+        The command's subparser, modified in place.
+    """
     p.add_argument("--radius", required=True, type=length("--radius"), help="band radius a")
     p.add_argument("--deflection", required=True, type=length("--deflection"), help="H")
     p.add_argument("--K", required=True, type=number("--K"), help="kbar/alpha^2, Eq. (17)")
 
 
 def run(args: argparse.Namespace) -> Output:
+    """The Eq. (16) patch end and length for ``--radius``, ``--deflection`` and ``--K``.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options: ``radius``, ``deflection`` [m] and ``K`` [-].
+
+    Returns
+    -------
+    Output
+        ``theta0_rad`` and ``half_angle_rad`` [rad], ``patch_length_m``,
+        ``geometric_length_m``, ``min_deflection_m`` and ``deflection_m`` [m].
+
+    Raises
+    ------
+    ParameterError
+        If an input is out of range.
+    """
     a = float(check_positive("radius", args.radius))
     h = float(check_deflection("deflection", args.deflection, a))
     end = report_patch_end(h / a, args.K)

@@ -11,14 +11,41 @@ from ..output import Output
 from ..report_text import format_report
 from .figures import DEFAULT_OUT, write_figures
 
+__all__ = ["HELP", "configure", "run"]
+
 HELP = "Recompute the report's results and figures (the main job)"
 
 
 def configure(p: Parser) -> None:
+    """Add the options of ``tireshell reproduce``: ``--out``.
+
+    Parameters
+    ----------
+    p : Parser
+        The command's subparser, modified in place.
+    """
     p.add_argument("--out", default=DEFAULT_OUT, help=f"figure folder (default {DEFAULT_OUT})")
 
 
 def run(args: argparse.Namespace) -> Output:
+    """The report's results recomputed, and its figures written to ``--out`` (with matplotlib).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options: ``out``, the figure folder.
+
+    Returns
+    -------
+    Output
+        The results of :func:`~tireshell.studies.reproduce.reproduce_report` (SI) and the
+        figure paths (``figures``, empty without matplotlib), with the text tables as title.
+
+    Raises
+    ------
+    ParameterError
+        If ``--out`` is a file.
+    """
     results = reproduce_report()
     try:
         import matplotlib  # noqa: F401

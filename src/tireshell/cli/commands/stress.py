@@ -18,10 +18,19 @@ from ...report.stresses import (
 from ..options import Parser, length, pressure
 from ..output import Output, Row, format_value
 
+__all__ = ["HELP", "configure", "run"]
+
 HELP = "Running-band stresses and critical inflation pressure, Eqs. (18)-(25)"
 
 
 def configure(p: Parser) -> None:
+    """Add the options of ``tireshell stress``: the band, ``--deflection`` and ``--pressure``.
+
+    Parameters
+    ----------
+    p : Parser
+        The command's subparser, modified in place.
+    """
     p.add_argument("--radius", required=True, type=length("--radius"), help="band radius a")
     p.add_argument("--thickness", required=True, type=length("--thickness"), help="band h")
     p.add_argument("--modulus", required=True, type=pressure("--modulus"), help="Young's E")
@@ -30,6 +39,26 @@ def configure(p: Parser) -> None:
 
 
 def run(args: argparse.Namespace) -> Output:
+    """Running-band stresses and the critical inflation pressure for the options given.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options: ``radius``, ``thickness``, ``deflection`` [m], ``modulus`` [Pa]
+        and ``pressure`` [Pa] or None.
+
+    Returns
+    -------
+    Output
+        ``theta0_rad`` [rad], ``critical_pressure_parameter`` [-], ``critical_pressure_Pa``
+        and ``max_compressive_bending_stress_Pa`` [Pa]; with ``--pressure`` also
+        ``inflation_stress_Pa`` and ``tension_margin_Pa`` [Pa] and ``in_tension``.
+
+    Raises
+    ------
+    ParameterError
+        If an input is out of range.
+    """
     a = float(check_positive("radius", args.radius))
     check_deflection("deflection", args.deflection, a)
     if args.thickness >= a:
