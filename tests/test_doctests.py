@@ -60,7 +60,8 @@ def test_every_public_function_documents_parameters_and_returns() -> None:
         signature = inspect.signature(func)  # type: ignore[arg-type]
         if signature.parameters and "Parameters\n---" not in doc:
             missing.append(f"{qualified}: Parameters")
-        if signature.return_annotation not in ("None", None) and "Returns\n---" not in doc:
+        returns = "Returns\n---" in doc or "Yields\n---" in doc
+        if signature.return_annotation not in ("None", None) and not returns:
             missing.append(f"{qualified}: Returns")
     assert missing == []
 

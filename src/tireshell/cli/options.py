@@ -267,6 +267,11 @@ def profile_errors(path: str | None) -> Iterator[None]:
     ----------
     path : str or None
         The ``--profile`` file (None: errors pass unchanged).
+
+    Yields
+    ------
+    None
+        The block runs inside.
     """
     try:
         yield
