@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+import math
 import subprocess
 import sys
 import textwrap
 from pathlib import Path
 
+import mpmath
 import numpy as np
 import pytest
 
@@ -14,12 +16,35 @@ matplotlib = pytest.importorskip("matplotlib")
 
 from matplotlib.figure import Figure  # noqa: E402
 
-from tireshell import calibration, figures, patch, reference  # noqa: E402
-from tireshell._validation import ParameterError  # noqa: E402
+from tireshell.common.errors import ParameterError  # noqa: E402
+from tireshell.plots import report_figures as figures  # noqa: E402
+from tireshell.report import calibration, reference  # noqa: E402
 
 INCH = reference.INCH
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 STEMS = ("fig5_patch_length", "fig7_footprint_length", "fig8_critical_pressure")
+
+
+def _half_angle_mp(ratio: float, K: float) -> float:
+    """Root of the printed Eq. (16) in (0, theta0) by bisection in 40 digits; 0 if none.
+
+    (cos theta0/cos theta)[1 + K + 2(1 + sin^2)/cos^2 + (5 + 18 sin^2 + sin^4)/cos^4] = 1 + K
+    """
+    with mpmath.workdps(40):
+        c0, k = 1 - mpmath.mpf(ratio), mpmath.mpf(K)
+
+        def excess(t: mpmath.mpf) -> mpmath.mpf:
+            s2, c2 = mpmath.sin(t) ** 2, mpmath.cos(t) ** 2
+            bracket = 1 + k + 2 * (1 + s2) / c2 + (5 + 18 * s2 + s2 * s2) / c2**2
+            return c0 / mpmath.cos(t) * bracket - (1 + k)
+
+        lo, hi = mpmath.mpf(0), mpmath.acos(c0)
+        if excess(lo) >= 0:
+            return 0.0
+        for _ in range(70):
+            mid = (lo + hi) / 2
+            lo, hi = (mid, hi) if excess(mid) < 0 else (lo, mid)
+        return float((lo + hi) / 2)
 
 
 def _lines(fig: Figure) -> dict[str, tuple[np.ndarray, np.ndarray]]:
@@ -83,12 +108,15 @@ def test_fig5_calculation_passes_through_calibration_point(fig5: Figure) -> None
 
 
 def test_fig5_calculation_is_eq16(fig5: Figure) -> None:
+    """Every 10th plotted point against the printed Eq. (16) solved in 40 digits."""
     x, y = _lines(fig5)["calculation"]
     a = reference.auto_radius()
-    expected = patch.report_patch_length(x * INCH, a, 336.0) / INCH
-    np.testing.assert_allclose(y, expected, rtol=1e-12, atol=1e-12)
     assert x[0] == 0.0 and x[-1] == pytest.approx(2.0)
     assert np.all(np.diff(x) > 0) and np.all(np.diff(y) >= 0)
+    for h_in, length_in in zip(x[::10], y[::10], strict=True):
+        ratio = h_in * INCH / a
+        expected = 2 * a * (1 - ratio) * math.tan(_half_angle_mp(ratio, 336.0)) / INCH
+        assert length_in == pytest.approx(expected, rel=1e-11, abs=1e-12)
 
 
 def test_fig5_geometric_curve_is_chord_and_above_calculation(fig5: Figure) -> None:
@@ -96,7 +124,9 @@ def test_fig5_geometric_curve_is_chord_and_above_calculation(fig5: Figure) -> No
     gx, gy = lines["geometric"]
     cx, cy = lines["calculation"]
     a_in = reference.auto_radius() / INCH
-    np.testing.assert_allclose(gy, 2.0 * np.sqrt(gx * (2.0 * a_in - gx)), rtol=1e-12, atol=1e-12)
+    # the chord 2 a sin(theta0) of the circle cut by the road, cos(theta0) = 1 - H/a (Eq. 14)
+    chord = 2.0 * a_in * np.sin(np.arccos(1.0 - gx / a_in))
+    np.testing.assert_allclose(gy, chord, rtol=1e-12, atol=1e-12)
     np.testing.assert_array_equal(gx, cx)
     assert np.all(gy[gx > 0] > cy[gx > 0])
     assert gy[0] == cy[0] == 0.0
@@ -107,7 +137,7 @@ def test_fig5_threshold(fig5: Figure) -> None:
     h_min = 7.0 * a_in / (336.0 + 8.0)
     tx, _ = _lines(fig5)["threshold"]
     assert tx.tolist() == pytest.approx([h_min, h_min], rel=1e-12)
-    assert h_min == pytest.approx(0.2936, abs=1e-4)
+    assert h_min == pytest.approx(7.0 * 14.43 / 344.0, abs=1e-4)  # a = 14.43 in (to 0.005 in)
     label = _line(fig5, "threshold").get_label()
     assert "7a/(K+8)" in label and f"{h_min:.3f}" in label
     x, y = _lines(fig5)["calculation"]
@@ -122,7 +152,7 @@ def test_fig5_threshold(fig5: Figure) -> None:
 
 def test_fig5_other_radius_and_matching_K() -> None:
     a = 14.0 * INCH
-    K = calibration.calibrate_K(reference.AUTO_DEFLECTION, reference.AUTO_PATCH_LENGTH, a)
+    K = calibration.calibrate_K(a, reference.AUTO_DEFLECTION, reference.AUTO_PATCH_LENGTH)
     fig = figures.figure5(radius=a, K=K)
     assert "14.00 in" in fig.axes[0].get_title(loc="left")
     x, y = _lines(fig)["calculation"]
@@ -155,37 +185,44 @@ def test_fig7_lines_and_style(fig7: Figure) -> None:
     assert "284" in ax.get_title(loc="left")
 
 
-def test_fig7_geometric_intersection_formula(fig7: Figure) -> None:
+def test_fig7_geometric_intersection_is_the_chord(fig7: Figure) -> None:
     d, y = _lines(fig7)["geometric"]
-    # chord 2 sqrt(H (2a - H)) with D = 2a, d = H/D: L/D = sqrt(H (D - H)) * 2 / D
-    D = 1.7
-    H = d * D
-    np.testing.assert_allclose(y, 2.0 * np.sqrt(H * (D - H)) / D, rtol=1e-12, atol=1e-14)
-    np.testing.assert_allclose(y, 2.0 * np.sqrt(d * (1.0 - d)), rtol=1e-12, atol=1e-14)
+    # chord of the circle cut by the road, 2 a sin(theta0) with cos(theta0) = 1 - H/a (Eq. 14),
+    # over the diameter D = 2a, with H/a = 2 H/D
+    np.testing.assert_allclose(y, np.sin(np.arccos(1.0 - 2.0 * d)), rtol=1e-12, atol=1e-14)
+
+
+def _footprint_mp(d: float, K: float) -> float:
+    """L/D by the printed Eq. (16): H/a = 2d, L/D = cos(theta0) tan(theta_e)."""
+    return (1 - 2 * d) * math.tan(_half_angle_mp(2 * d, K))
 
 
 def test_fig7_calculation_and_calibration_point(fig7: Figure) -> None:
     lines = _lines(fig7)
     d, y = lines["calculation"]
-    np.testing.assert_allclose(
-        y, calibration.footprint_length_parameter(d, 284.0), rtol=1e-12, atol=1e-14
-    )
+    for di, yi in zip(d[::10], y[::10], strict=True):
+        assert yi == pytest.approx(_footprint_mp(float(di), 284.0), rel=1e-11, abs=1e-14)
     gd, gy = lines["geometric"]
     np.testing.assert_array_equal(gd, d)
     assert np.all(gy[d > 0] > y[d > 0])
     cx, cy = lines["calibration"]
     assert cx.tolist() == [0.06]
     assert cy[0] == pytest.approx(_at(d, y, 0.06), abs=1e-12)
-    assert cy[0] == pytest.approx(0.3709, abs=1e-4)
+    assert cy[0] == pytest.approx(_footprint_mp(0.06, 284.0), rel=1e-11)
     tx, _ = lines["threshold"]
+    # H/a = 7/(K + 8) (Eq. 16 at the centre), so H/D = 3.5/(K + 8)
     assert tx[0] == pytest.approx(3.5 / (284.0 + 8.0), rel=1e-12)
     assert np.all(y[d <= tx[0]] == 0.0)
+    assert np.all(y[d > tx[0] * (1 + 1e-9)] > 0.0)
 
 
 def test_fig7_custom_K() -> None:
     fig = figures.figure7(K=100.0)
     d, y = _lines(fig)["calculation"]
-    np.testing.assert_allclose(y, calibration.footprint_length_parameter(d, 100.0), rtol=1e-12)
+    for di, yi in zip(d[::20], y[::20], strict=True):
+        assert yi == pytest.approx(_footprint_mp(float(di), 100.0), rel=1e-11, abs=1e-14)
+    tx, _ = _lines(fig)["threshold"]
+    assert tx[0] == pytest.approx(3.5 / 108.0, rel=1e-12)
 
 
 # --------------------------------------------------------------------------- Fig. 8
@@ -340,9 +377,10 @@ def test_package_imports_without_matplotlib() -> None:
         """
         import sys
         sys.modules["matplotlib"] = None  # any import of matplotlib now fails
-        import tireshell, tireshell.figures, tireshell.patch, tireshell.stresses
+        import tireshell, tireshell.plots.report_figures, tireshell.plots.base
+        import tireshell.report.criterion, tireshell.report.stresses
         try:
-            tireshell.figures.figure8()
+            tireshell.plots.report_figures.figure8()
         except ImportError as exc:
             assert "tireshell[plot]" in str(exc)
         else:
@@ -355,7 +393,7 @@ def test_figures_leave_global_state_alone(tmp_path: Path) -> None:
     _run(
         """
         import sys
-        import tireshell.figures as f
+        import tireshell.plots.report_figures as f
         assert "matplotlib" not in sys.modules, "matplotlib imported at module import"
         import matplotlib
         def snapshot():  # reading "backend" would resolve it (and import pyplot): skip it

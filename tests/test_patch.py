@@ -8,17 +8,21 @@ from fractions import Fraction
 import mpmath
 import numpy as np
 import pytest
+import sympy as sp
 from scipy import optimize
 
-from tireshell._validation import ParameterError
-from tireshell.geometry import contact_shape, theta0_from_deflection
-from tireshell.patch import (
+from tireshell.band.geometry import theta0_from_deflection
+from tireshell.band.operator import BandOperator
+from tireshell.common.errors import ParameterError
+from tireshell.report.criterion import (
     K_MAX,
+    flat_road_polynomial,
     interior_pressure,
     min_deflection,
     min_deflection_ratio,
     report_patch_end,
     report_patch_length,
+    taylor_at_one,
 )
 
 # --------------------------------------------------------------------------------------------
@@ -61,6 +65,7 @@ def reference_half_angle(ratio: float, K: float, iterations: int = 72) -> float:
 
 
 def _threshold(K: float) -> float:
+    """H/a at which the printed Eq. (16) holds at theta = 0: (1 - H/a)(1 + K + 2 + 5) = 1 + K."""
     return 7.0 / (K + 8.0)
 
 
@@ -84,10 +89,41 @@ def _reference_cases() -> list[tuple[float, float]]:
 REFERENCE_CASES = _reference_cases()
 
 
-def test_reference_against_known_value() -> None:
-    # sanity of the reference itself: the docstring value for H/a = 1/14, K = 336
-    assert reference_half_angle(1.0 / 14.0, 336.0) == pytest.approx(0.2956641974, abs=1e-10)
+def _k_for_half_angle_mp(ratio: float, theta: float) -> mpmath.mpf:
+    """K for which the printed Eq. (16) ends the patch at ``theta``: Eq. (16) is linear in K.
+
+    (1 + K)(1 - c0/c) = (c0/c) B(theta)  =>  K = (c0/c) B / (1 - c0/c) - 1.
+    """
+    with mpmath.workdps(40):
+        t, c0 = mpmath.mpf(theta), 1 - mpmath.mpf(ratio)
+        ratio_c = c0 / mpmath.cos(t)
+        s2, c2 = mpmath.sin(t) ** 2, mpmath.cos(t) ** 2
+        bracket = 2 * (1 + s2) / c2 + (5 + 18 * s2 + s2 * s2) / c2**2
+        return ratio_c * bracket / (1 - ratio_c) - 1
+
+
+# manufactured solutions: (H/a, patch-end angle as a fraction of theta0)
+MANUFACTURED = [(0.01, 0.5), (1.0 / 14.0, 0.78), (0.12, 0.3), (0.3, 0.9), (0.6, 0.05), (0.9, 0.99)]
+
+
+def test_reference_recovers_manufactured_patch_ends() -> None:
+    """The bisection reference finds a chosen patch end, with K built from the printed Eq. (16)."""
+    for ratio, fraction in MANUFACTURED:
+        theta = fraction * math.acos(1 - ratio)
+        K = float(_k_for_half_angle_mp(ratio, theta))
+        assert K > 0
+        assert reference_half_angle(ratio, K) == pytest.approx(theta, rel=1e-12)
+    # no root below the threshold H/a = 7/(K + 8): 0.01 < 7/344
     assert reference_half_angle(0.01, 336.0) == 0.0
+
+
+def test_report_patch_end_recovers_manufactured_patch_ends() -> None:
+    ratios = np.array([c[0] for c in MANUFACTURED])
+    thetas = np.array([f * math.acos(1 - r) for r, f in MANUFACTURED])
+    Ks = np.array([float(_k_for_half_angle_mp(r, t)) for r, t in zip(ratios, thetas, strict=True)])
+    end = report_patch_end(ratios, Ks)
+    assert np.all(np.asarray(end.has_patch))
+    np.testing.assert_allclose(np.asarray(end.half_angle), thetas, rtol=1e-12)
 
 
 def test_report_patch_end_against_mpmath_eq16() -> None:
@@ -132,9 +168,9 @@ def test_patch_length_against_mpmath() -> None:
     for ratio, K in REFERENCE_CASES[::7]:
         t = reference_half_angle(ratio, K)
         expected = 2 * a * (1 - ratio) * math.tan(t)  # road coordinate a cos(theta0) tan(theta)
-        assert report_patch_length(ratio * a, a, K) == pytest.approx(expected, rel=1e-11)
+        assert report_patch_length(a, ratio * a, K) == pytest.approx(expected, rel=1e-11)
         chord = 2 * math.sqrt(ratio * a * (2 * a - ratio * a))
-        assert report_patch_length(ratio * a, a, K) < chord
+        assert report_patch_length(a, ratio * a, K) < chord
 
 
 def test_brentq_on_interior_pressure_agrees() -> None:
@@ -144,26 +180,161 @@ def test_brentq_on_interior_pressure_agrees() -> None:
         r = float(rng.uniform(1.5 * _threshold(K), 0.95)) if _threshold(K) < 0.6 else 0.95
         theta0 = math.acos(1 - r)
         root = optimize.brentq(
-            lambda t, t0=theta0, k=K: interior_pressure(t, t0, k), 0.0, theta0, xtol=1e-15
+            lambda t, t0=theta0, k=K: interior_pressure(t0, k, t), 0.0, theta0, xtol=1e-15
         )
         assert abs(report_patch_end(r, K).half_angle - root) < 1e-10
 
 
-def test_interior_pressure_is_eq12_on_the_road_shape() -> None:
-    """q = zeta'''' + 2 zeta'' + (1 + K) zeta with the sympy-checked shape (13), (15) by hand."""
+def test_interior_pressure_is_the_printed_eq16_residual() -> None:
+    """Eq. (16) as printed is q = 0 rearranged: (1 + K) - q equals its left-hand side."""
     rng = np.random.default_rng(12)
     theta0 = rng.uniform(0, 1.3, 200)
     theta = rng.uniform(-1, 1, 200) * theta0
     K = 10 ** rng.uniform(-1, 6, 200)
     s, c, c0 = np.sin(theta), np.cos(theta), np.cos(theta0)
-    z4 = -c0 / c**5 * (5 + 18 * s**2 + s**4)
-    z2 = -c0 / c**3 * (1 + s**2)
-    z0 = np.asarray(contact_shape(theta, theta0))
-    q = np.asarray(interior_pressure(theta, theta0, K))
-    assert np.all(np.abs(q - (z4 + 2 * z2 + (1 + K) * z0)) <= 1e-12 * (1 + K + np.abs(q)))
-    # the printed Eq. (16) is q = 0 rearranged: (1 + K) - q equals its right-hand side
-    rhs = c0 / c * (1 + K + 2 * (1 + s**2) / c**2 + (5 + 18 * s**2 + s**4) / c**4)
-    np.testing.assert_allclose((1 + K) - q, rhs, rtol=1e-12)
+    q = np.asarray(interior_pressure(theta0, K, theta))
+    printed = c0 / c * (1 + K + 2 * (1 + s**2) / c**2 + (5 + 18 * s**2 + s**4) / c**4)
+    np.testing.assert_allclose((1 + K) - q, printed, rtol=1e-12)
+
+
+@pytest.mark.parametrize("K", [0.5, 336.0, 1.0e5])
+def test_interior_pressure_is_the_band_operator_on_the_sympy_shape(K: float) -> None:
+    """q = L[zeta] with the shape (13) differentiated by sympy, L the library's BandOperator."""
+    th, t0 = sp.symbols("theta theta0", real=True)
+    zeta = 1 - sp.cos(t0) / sp.cos(th)  # Eq. (13)
+    q_expr = BandOperator(K).act(zeta, lambda f: sp.diff(f, th, 2))
+    q_sympy = sp.lambdify((t0, th), q_expr, "mpmath")
+    rng = np.random.default_rng(int(K))
+    theta0 = rng.uniform(0, 1.3, 40)
+    theta = rng.uniform(-1, 1, 40) * theta0
+    q = np.asarray(interior_pressure(theta0, K, theta))
+    with mpmath.workdps(30):
+        ref = np.array([float(q_sympy(a, b)) for a, b in zip(theta0, theta, strict=True)])
+    # q is a difference of terms of size (1 + K): compare on that scale
+    assert np.all(np.abs(q - ref) <= 1e-13 * (1 + K + np.abs(ref)))
+
+
+# --------------------------------------------------------------------------------------------
+# The criterion as a polynomial in s = sec(theta) (flat_road_polynomial, taylor_at_one),
+# derived here by sympy from the printed Eq. (16)
+# --------------------------------------------------------------------------------------------
+
+_S, _V, _K = sp.symbols("s v K", positive=True)
+
+
+def _printed_lhs_over_cos_theta0() -> sp.Expr:
+    """LHS of the printed Eq. (16) over cos(theta0), in s = sec(theta) (sin^2 = 1 - 1/s^2).
+
+    Eq. (16): (cos theta0/cos theta)[1 + K + 2(1 + sin^2)/cos^2 + (5 + 18 sin^2 + sin^4)/cos^4]
+    = 1 + K, so that q = (1 + K) - cos(theta0) * (this) is the pressure whose zero it is.
+    """
+    sin2 = 1 - 1 / _S**2
+    return sp.expand(_S * (1 + _K + 2 * (1 + sin2) * _S**2 + (5 + 18 * sin2 + sin2**2) * _S**4))
+
+
+def _coefficients(expr: sp.Expr, x: sp.Symbol, K: float) -> list[float]:
+    """Coefficients of a polynomial in x at a numeric K, lowest power first."""
+    poly = sp.Poly(sp.expand(expr.subs(_K, sp.Rational(K))), x)
+    return [float(c) for c in reversed(poly.all_coeffs())]
+
+
+def _padded(values: list[object], size: int, shape: tuple[int, ...] = ()) -> np.ndarray:
+    out = np.zeros((size, *shape))
+    for i, v in enumerate(values):
+        out[i] = np.broadcast_to(np.asarray(v, dtype=float), shape)
+    return out
+
+
+@pytest.mark.parametrize("K", [0.0, 0.5, 1.0, 336.0, 284.0, 1.0e6, 2.0**40])
+def test_flat_road_polynomial_is_the_printed_eq16(K: float) -> None:
+    lhs = _printed_lhs_over_cos_theta0()
+    expected = _coefficients(lhs, _S, K)
+    assert lhs.is_polynomial(_S)  # the printed Eq. (16) is a polynomial equation in sec
+    constant, m = flat_road_polynomial(BandOperator(K))
+    assert float(constant) == 1.0 + K  # the right-hand side of Eq. (16)
+    size = max(len(m), len(expected))
+    np.testing.assert_array_equal(_padded(m, size), _padded(expected, size))
+
+
+def test_flat_road_polynomial_broadcasts_over_K() -> None:
+    Ks = np.array([0.5, 7.0, 336.0, 1e5])
+    constant, m = flat_road_polynomial(BandOperator(Ks))
+    lhs = _printed_lhs_over_cos_theta0()
+    expected = [_coefficients(lhs, _S, float(k)) for k in Ks]
+    size = max(len(m), *(len(e) for e in expected))
+    got = _padded(m, size, Ks.shape)
+    for j in range(Ks.size):
+        np.testing.assert_array_equal(got[:, j], _padded(expected[j], size))
+    np.testing.assert_array_equal(np.asarray(constant), 1.0 + Ks)
+
+
+def test_flat_road_polynomial_evaluates_to_the_interior_pressure() -> None:
+    """The polynomial and the jet route (interior_pressure) give the same q on the shape."""
+    rng = np.random.default_rng(16)
+    theta0 = rng.uniform(0, 1.3, 300)
+    theta = rng.uniform(-1, 1, 300) * theta0
+    for K in (0.5, 336.0, 1e6):
+        constant, m = flat_road_polynomial(BandOperator(K))
+        sec = 1 / np.cos(theta)
+        q = float(constant) - np.cos(theta0) * sum(float(c) * sec**n for n, c in enumerate(m))
+        ref = np.asarray(interior_pressure(theta0, K, theta))
+        assert np.all(np.abs(q - ref) <= 1e-12 * (1 + K + np.abs(ref)))
+
+
+def test_flat_road_polynomial_needs_a_symmetric_operator() -> None:
+    class Convective(BandOperator):  # a first-derivative term: not symmetric
+        @property
+        def odd(self) -> tuple[float, ...]:
+            return (1.0,)
+
+    with pytest.raises(ParameterError) as info:
+        flat_road_polynomial(Convective(336.0))
+    assert info.value.name == "operator"
+
+
+@pytest.mark.parametrize("K", [0.0, 0.5, 336.0, 1.0e6])
+def test_taylor_at_one_of_the_printed_eq16(K: float) -> None:
+    """M(1 + v) from sympy's expansion of the printed Eq. (16); all v-coefficients positive."""
+    lhs = _printed_lhs_over_cos_theta0()
+    expected = _coefficients(lhs.subs(_S, 1 + _V), _V, K)
+    _, m = flat_road_polynomial(BandOperator(K))
+    got = taylor_at_one(m)
+    size = max(len(got), len(expected))
+    np.testing.assert_array_equal(_padded(got, size), _padded(expected, size))
+    # Q(v) = M(1 + v) - M(1) increasing and convex on v >= 0 (unique patch end): the
+    # coefficients of v^1..v^5 are positive
+    assert all(float(c) > 0 for c in got[1:6])
+    assert all(float(c) == 0 for c in got[6:])
+
+
+def test_threshold_from_the_printed_eq16_at_the_centre() -> None:
+    """At theta = 0 (s = 1) Eq. (16) gives cos(theta0) = (1 + K)/M(1): H_min/a = 1 - that."""
+    c0 = sp.Symbol("c0", positive=True)
+    (c0_min,) = sp.solve(sp.Eq(c0 * _printed_lhs_over_cos_theta0().subs(_S, 1), 1 + _K), c0)
+    threshold = sp.simplify(1 - c0_min)
+    assert sp.simplify(threshold - 7 / (_K + 8)) == 0
+    for K in (0.1, 6.0, 336.0, 1e6, K_MAX):
+        expected = float(threshold.subs(_K, sp.Float(K, 30)))
+        assert min_deflection_ratio(K) == pytest.approx(expected, rel=2e-16)
+
+
+def test_taylor_at_one_against_sympy_for_general_polynomials() -> None:
+    rng = np.random.default_rng(4)
+    for degree in range(8):
+        ints = [int(c) for c in rng.integers(-50, 50, degree + 1)]
+        expected = sp.Poly(sum(c * (1 + _V) ** n for n, c in enumerate(ints)), _V)
+        want = [float(c) for c in reversed(expected.all_coeffs())]
+        got = [float(c) for c in taylor_at_one([float(c) for c in ints])]
+        size = max(len(got), len(want))
+        np.testing.assert_array_equal(_padded(got, size), _padded(want, size))
+    # array-valued coefficients (one polynomial per element), mixed with scalars
+    m = [np.array([1.0, -2.0]), 3.0, 0.0, np.array([0.5, 4.0])]
+    got = _padded(taylor_at_one(m), 4, (2,))
+    for j in range(2):
+        ints = [float(np.broadcast_to(c, (2,))[j]) for c in m]
+        poly = sp.Poly(sum(sp.nsimplify(c) * (1 + _V) ** n for n, c in enumerate(ints)), _V)
+        want = [float(c) for c in reversed(poly.all_coeffs())]
+        np.testing.assert_array_equal(got[:, j], _padded(want, 4))
 
 
 # --------------------------------------------------------------------------------------------
@@ -174,15 +345,15 @@ def test_interior_pressure_is_eq12_on_the_road_shape() -> None:
 @pytest.mark.parametrize("K", [0.1, 1.0, 6.0, 100.0, 336.0, 1.0e4, 1.0e6])
 def test_centre_pressure_vanishes_at_threshold(K: float) -> None:
     rmin = _threshold(K)
-    q0 = interior_pressure(0.0, math.acos(1 - rmin), K)
+    q0 = interior_pressure(math.acos(1 - rmin), K, 0.0)
     assert abs(q0) < 1e-13 * (K + 8)
-    # centre pressure of Eq. (12) by hand: (1 + K)(1 - cos theta0) - 7 cos theta0
+    # the printed Eq. (16) at theta = 0: q(0) = (1 + K) - cos(theta0)(1 + K + 2 + 5)
     for factor in (1 - 1e-6, 1 + 1e-6):
         r = rmin * factor
-        t0 = float(theta0_from_deflection(r, 1.0))
-        assert interior_pressure(0.0, t0, K) == pytest.approx((1 + K) * r - 7 * (1 - r), rel=1e-6)
-    below = interior_pressure(0.0, math.acos(1 - rmin * (1 - 1e-6)), K)
-    above = interior_pressure(0.0, math.acos(1 - rmin * (1 + 1e-6)), K)
+        t0 = float(theta0_from_deflection(1.0, r))
+        assert interior_pressure(t0, K, 0.0) == pytest.approx((1 + K) * r - 7 * (1 - r), rel=1e-6)
+    below = interior_pressure(math.acos(1 - rmin * (1 - 1e-6)), K, 0.0)
+    above = interior_pressure(math.acos(1 - rmin * (1 + 1e-6)), K, 0.0)
     assert below < 0 < above
 
 
@@ -196,11 +367,11 @@ def test_no_patch_below_threshold(K: float) -> None:
     # the whole band shape (13) needs a negative (outward) pressure there: no contact force
     theta0 = np.arccos(1 - r[-1])
     theta = np.linspace(-theta0, theta0, 101)
-    assert np.all(np.asarray(interior_pressure(theta, theta0, K)) < 0)
-    assert np.all(np.asarray(report_patch_length(r * 3.0, 3.0, K)) == 0.0)
+    assert np.all(np.asarray(interior_pressure(theta0, K, theta)) < 0)
+    assert np.all(np.asarray(report_patch_length(3.0, r * 3.0, K)) == 0.0)
 
 
-@pytest.mark.parametrize("K", [6.0, 20.0, 48.0, 104.0, 440.0, 888.0, 56.0 - 8.0])
+@pytest.mark.parametrize("K", [6.0, 20.0, 48.0, 104.0, 216.0, 440.0, 888.0])
 def test_at_exact_threshold_no_patch(K: float) -> None:
     """K + 8 = 7 * 2^n makes 7/(K + 8) exactly representable: exactly at the threshold."""
     rmin = _threshold(K)
@@ -270,26 +441,39 @@ def test_no_nan_for_random_valid_inputs() -> None:
     assert np.all(length <= np.asarray(end.geometric_length(1.0)))
 
 
-def test_broadcasting_shapes() -> None:
+def test_broadcasting_against_the_reference() -> None:
+    """A (3, 1) ratio against four K: every element is the printed Eq. (16) root for its pair."""
     r = np.linspace(0.05, 0.5, 3)[:, None]
     K = np.array([10.0, 100.0, 336.0, 1e4])
     end = report_patch_end(r, K)
-    for value in (end.half_angle, end.theta0, end.has_patch, end.deflection_ratio, end.K):
-        assert np.shape(value) == (3, 4)
-    np.testing.assert_array_equal(
-        np.asarray(end.half_angle)[1, 2], report_patch_end(float(r[1, 0]), 336.0).half_angle
+    expected = np.array([[reference_half_angle(float(x), float(k)) for k in K] for x in r[:, 0]])
+    assert np.shape(end.half_angle) == expected.shape == (3, 4)
+    np.testing.assert_allclose(np.asarray(end.half_angle), expected, rtol=1e-12)
+    np.testing.assert_array_equal(np.asarray(end.has_patch), expected > 0)
+    np.testing.assert_allclose(np.asarray(end.theta0), np.arccos(1 - r) + 0 * K, rtol=1e-14)
+    # lengths: the road coordinate a cos(theta0) tan(theta) of the reference end, each element
+    a = 0.3
+    length = 2 * a * (1 - r) * np.tan(expected)
+    np.testing.assert_allclose(np.asarray(report_patch_length(a, r * a, K)), length, rtol=1e-11)
+    radii = np.array([0.3, 0.4, 0.5, 0.6])
+    np.testing.assert_allclose(
+        np.asarray(end.patch_length(radii)), 2 * radii * (1 - r) * np.tan(expected), rtol=1e-11
     )
-    assert np.shape(report_patch_length(r * 0.3, 0.3, K)) == (3, 4)
-    assert np.shape(end.patch_length(np.array([0.3, 0.4, 0.5, 0.6]))) == (3, 4)
+    # interior pressure broadcasts theta (5, 1, 1) x theta0 (2,) x K (2, 1) like NumPy: each
+    # element is the printed Eq. (16) residual (1 + K) - LHS at its own (theta, theta0, K)
     theta = np.linspace(-0.1, 0.1, 5)[:, None, None]
-    assert np.shape(interior_pressure(theta, np.array([0.1, 0.2]), np.array([[1.0], [2.0]]))) == (
-        5,
-        2,
-        2,
-    )
-    scalar = report_patch_end(0.1, 336.0)
+    theta0 = np.array([0.1, 0.2])
+    Kq = np.array([[1.0], [2.0]])
+    q = np.asarray(interior_pressure(theta0, Kq, theta))
+    s2, c = np.sin(theta) ** 2, np.cos(theta)
+    printed = np.cos(theta0) / c * (1 + Kq + 2 * (1 + s2) / c**2 + (5 + 18 * s2 + s2**2) / c**4)
+    assert q.shape == (5, 2, 2)
+    np.testing.assert_allclose(q, (1 + Kq) - printed, rtol=1e-12, atol=1e-12)
+    # the scalar path returns Python floats equal to the array path
+    scalar = report_patch_end(float(r[1, 0]), 336.0)
     assert isinstance(scalar.half_angle, float)
     assert isinstance(scalar.theta0, float)
+    assert scalar.half_angle == np.asarray(end.half_angle)[1, 2]
 
 
 def test_interior_pressure_symmetric_in_theta() -> None:
@@ -298,8 +482,8 @@ def test_interior_pressure_symmetric_in_theta() -> None:
     theta = rng.uniform(-1, 1, 1000) * 1.05 * theta0
     K = 10 ** rng.uniform(-1, 6, 1000)
     np.testing.assert_array_equal(
-        np.asarray(interior_pressure(theta, theta0, K)),
-        np.asarray(interior_pressure(-theta, theta0, K)),
+        np.asarray(interior_pressure(theta0, K, theta)),
+        np.asarray(interior_pressure(theta0, K, -theta)),
     )
 
 
@@ -309,16 +493,17 @@ def test_interior_pressure_negative_at_theta0_and_decreasing(K: float, fraction:
     rmin = _threshold(K)
     r = min(0.95, rmin + fraction * (0.95 - rmin))
     theta0 = math.acos(1 - r)
-    # at theta0 zeta = 0 and q = zeta'''' + 2 zeta'' < 0
-    q_end = interior_pressure(theta0, theta0, K)
+    # at theta = theta0 the printed Eq. (16) has cos(theta0)/cos(theta) = 1, so that
+    # q = (1 + K) - LHS = -B(theta0), B = 2(1+s^2)/c^2 + (5+18s^2+s^4)/c^4 > 0, for every K
+    q_end = interior_pressure(theta0, K, theta0)
     assert q_end < 0
     s2 = math.sin(theta0) ** 2
     c = math.cos(theta0)
     assert q_end == pytest.approx(-(5 + 18 * s2 + s2**2) / c**4 - 2 * (1 + s2) / c**2, rel=1e-9)
     theta = np.linspace(0, theta0, 400)[1:]
-    q = np.asarray(interior_pressure(theta, theta0, K))
+    q = np.asarray(interior_pressure(theta0, K, theta))
     assert np.all(np.diff(q) < 0)
-    assert interior_pressure(0.0, theta0, K) > q[0]
+    assert interior_pressure(theta0, K, 0.0) > q[0]
     # the single sign change is at the patch end
     half = report_patch_end(r, K).half_angle
     assert np.all(q[theta < half * (1 - 1e-9)] > 0)
@@ -369,19 +554,29 @@ def test_patch_grows_with_deflection_and_K() -> None:
         (lambda: report_patch_end(-0.01, 336.0), "deflection_ratio"),
         (lambda: report_patch_end(math.nan, 336.0), "deflection_ratio"),
         (lambda: report_patch_end(np.array([0.1, 1.0]), 336.0), "deflection_ratio"),
-        (lambda: interior_pressure(0.1, 0.2, 0.0), "K"),
-        (lambda: interior_pressure(0.1, 0.2, math.nan), "K"),
-        (lambda: interior_pressure(2.0, 0.2, 336.0), "theta"),
-        (lambda: interior_pressure(0.1, -0.2, 336.0), "theta0"),
+        (lambda: interior_pressure(0.2, 0.0, 0.1), "K"),
+        (lambda: interior_pressure(0.2, math.nan, 0.1), "K"),
+        (lambda: interior_pressure(0.2, 336.0, 2.0), "theta"),
+        (lambda: interior_pressure(-0.2, 336.0, 0.1), "theta0"),
         (lambda: min_deflection_ratio(-1.0), "K"),
-        (lambda: report_patch_length(0.4, 0.35, 336.0), "deflection"),
-        (lambda: report_patch_length(-0.1, 0.35, 336.0), "deflection"),
-        (lambda: report_patch_length(0.01, 0.0, 336.0), "radius"),
-        (lambda: report_patch_length(0.01, 0.35, math.nan), "K"),
+        (lambda: report_patch_length(0.35, 0.4, 336.0), "deflection"),
+        (lambda: report_patch_length(0.35, -0.1, 336.0), "deflection"),
+        (lambda: report_patch_length(0.0, 0.01, 336.0), "radius"),
+        (lambda: report_patch_length(0.35, 0.01, math.nan), "K"),
     ],
 )
 def test_invalid_inputs(call, name: str) -> None:
     with pytest.raises(ParameterError) as info:
         call()
-    assert info.value.name.split(" ")[0] == name
+    assert info.value.name == name
     assert name in str(info.value)
+
+
+def test_invalid_array_element_is_located() -> None:
+    with pytest.raises(ParameterError) as info:
+        report_patch_end(0.1, np.array([1.0, 336.0, -1.0]))
+    assert (info.value.name, info.value.where, info.value.value) == ("K", "element 2", -1.0)
+    assert "K (element 2)" in str(info.value)
+    with pytest.raises(ParameterError) as info:
+        report_patch_end(np.array([0.1, 1.0]), 336.0)
+    assert (info.value.name, info.value.where) == ("deflection_ratio", "element 1")

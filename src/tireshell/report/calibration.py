@@ -77,6 +77,7 @@ def _polynomial(coefficients: list[Any], x: FloatArray) -> FloatArray:
 
 
 def _derivative(coefficients: list[Any]) -> list[Any]:
+    """Coefficients of the derivative of ``sum_j c_j x^j``."""
     return [j * c for j, c in enumerate(coefficients)][1:]  # type: ignore[operator]
 
 
@@ -143,7 +144,7 @@ def calibrate_K(
     dconstant, dm = _K_part()
     numerator = c0 * _polynomial(m, v) - constant
     # dE(-1)/dK - c0 dM(s)/dK (= r - c0 v for Eq. 12), formed without cancellation
-    denominator = (dconstant - dm[0]) + r * dm[0] - c0 * (_polynomial(dm, v) - dm[0])
+    denominator = (dconstant - dm[0]) + r * dm[0] - c0 * v * _polynomial(dm[1:], v)
     _reject_first(
         numerator <= 0.0,
         "patch_length",
@@ -206,7 +207,7 @@ def _length_and_slope(h: FloatArray, a: float, K: float) -> tuple[FloatArray, Fl
     dconstant, dm = _K_part()
     # implicit differentiation of Q(v) = (r M(1) - (M(1) - E(-1)))/c0 with respect to K
     drhs = (r * dm[0] - (dm[0] - dconstant)) / c0
-    dv_dK = (drhs - (_polynomial(dm, v) - dm[0])) / _polynomial(_derivative(q), v)
+    dv_dK = (drhs - v * _polynomial(dm[1:], v)) / _polynomial(_derivative(q), v)
     with np.errstate(divide="ignore", invalid="ignore"):
         dL_dv = np.where(v > 0, 2.0 * a * c0 * (1.0 + v) / np.sqrt(v * (2.0 + v)), 0.0)
     return length, np.where(np.asarray(end.has_patch), dL_dv * dv_dK, 0.0)
