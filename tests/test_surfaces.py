@@ -1,9 +1,10 @@
 """Rigid surfaces and their gap functions ``g = 1 - s(theta)/a`` (Eqs. 13-15 and Section V).
 
-References are independent of :mod:`tireshell.surfaces`: Eq. (13) as printed, the drum crossing
-found by root-finding along the ray, sympy derivatives of the closed forms, and brute-force ray
+References are independent of :mod:`tireshell.contact.surfaces`: Eq. (13) as printed, the drum
+crossing found by root-finding along the ray, sympy derivatives of the closed forms (and of a
+composite function for the Taylor arithmetic of :mod:`tireshell.contact.jets`), brute-force ray
 marching (a point-in-solid test stepped along each ray, then bisection) for the cleats and
-measured profiles.
+measured profiles, and every ray against every segment for :mod:`tireshell.contact.rays`.
 """
 
 from __future__ import annotations
@@ -17,8 +18,11 @@ import pytest
 import sympy as sp
 from scipy.optimize import brentq
 
-from tireshell._validation import ParameterError
-from tireshell.surfaces import Cleat, Drum, FlatRoad, Profile, surface_point
+from tireshell.common.errors import ParameterError
+from tireshell.contact.jets import jet_cos_sin, jet_div, jet_mul, jet_sqrt, jet_to_derivatives
+from tireshell.contact.rays import ray_polyline_distance
+from tireshell.contact.surfaces import Cleat, Drum, FlatRoad, Profile, surface_point
+from tireshell.io.profiles import read_profile
 
 A, H = 0.35, 0.03
 
@@ -28,13 +32,13 @@ A, H = 0.35, 0.03
 # --------------------------------------------------------------------------------------------
 
 
-def eq13(theta: np.ndarray, a: float, h: float) -> np.ndarray:
+def eq13(a: float, h: float, theta: np.ndarray) -> np.ndarray:
     """Eq. (13) with Eq. (14): ``1 - cos(theta0)/cos(theta)``, ``cos(theta0) = 1 - H/a``."""
     theta0 = math.acos(1.0 - h / a)
     return 1.0 - math.cos(theta0) / np.cos(theta)
 
 
-def drum_gap_brentq(theta: float, a: float, h: float, R: float) -> float:
+def drum_gap_brentq(a: float, h: float, R: float, theta: float) -> float:
     """Nearest crossing of the ray ``s (sin t, -cos t)`` with the drum circle, by brentq."""
     centre = np.array([0.0, -(a - h + R)])
     d = -centre[1]
@@ -79,7 +83,7 @@ def march(
 
 
 def marched_gap(
-    elevation: Callable[[np.ndarray], np.ndarray], top: float, theta: np.ndarray, a: float, h: float
+    elevation: Callable[[np.ndarray], np.ndarray], top: float, a: float, h: float, theta: np.ndarray
 ) -> np.ndarray:
     """Gap by ray marching for a solid ``y <= -(a - h) + elevation(x)`` (elevation >= 0)."""
     base = -(a - h)
@@ -120,18 +124,18 @@ def round_elevation(height: float, width: float, position: float) -> Callable:
 @pytest.mark.parametrize("h", [0.0, 0.001, 0.03, 0.2])
 def test_flat_road_gap_is_eq13(h: float) -> None:
     theta = np.linspace(-1.5, 1.5, 301)
-    np.testing.assert_allclose(FlatRoad().gap(theta, A, h), eq13(theta, A, h), rtol=0, atol=1e-14)
+    np.testing.assert_allclose(FlatRoad().gap(A, h, theta), eq13(A, h, theta), rtol=0, atol=1e-14)
     assert FlatRoad().intersection_half_angle(A, h) == pytest.approx(
         math.acos(1.0 - h / A), rel=1e-12, abs=1e-15
     )
 
 
 def test_flat_road_misses_beyond_horizontal_and_distance() -> None:
-    g = FlatRoad().gap(np.array([1.6, -2.0, np.pi]), A, H)
+    g = FlatRoad().gap(A, H, np.array([1.6, -2.0, np.pi]))
     assert np.all(np.isneginf(g))
     theta = np.linspace(-1.2, 1.2, 25)
-    np.testing.assert_allclose(FlatRoad().distance(theta, A, H), (A - H) / np.cos(theta))
-    x, y = surface_point(FlatRoad(), theta, A, H)
+    np.testing.assert_allclose(FlatRoad().distance(A, H, theta), (A - H) / np.cos(theta))
+    x, y = surface_point(FlatRoad(), A, H, theta)
     np.testing.assert_allclose(x, (A - H) * np.tan(theta), atol=1e-15)
     np.testing.assert_allclose(y, 0.0, atol=1e-15)
 
@@ -139,7 +143,7 @@ def test_flat_road_misses_beyond_horizontal_and_distance() -> None:
 def test_flat_road_small_deflection_without_cancellation() -> None:
     # g(0) = H/a exactly, even for H/a = 1e-12 where 1 - cos(theta0) would cancel
     h = 1e-12 * A
-    assert float(FlatRoad().gap(0.0, A, h)) == pytest.approx(1e-12, rel=1e-12)
+    assert float(FlatRoad().gap(A, h, 0.0)) == pytest.approx(1e-12, rel=1e-12)
 
 
 def _sympy_derivatives(expr: sp.Expr, t: sp.Symbol, order: int) -> list[Callable]:
@@ -152,27 +156,27 @@ def test_flat_road_jet_matches_sympy(h: float) -> None:
     c0 = sp.Float(1.0 - h / A, 30)
     fns = _sympy_derivatives(1 - c0 / sp.cos(t), t, 4)
     theta = np.linspace(-1.0, 1.0, 21)
-    jet = FlatRoad().jet(theta, A, h, 4)
+    jet = FlatRoad().jet(A, h, theta, 4)
     assert jet.shape == (5, theta.size)
     for k in range(5):
         np.testing.assert_allclose(jet[k], fns[k](theta), rtol=1e-12, atol=1e-14)
     # the jet's value is the gap
-    np.testing.assert_allclose(jet[0], FlatRoad().gap(theta, A, h), rtol=0, atol=1e-15)
+    np.testing.assert_allclose(jet[0], FlatRoad().gap(A, h, theta), rtol=0, atol=1e-15)
 
 
 def test_flat_road_jet_order_limit() -> None:
     with pytest.raises(ParameterError) as info:
-        FlatRoad().jet(np.zeros(3), A, H, 5)
+        FlatRoad().jet(A, H, np.zeros(3), 5)
     assert info.value.name == "order"
 
 
 def test_flat_road_jet_matches_finite_differences_of_gap() -> None:
     theta = np.linspace(-0.8, 0.8, 17)
     step = 1e-4
-    jet = FlatRoad().jet(theta, A, H, 4)
+    jet = FlatRoad().jet(A, H, theta, 4)
     for k in range(4):
-        plus = FlatRoad().jet(theta + step, A, H, 4)[k]
-        minus = FlatRoad().jet(theta - step, A, H, 4)[k]
+        plus = FlatRoad().jet(A, H, theta + step, 4)[k]
+        minus = FlatRoad().jet(A, H, theta - step, 4)[k]
         np.testing.assert_allclose((plus - minus) / (2 * step), jet[k + 1], rtol=1e-6, atol=1e-8)
 
 
@@ -185,24 +189,24 @@ def test_flat_road_jet_matches_finite_differences_of_gap() -> None:
 def test_drum_gap_matches_root_along_ray(R: float) -> None:
     drum = Drum(R)
     theta = np.concatenate([np.linspace(-1.2, 1.2, 49), [0.0, 1.5, -1.5, 2.5]])
-    g = drum.gap(theta, A, H)
-    reference = np.array([drum_gap_brentq(float(t), A, H, R) for t in theta])
+    g = drum.gap(A, H, theta)
+    reference = np.array([drum_gap_brentq(A, H, R, float(t)) for t in theta])
     hit = np.isfinite(reference)
     assert np.array_equal(np.isfinite(g), hit)
     np.testing.assert_allclose(g[hit], reference[hit], rtol=0, atol=1e-13)
     assert hit.sum() > 10  # the comparison is not vacuous
     # the drum top lies where the level road would be: g(0) = H/a
-    assert float(drum.gap(0.0, A, H)) == pytest.approx(H / A, rel=1e-12)
+    assert float(drum.gap(A, H, 0.0)) == pytest.approx(H / A, rel=1e-12)
 
 
 @pytest.mark.parametrize("R", [0.2, 0.8, 3.0])
 def test_drum_intersection_half_angle_is_zero_of_gap(R: float) -> None:
     drum = Drum(R)
     beta = drum.intersection_half_angle(A, H)
-    assert float(drum.gap(beta, A, H)) == pytest.approx(0.0, abs=1e-13)
+    assert float(drum.gap(A, H, beta)) == pytest.approx(0.0, abs=1e-13)
     # inside the undeformed circle penetrates, outside it does not
-    assert float(drum.gap(0.99 * beta, A, H)) > 0.0
-    assert float(drum.gap(1.01 * beta, A, H)) < 0.0
+    assert float(drum.gap(A, H, 0.99 * beta)) > 0.0
+    assert float(drum.gap(A, H, 1.01 * beta)) < 0.0
     # a drum intersects less than the level road
     assert beta < FlatRoad().intersection_half_angle(A, H)
 
@@ -215,34 +219,34 @@ def test_drum_jet_matches_sympy(R: float) -> None:
     fns = _sympy_derivatives(1 - s / sp.Float(A, 30), t, 6)
     beta = Drum(R).intersection_half_angle(A, H)
     theta = np.linspace(-1.2 * beta, 1.2 * beta, 15)
-    jet = Drum(R).jet(theta, A, H, 6)
+    jet = Drum(R).jet(A, H, theta, 6)
     assert jet.shape == (7, theta.size)
     for k in range(7):
         ref = fns[k](theta)
         np.testing.assert_allclose(jet[k], ref, rtol=1e-10, atol=1e-11 * np.max(np.abs(ref)))
-    np.testing.assert_allclose(jet[0], Drum(R).gap(theta, A, H), rtol=0, atol=1e-14)
+    np.testing.assert_allclose(jet[0], Drum(R).gap(A, H, theta), rtol=0, atol=1e-14)
 
 
 def test_drum_jet_matches_finite_differences_of_gap() -> None:
     drum = Drum(0.8)
     theta = np.linspace(-0.15, 0.15, 13)
     step = 1e-5
-    jet = drum.jet(theta, A, H, 1)
-    fd = (drum.gap(theta + step, A, H) - drum.gap(theta - step, A, H)) / (2 * step)
+    jet = drum.jet(A, H, theta, 1)
+    fd = (drum.gap(A, H, theta + step) - drum.gap(A, H, theta - step)) / (2 * step)
     np.testing.assert_allclose(fd, jet[1], rtol=1e-7, atol=1e-10)
 
 
 def test_large_drum_tends_to_flat_road() -> None:
     theta = np.linspace(-0.3, 0.3, 31)
-    flat = FlatRoad().gap(theta, A, H)
-    errors = [np.max(np.abs(Drum(R).gap(theta, A, H) - flat)) for R in (10.0, 100.0, 1000.0)]
+    flat = FlatRoad().gap(A, H, theta)
+    errors = [np.max(np.abs(Drum(R).gap(A, H, theta) - flat)) for R in (10.0, 100.0, 1000.0)]
     # the drum falls away from the road by about x^2/(2 R): error ~ 1/R
     assert errors[0] / errors[1] == pytest.approx(10.0, rel=0.05)
     assert errors[1] / errors[2] == pytest.approx(10.0, rel=0.05)
     assert errors[2] < 2e-5  # x^2/(2 R a) at x = 0.1 m, R = 1000 m
     # every derivative of the gap converges to the road's like 1/R, too
-    jet_flat = FlatRoad().jet(theta, A, H, 4)
-    far = [np.max(np.abs(Drum(R).jet(theta, A, H, 4) - jet_flat), axis=1) for R in (1e3, 1e5)]
+    jet_flat = FlatRoad().jet(A, H, theta, 4)
+    far = [np.max(np.abs(Drum(R).jet(A, H, theta, 4) - jet_flat), axis=1) for R in (1e3, 1e5)]
     np.testing.assert_allclose(far[0] / far[1], 100.0, rtol=0.01)
 
 
@@ -271,24 +275,24 @@ def test_cleat_gap_matches_ray_marching(cleat: Cleat) -> None:
     theta = np.linspace(-0.5, 0.5, 173)
     make = rect_elevation if cleat.shape == "rect" else round_elevation
     elevation = make(cleat.height, cleat.width, cleat.position)
-    reference = marched_gap(elevation, cleat.height, theta, A, H)
-    np.testing.assert_allclose(cleat.gap(theta, A, H), reference, rtol=0, atol=1e-11)
+    reference = marched_gap(elevation, cleat.height, A, H, theta)
+    np.testing.assert_allclose(cleat.gap(A, H, theta), reference, rtol=0, atol=1e-11)
     np.testing.assert_allclose(
         cleat.elevation(theta * 0.1 + cleat.position),
         elevation(theta * 0.1 + cleat.position),
         atol=1e-15,
     )
     # some rays do hit the cleat (the test is not only about the road)
-    assert np.any(reference > FlatRoad().gap(theta, A, H) + 1e-6)
+    assert np.any(reference > FlatRoad().gap(A, H, theta) + 1e-6)
 
 
 def test_cleat_on_axis_values() -> None:
     cleat = Cleat(height=0.01, width=0.02)
-    assert float(cleat.gap(0.0, A, H)) == pytest.approx((H + 0.01) / A, rel=1e-12)
+    assert float(cleat.gap(A, H, 0.0)) == pytest.approx((H + 0.01) / A, rel=1e-12)
     # beyond the cleat the gap is the road's
     far = np.array([0.3, -0.3])
-    np.testing.assert_allclose(cleat.gap(far, A, H), FlatRoad().gap(far, A, H), rtol=1e-14)
-    x, y = surface_point(cleat, np.array([0.0, 0.3]), A, H)
+    np.testing.assert_allclose(cleat.gap(A, H, far), FlatRoad().gap(A, H, far), rtol=1e-14)
+    x, y = surface_point(cleat, A, H, np.array([0.0, 0.3]))
     np.testing.assert_allclose(y, [0.01, 0.0], atol=1e-14)
     assert x[0] == pytest.approx(0.0, abs=1e-15)
 
@@ -318,19 +322,19 @@ def test_cleat_rejects_bad_parameters() -> None:
 )
 def test_cleat_beyond_the_reach_of_the_band(cleat: Cleat) -> None:
     with pytest.raises(ParameterError, match="cleat_width") as info:
-        cleat.gap(0.0, A, H)
+        cleat.gap(A, H, 0.0)
     assert info.value.name == "cleat_width"
 
 
 def test_cleat_above_the_axle_is_rejected() -> None:
     with pytest.raises(ParameterError) as info:
-        Cleat(height=A - H, width=0.02).gap(0.0, A, H)
+        Cleat(height=A - H, width=0.02).gap(A, H, 0.0)
     assert info.value.name == "cleat_height"
 
 
 def test_cleat_has_no_jet() -> None:
     with pytest.raises(ParameterError) as info:
-        Cleat(height=0.01, width=0.02).jet(np.zeros(2), A, H, 2)
+        Cleat(height=0.01, width=0.02).jet(A, H, np.zeros(2), 2)
     assert info.value.name == "surface"
 
 
@@ -339,7 +343,7 @@ def test_profile_of_flat_road_equals_flat_road() -> None:
     profile = Profile(x, np.zeros_like(x))
     theta = np.linspace(-0.8, 0.8, 161)
     np.testing.assert_allclose(
-        profile.gap(theta, A, H), FlatRoad().gap(theta, A, H), rtol=0, atol=1e-14
+        profile.gap(A, H, theta), FlatRoad().gap(A, H, theta), rtol=0, atol=1e-14
     )
     assert not profile.symmetric_smooth
 
@@ -353,8 +357,8 @@ def test_profile_gap_matches_ray_marching() -> None:
     def interp(u: np.ndarray) -> np.ndarray:
         return np.interp(u, x, elevation)
 
-    reference = marched_gap(interp, float(elevation.max()), theta, A, H)
-    np.testing.assert_allclose(profile.gap(theta, A, H), reference, rtol=0, atol=1e-11)
+    reference = marched_gap(interp, float(elevation.max()), A, H, theta)
+    np.testing.assert_allclose(profile.gap(A, H, theta), reference, rtol=0, atol=1e-11)
     np.testing.assert_allclose(profile.elevation(x[::7]), elevation[::7])
 
 
@@ -363,55 +367,61 @@ def test_profile_sampling_a_round_cleat_approaches_the_cleat() -> None:
     x = np.linspace(-0.4, 0.4, 16001)
     profile = Profile(x, cleat.elevation(x))
     theta = np.linspace(-0.4, 0.4, 81)
-    np.testing.assert_allclose(profile.gap(theta, A, H), cleat.gap(theta, A, H), atol=2e-6)
+    np.testing.assert_allclose(profile.gap(A, H, theta), cleat.gap(A, H, theta), atol=2e-6)
 
 
-def test_profile_from_csv_reads_millimetres(tmp_path: Path) -> None:
+def test_read_profile_reads_millimetres(tmp_path: Path) -> None:
     path = tmp_path / "road.csv"
     xs = np.linspace(-400.0, 400.0, 9)
     lines = ["x [mm],elevation [mm]"] + [f"{v:g},{0.5 * (v > 0):g}" for v in xs]
     path.write_text("\n".join(lines) + "\n")
-    profile = Profile.from_csv(path)
+    profile = read_profile(path)
     np.testing.assert_allclose(profile.x, xs / 1000.0)
     np.testing.assert_allclose(profile.elevation_m, 0.0005 * (xs > 0))
     assert "9 points" in repr(profile)
 
 
-def test_profile_from_csv_needs_units(tmp_path: Path) -> None:
+def test_read_profile_needs_units(tmp_path: Path) -> None:
     path = tmp_path / "road.csv"
     path.write_text("x,elevation\n-1,0\n1,0\n")
     with pytest.raises(ParameterError, match="unit"):
-        Profile.from_csv(path)
+        read_profile(path)
 
 
 @pytest.mark.parametrize(
-    ("x", "elevation", "name"),
+    ("x", "elevation", "name", "where"),
     [
-        ([-0.5, 0.0, 0.0, 0.5], [0.0] * 4, "profile x (point 3)"),
-        ([-0.5, 0.1, 0.0, 0.5], [0.0] * 4, "profile x (point 3)"),
-        ([-0.5, float("nan"), 0.5], [0.0] * 3, "profile x (element 1)"),
-        ([-0.5, 0.0, 0.5], [0.0, float("nan"), 0.0], "profile elevation (element 1)"),
-        ([-0.5, 0.5], [0.0, 0.0, 0.0], "profile"),
-        ([0.0], [0.0], "profile"),
+        ([-0.5, 0.0, 0.0, 0.5], [0.0] * 4, "profile x", "point 3"),
+        ([-0.5, 0.1, 0.0, 0.5], [0.0] * 4, "profile x", "point 3"),
+        ([-0.5, float("nan"), 0.5], [0.0] * 3, "profile x", "element 1"),
+        ([-0.5, 0.0, 0.5], [0.0, float("nan"), 0.0], "profile elevation", "element 1"),
+        ([-0.5, 0.5], [0.0, 0.0, 0.0], "profile", ""),
+        ([0.0], [0.0], "profile", ""),
     ],
 )
-def test_profile_rejects_bad_data(x: list[float], elevation: list[float], name: str) -> None:
+def test_profile_rejects_bad_data(
+    x: list[float], elevation: list[float], name: str, where: str
+) -> None:
     with pytest.raises(ParameterError) as info:
         Profile(x, elevation)
+    # the bare parameter name, the position within it apart; the message shows both
     assert info.value.name == name
+    assert info.value.where == where
+    label = f"{name} ({where})" if where else name
+    assert str(info.value).startswith(f"{label} = ")
 
 
 @pytest.mark.parametrize("span", [(-0.1, 0.5), (-0.5, 0.1), (-0.12, 0.12)])
 def test_profile_must_cover_the_contact_region(span: tuple[float, float]) -> None:
     profile = Profile(list(span), [0.0, 0.0])
     with pytest.raises(ParameterError) as info:
-        profile.gap(0.0, A, H)
+        profile.gap(A, H, 0.0)
     assert info.value.name == "profile x range"
 
 
 def test_profile_above_the_axle_is_rejected() -> None:
     with pytest.raises(ParameterError) as info:
-        Profile([-0.5, 0.5], [0.4, 0.4]).gap(0.0, A, H)
+        Profile([-0.5, 0.5], [0.4, 0.4]).gap(A, H, 0.0)
     assert info.value.name == "profile elevation"
 
 
@@ -421,7 +431,7 @@ def test_profile_above_the_axle_is_rejected() -> None:
 )
 def test_gap_checks_the_setting(radius: float, deflection: float, name: str) -> None:
     with pytest.raises(ParameterError) as info:
-        FlatRoad().gap(0.0, radius, deflection)
+        FlatRoad().gap(radius, deflection, 0.0)
     assert info.value.name == name
 
 
@@ -432,6 +442,66 @@ def test_flat_round_cleat_keeps_its_digits() -> None:
     theta = np.array([0.0, 0.01, 0.02])
     for height in (1e-10, 1e-6):
         cleat = Cleat(height, width, 0.0, "round")
-        rise = (cleat.gap(theta, a, h) - FlatRoad().gap(theta, a, h)) * a / height
+        rise = (cleat.gap(a, h, theta) - FlatRoad().gap(a, h, theta)) * a / height
         u = (a - h) * np.tan(theta)
         np.testing.assert_allclose(rise, 1.0 - (2.0 * u / width) ** 2, rtol=1e-4, atol=1e-4)
+
+
+# --------------------------------------------------------------------------------------------
+# The building blocks: Taylor jets and rays against polylines
+# --------------------------------------------------------------------------------------------
+
+
+def test_jet_arithmetic_matches_sympy_derivatives() -> None:
+    # f = sqrt(2 + sin t) / (3 + t cos t): every jet operation once, against sympy
+    order = 6
+    t = sp.Symbol("t")
+    fns = _sympy_derivatives(sp.sqrt(2 + sp.sin(t)) / (3 + t * sp.cos(t)), t, order)
+    theta = np.linspace(-1.0, 1.2, 9)
+    jc, js = jet_cos_sin(theta, order)
+    identity = np.zeros((order + 1, theta.size))
+    identity[0], identity[1] = theta, 1.0
+    numerator = js.copy()
+    numerator[0] += 2.0
+    denominator = jet_mul(identity, jc)
+    denominator[0] += 3.0
+    derivatives = jet_to_derivatives(jet_div(jet_sqrt(numerator), denominator))
+    assert derivatives.shape == (order + 1, theta.size)
+    for k in range(order + 1):
+        ref = fns[k](theta)
+        np.testing.assert_allclose(
+            derivatives[k], ref, rtol=1e-12, atol=1e-13 * np.max(np.abs(ref))
+        )
+
+
+def _nearest_crossings(theta: np.ndarray, px: np.ndarray, py: np.ndarray):
+    """Every ray against every segment by a 2x2 solve: nearest distance and its segment."""
+    best = np.full(theta.size, np.inf)
+    which = np.full(theta.size, -1)
+    for i, t in enumerate(theta):
+        d = np.array([math.sin(t), -math.cos(t)])
+        for j in range(px.size - 1):
+            p1 = np.array([px[j], py[j]])
+            e = np.array([px[j + 1], py[j + 1]]) - p1
+            m = np.column_stack([d, -e])
+            if abs(np.linalg.det(m)) < 1e-300:
+                continue
+            s, u = np.linalg.solve(m, p1)
+            if s > 0.0 and -1e-12 <= u <= 1.0 + 1e-12 and s < best[i]:
+                best[i], which[i] = s, j
+    return best, which
+
+
+def test_rays_against_a_zigzag_polyline_match_brute_force() -> None:
+    # a polyline with overhangs seen from the axle, so several segments cross some rays
+    px = np.array([-0.4, -0.2, -0.25, 0.0, 0.1, 0.05, 0.3, 0.45])
+    py = -np.array([0.3, 0.28, 0.2, 0.31, 0.22, 0.3, 0.26, 0.33])
+    # rays off the vertices (at a vertex two segments tie and either index is right)
+    theta = np.linspace(-1.2, 1.2, 241) + 1e-3
+    vertices = np.arctan2(px, -py)
+    assert np.min(np.abs(theta[:, None] - vertices[None, :])) > 1e-4
+    best, which = _nearest_crossings(theta, px, py)
+    assert np.isfinite(best).sum() > 100 and np.isinf(best).any()
+    np.testing.assert_allclose(ray_polyline_distance(theta, px, py), best, rtol=1e-13)
+    index = ray_polyline_distance(theta, px, py, segments=True)
+    np.testing.assert_array_equal(index, which)

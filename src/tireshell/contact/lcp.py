@@ -154,7 +154,7 @@ def solve_lcp(g: FloatArray, operator: BandOperator, active: IntArray | None = N
     """Nodal forces ``f`` and gaps ``w = zeta - g`` of the LCP, in ``O(N)``.
 
     Coarse to fine (see the module docstring); with a starting set ``active`` the grid itself
-    is finished from there instead.
+    is finished from there instead, and coarse to fine if that does not settle.
 
     Parameters
     ----------
@@ -186,7 +186,10 @@ def solve_lcp(g: FloatArray, operator: BandOperator, active: IntArray | None = N
     if active is not None:
         start = np.zeros(g.size, dtype=bool)
         start[active] = True
-        return _finish(g, operator, start)
+        try:
+            return _finish(g, operator, start)
+        except ContactSolverError:
+            pass  # a start too far from the answer: from coarse to fine instead
     levels = [g.size]
     while levels[-1] % 2 == 0 and levels[-1] // 2 >= COARSEST:
         levels.append(levels[-1] // 2)
@@ -401,8 +404,8 @@ def solve_window(
         contact = (contact & ~check.leave) | check.enter
         window |= _near(check.leave | check.enter, WINDOW_MARGIN) & finite
     raise ContactSolverError(
-        "the contact set did not settle: the grid is too fine for the rounding of the gap "
-        "(fewer nodes, or a larger K, resolve it)"
+        f"the window solve did not settle in {WINDOW_ROUNDS} rounds of at most {MAX_WINDOW} "
+        "candidates (a start far from the answer, or a grid too fine for the rounding of the gap)"
     )
 
 

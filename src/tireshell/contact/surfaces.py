@@ -352,9 +352,10 @@ class Profile(Surface):
         bad = np.flatnonzero(np.diff(xs) <= 0.0)
         if bad.size:
             raise ParameterError(
-                f"profile x (point {int(bad[0]) + 2})",
+                "profile x",
                 float(xs[bad[0] + 1]),
                 f"> the previous x = {xs[bad[0]]:g} (strictly increasing)",
+                where=f"point {int(bad[0]) + 2}",
             )
         self.x = xs
         self.elevation_m = es
