@@ -94,7 +94,7 @@ def scaling(grids: tuple[int, ...], repeats: int) -> None:
         for n in grids:
             theta = grid(n)
             g = problem.gap(theta)
-            elapsed, result = best_of(lambda g=g: solve_lcp(g, problem.operator), repeats)
+            elapsed, result = best_of(lambda g=g, op=problem.operator: solve_lcp(g, op), repeats)
             load = float(np.sum(result.force * np.cos(theta)))  # type: ignore[attr-defined]
             times.append(elapsed)
             print(
@@ -103,7 +103,9 @@ def scaling(grids: tuple[int, ...], repeats: int) -> None:
             )
         slope = np.polyfit(np.log(grids), np.log(times), 1)[0]
         inside = [i for i, n in enumerate(grids) if n <= 65536]
-        slope_in = np.polyfit(np.log(np.array(grids)[inside]), np.log(np.array(times)[inside]), 1)[0]
+        slope_in = np.polyfit(np.log(np.array(grids)[inside]), np.log(np.array(times)[inside]), 1)[
+            0
+        ]
         print(
             f"   {name:<16} log-log slope {slope:.2f} over {grids[0]}-{grids[-1]} nodes, "
             f"{slope_in:.2f} up to 65536\n"
@@ -132,14 +134,14 @@ def baselines(grids: tuple[int, ...], repeats: int, budget: float) -> None:
         estimate_nnls = estimate_osqp = 0.0
         for n in grids:
             g = problem.gap(grid(n))
-            ours_t, ours = best_of(lambda g=g: solve_lcp(g, problem.operator), repeats)
+            ours_t, ours = best_of(lambda g=g, op=problem.operator: solve_lcp(g, op), repeats)
             f_ref = ours.force  # type: ignore[attr-defined]
             cand, block = _candidate_qp(g, K)
             scale = float(np.max(f_ref))
             cells = []
             for label, estimate, run in (
-                ("nnls", estimate_nnls, lambda: _nnls(block, g[cand])),
-                ("osqp", estimate_osqp, lambda: _osqp(block, g[cand], budget)),
+                ("nnls", estimate_nnls, lambda b=block, gc=g[cand]: _nnls(b, gc)),
+                ("osqp", estimate_osqp, lambda b=block, gc=g[cand]: _osqp(b, gc, budget)),
             ):
                 if label == "osqp" and osqp is None:
                     cells.append("osqp not installed")

@@ -11,7 +11,7 @@ import pytest
 
 from tireshell import calibrate_K, report_patch_end
 from tireshell.cli import main
-from tireshell.reference import INCH, PSI
+from tireshell.report.reference import INCH, PSI
 
 
 def run(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, dict, str]:
@@ -84,7 +84,7 @@ def test_calibrate_single_and_data(capsys, tmp_path):
         "--json",
     )
     assert code == 0
-    assert out["K"] == pytest.approx(calibrate_K(INCH, 8 * INCH, 14 * INCH), rel=1e-12)
+    assert out["K"] == pytest.approx(calibrate_K(14 * INCH, INCH, 8 * INCH), rel=1e-12)
     data = tmp_path / "fp.csv"
     data.write_text("deflection [in],patch_length [in]\n0.75,6.5\n1.0,8.0\n1.25,9.2\n1.5,10.3\n")
     code, out, _ = run(capsys, "calibrate", "--radius", "14.43in", "--data", str(data), "--json")
@@ -125,7 +125,8 @@ def test_stress_json(capsys):
         (["patch", "--radius", "14in", "--deflection", "15in", "--K", "336"], "--deflection"),
         (["patch", "--radius", "14foo", "--deflection", "1in", "--K", "336"], "--radius"),
         (["patch", "--radius", "14psi", "--deflection", "1in", "--K", "336"], "--radius"),
-        (["patch", "--radius", "14in", "--deflection", "1in", "--K", "-3"], "K"),
+        (["patch", "--radius", "14in", "--deflection", "1in", "--K", "-3"], "--K"),
+        (["patch", "--radius", "0", "--deflection", "1in", "--K", "336"], "--radius"),
         (
             ["calibrate", "--radius", "14in", "--deflection", "1in", "--patch-length", "12in"],
             "--patch-length",
@@ -144,13 +145,29 @@ def test_stress_json(capsys):
             ],
             "--thickness",
         ),
+        (
+            [
+                "stress",
+                "--radius",
+                "10in",
+                "--thickness",
+                "1in",
+                "--modulus",
+                "1e5psi",
+                "--deflection",
+                "1in",
+                "--pressure",
+                "-1psi",
+            ],
+            "--pressure",
+        ),
     ],
 )
 def test_bad_input_one_line(capsys, argv, name):
     assert exit_code(argv) == 2
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1
-    assert name in err
+    assert name in err  # the option, not the library parameter
     assert "Traceback" not in err
 
 
@@ -214,3 +231,32 @@ def test_reproduce_prints_report_and_writes_figures(capsys, tmp_path):
     written = sorted(p.name for p in (tmp_path / "figs").iterdir())
     assert len([n for n in written if n.endswith(".png")]) == 3
     assert len([n for n in written if n.endswith(".svg")]) == 3
+
+
+def test_reproduce_json_exact_contact_rows(capsys, tmp_path):
+    pytest.importorskip("matplotlib")
+    code, out, _ = run(capsys, "reproduce", "--out", str(tmp_path / "figs"), "--json")
+    assert code == 0
+    table = out["exact_contact"]
+    a, K = table["radius_m"], table["K"]
+    assert K == 336.0 and a == pytest.approx(out["automotive_calibration"]["radius_for_report_K_m"])
+    threshold = 7.0 * a / (K + 8.0)  # Eq. (16) has no root below H = 7a/(K+8)
+    rows = table["rows"]
+    point = [r for r in rows if r["regime"] == "point"]
+    patch = [r for r in rows if r["regime"] == "patch"]
+    assert point and patch and len(point) + len(patch) == len(rows)
+    for r in point:
+        # one line load carries the whole load; no edges
+        assert r["point_load_parameter"] == pytest.approx(r["exact_load_parameter"], rel=1e-12)
+        assert r["edge_line_load_parameter"] is None and r["exact_patch_length_m"] == 0.0
+        # F = (H/a)/G(0) is linear in H in the point regime
+        ratio = r["exact_load_parameter"] / r["deflection_m"]
+        assert ratio == pytest.approx(point[0]["exact_load_parameter"] / point[0]["deflection_m"])
+        if r["deflection_m"] < threshold:
+            # below the threshold the report criterion gives the same point contact
+            assert r["report_patch_length_m"] == 0.0
+            assert r["report_load_parameter"] == pytest.approx(r["exact_load_parameter"])
+    for r in patch:
+        assert r["point_load_parameter"] is None
+        assert 0.0 < r["edge_line_load_parameter"] < 0.5 * r["exact_load_parameter"]
+        assert 0.0 < r["exact_patch_length_m"] < r["report_patch_length_m"]

@@ -16,13 +16,16 @@ pytest.importorskip("matplotlib")
 from matplotlib.figure import Figure
 from matplotlib.text import Annotation
 
-from tireshell import contact_plots as cp
-from tireshell._validation import ParameterError
 from tireshell.cli import main
-from tireshell.contact import solve_contact
-from tireshell.loaddeflection import load_deflection
-from tireshell.reference import INCH
-from tireshell.surfaces import Cleat, Drum, FlatRoad, Profile
+from tireshell.common.errors import ParameterError
+from tireshell.contact.intersection import intersection_length
+from tireshell.contact.loaddeflection import load_deflection
+from tireshell.contact.solve import solve_contact
+from tireshell.contact.surfaces import Cleat, Drum, FlatRoad, Profile
+from tireshell.plots.base import save_figure
+from tireshell.plots.contact import contact_figure
+from tireshell.plots.curves import load_deflection_figure, patch_length_figure
+from tireshell.report.reference import INCH
 
 A, H, K = 0.3665, 0.0254, 336.0
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
@@ -58,12 +61,12 @@ def check_file(path: Path) -> None:
 
 @pytest.fixture(scope="module")
 def flat():
-    return solve_contact(FlatRoad(), A, H, K)
+    return solve_contact(A, H, K, FlatRoad())
 
 
 @pytest.fixture(scope="module")
 def flat_fig(flat) -> Figure:
-    return cp.contact_figure(flat, FlatRoad())
+    return contact_figure(flat, FlatRoad())
 
 
 # ----------------------------------------------------------------------------- contact figure
@@ -118,7 +121,7 @@ def test_band_panel_true_geometry(flat, flat_fig):
 
 
 def test_band_panel_exaggeration_keeps_contact(flat):
-    fig = cp.contact_figure(flat, FlatRoad(), exaggeration=5.0)
+    fig = contact_figure(flat, FlatRoad(), exaggeration=5.0)
     band = fig.axes[1]
     assert "× 5" in band.get_title(loc="left")
     drawn = lines(band)
@@ -133,13 +136,13 @@ def test_band_panel_exaggeration_keeps_contact(flat):
     k = int(np.argmin(np.abs(sx)))
     assert by[i] == pytest.approx(sy[k], abs=1e-3)
     with pytest.raises(ParameterError, match="exaggeration"):
-        cp.contact_figure(flat, FlatRoad(), exaggeration=0.0)
+        contact_figure(flat, FlatRoad(), exaggeration=0.0)
 
 
 def test_point_contact_has_one_axis_of_line_loads():
-    sol = solve_contact(FlatRoad(), A, 0.005, K)
+    sol = solve_contact(A, 0.005, K, FlatRoad())
     assert sol.regime == "point"
-    fig = cp.contact_figure(sol, FlatRoad())
+    fig = contact_figure(sol, FlatRoad())
     assert len(fig.axes) == 2  # no second y axis without distributed pressure
     (head,) = arrows(fig.axes[0])
     assert head.xy == pytest.approx((0.0, sol.load_parameter))
@@ -147,23 +150,23 @@ def test_point_contact_has_one_axis_of_line_loads():
 
 
 def test_report_method_has_no_line_loads(flat):
-    sol = solve_contact(FlatRoad(), A, H, K, method="report", nodes=1024)
-    fig = cp.contact_figure(sol, FlatRoad())
+    sol = solve_contact(A, H, K, FlatRoad(), method="report", nodes=1024)
+    fig = contact_figure(sol, FlatRoad())
     assert len(fig.axes) == 2 and arrows(fig.axes[0]) == []
     assert "no line loads" in fig.axes[0].get_legend().get_title().get_text()
     assert "Report criterion" in fig.get_suptitle()
 
 
 def test_no_contact_figure():
-    sol = solve_contact(FlatRoad(), A, 0.0, K)
-    fig = cp.contact_figure(sol, FlatRoad())
+    sol = solve_contact(A, 0.0, K, FlatRoad())
+    fig = contact_figure(sol, FlatRoad())
     assert any(t.get_text() == "No contact" for t in fig.axes[0].texts)
 
 
 def test_rect_cleat_is_drawn_with_vertical_walls():
     cleat = Cleat(0.01, 0.02, 0.03)
-    sol = solve_contact(cleat, A, H, K, nodes=1024)
-    drawn = lines(cp.contact_figure(sol, cleat).axes[1])
+    sol = solve_contact(A, H, K, cleat, nodes=1024)
+    drawn = lines(contact_figure(sol, cleat).axes[1])
     ((sx, sy),) = drawn["surface"]
     for wall in (0.02, 0.04):
         at = np.flatnonzero(np.isclose(sx, wall * 1000, rtol=0, atol=1e-9))
@@ -173,8 +176,8 @@ def test_rect_cleat_is_drawn_with_vertical_walls():
 
 def test_drum_is_drawn_from_its_rays():
     drum = Drum(0.85)
-    sol = solve_contact(drum, A, H, K)
-    ((sx, sy),) = lines(cp.contact_figure(sol, drum).axes[1])["surface"]
+    sol = solve_contact(A, H, K, drum)
+    ((sx, sy),) = lines(contact_figure(sol, drum).axes[1])["surface"]
     x = sx / 1000
     np.testing.assert_allclose(sy / 1000, -(0.85 - np.sqrt(0.85**2 - x**2)), atol=1e-12)
 
@@ -182,9 +185,9 @@ def test_drum_is_drawn_from_its_rays():
 def test_profile_with_several_zones(tmp_path):
     x = np.linspace(-0.5, 0.5, 201)
     profile = Profile(x, 0.003 * np.sin(40 * x))
-    sol = solve_contact(profile, A, H, K, nodes=1024)
+    sol = solve_contact(A, H, K, profile, nodes=1024)
     assert sol.regime == "multiple"
-    fig = cp.contact_figure(sol, profile)
+    fig = contact_figure(sol, profile)
     assert len(arrows(fig.axes[0])) == len(sol.line_loads)
     ((sx, sy),) = lines(fig.axes[1])["surface"]
     np.testing.assert_allclose(sy, np.interp(sx / 1000, x, 0.003 * np.sin(40 * x)) * 1000)
@@ -195,11 +198,11 @@ def test_profile_with_several_zones(tmp_path):
 
 @pytest.fixture(scope="module")
 def curve():
-    return load_deflection(np.linspace(0.0, 0.05, 21), A, K)
+    return load_deflection(A, np.linspace(0.0, 0.05, 21), K)
 
 
 def test_load_deflection_figure(curve):
-    fig = cp.load_deflection_figure(curve, load_scale=120.0)
+    fig = load_deflection_figure(curve, load_scale=120.0)
     top, bottom = fig.axes[:2]
     ((h, w),) = lines(top)["load"]
     np.testing.assert_allclose(h, curve.deflection * 1000)
@@ -208,14 +211,14 @@ def test_load_deflection_figure(curve):
     np.testing.assert_allclose(k, curve.stiffness(120.0) / 1000)
     assert "[N]" in top.get_ylabel() and "[N/mm]" in bottom.get_ylabel()
     assert any(p.get_gid() == "regime_point" for p in top.patches)
-    plain = cp.load_deflection_figure(curve)
+    plain = load_deflection_figure(curve)
     ((_, f),) = lines(plain.axes[0])["load"]
     np.testing.assert_allclose(f, curve.load_parameter)
 
 
 def test_patch_length_figure(curve):
     h = curve.deflection
-    fig = cp.patch_length_figure(h, A, K, exact=curve)
+    fig = patch_length_figure(A, h, K, exact=curve)
     (ax,) = fig.axes
     drawn = lines(ax)
     assert set(drawn) == {"exact", "report", "geometric"}
@@ -223,28 +226,28 @@ def test_patch_length_figure(curve):
     ((_, report),) = drawn["report"]
     ((_, chord),) = drawn["geometric"]
     np.testing.assert_allclose(exact, curve.patch_length * 1000)
-    expected = load_deflection(h, A, K, method="report").patch_length
+    expected = load_deflection(A, h, K, method="report").patch_length
     np.testing.assert_allclose(report, expected * 1000)
     np.testing.assert_allclose(chord, 2000 * np.sqrt(h * (2 * A - h)), rtol=1e-12, atol=1e-12)
     # the ordering the report's Fig. 3 is about, and the exact patch is shorter still
     big = h > 0.03
     assert np.all(chord[big] > report[big]) and np.all(report[big] > exact[big])
     with pytest.raises(ParameterError):
-        cp.patch_length_figure(h[:3], A, K, exact=curve)
+        patch_length_figure(A, h[:3], K, exact=curve)
 
 
 def test_intersection_length():
     a, h = 0.35, 0.02
     chord = 2 * np.sqrt(h * (2 * a - h))
-    assert cp.intersection_length(FlatRoad(), a, h) == pytest.approx(chord, rel=1e-12)
+    assert intersection_length(FlatRoad(), a, h) == pytest.approx(chord, rel=1e-12)
     level = Profile([-0.5, 0.5], [0.0, 0.0])
-    assert cp.intersection_length(level, a, h) == pytest.approx(chord, rel=1e-9)
+    assert intersection_length(level, a, h) == pytest.approx(chord, rel=1e-9)
     # drum: the circles cross where x = a sin(beta)
     drum = Drum(1.0)
     d = a - h + 1.0
     beta = np.arccos((a**2 + d**2 - 1.0) / (2 * a * d))
-    assert cp.intersection_length(drum, a, h) == pytest.approx(2 * a * np.sin(beta), rel=1e-9)
-    assert cp.intersection_length(FlatRoad(), a, 0.0) == 0.0
+    assert intersection_length(drum, a, h) == pytest.approx(2 * a * np.sin(beta), rel=1e-9)
+    assert intersection_length(FlatRoad(), a, 0.0) == 0.0
 
 
 # ----------------------------------------------------------------------------- files
@@ -252,7 +255,7 @@ def test_intersection_length():
 
 @pytest.mark.parametrize("name", ["contact.png", "contact.svg", "contact.PDF"])
 def test_save_figure_formats(tmp_path, flat_fig, name):
-    path = cp.save_figure(flat_fig, tmp_path / name)
+    path = save_figure(flat_fig, tmp_path / name)
     assert path == tmp_path / name
     check_file(path)
     assert sorted(p.name for p in tmp_path.iterdir()) == [name]  # no temporary file left
@@ -261,7 +264,7 @@ def test_save_figure_formats(tmp_path, flat_fig, name):
 def test_save_figure_rejects_unknown_formats(tmp_path, flat_fig):
     for bad in ("figure.jpg", "figure", "missing/figure.png"):
         with pytest.raises(ParameterError, match="plot"):
-            cp.save_figure(flat_fig, tmp_path / bad)
+            save_figure(flat_fig, tmp_path / bad)
     assert list(tmp_path.iterdir()) == []
 
 
@@ -275,7 +278,7 @@ def test_failed_render_keeps_previous_file(tmp_path, flat_fig, monkeypatch):
 
     monkeypatch.setattr(Figure, "savefig", broken)
     with pytest.raises(RuntimeError, match="renderer crashed"):
-        cp.save_figure(flat_fig, target)
+        save_figure(flat_fig, target)
     assert target.read_bytes() == b"previous"
     assert list(tmp_path.iterdir()) == [target]
 
@@ -321,12 +324,14 @@ def test_matplotlib_is_lazy_and_pyplot_unused(tmp_path):
     _run(
         """
         import sys
-        import tireshell, tireshell.cli, tireshell.contact_plots as cp
-        from tireshell.contact import solve_contact
-        from tireshell.surfaces import FlatRoad
+        import tireshell, tireshell.cli, tireshell.plots
+        import tireshell.plots.base, tireshell.plots.contact, tireshell.plots.curves
+        from tireshell.contact.solve import solve_contact
+        from tireshell.contact.surfaces import FlatRoad
         assert "matplotlib" not in sys.modules, "matplotlib imported at module import"
-        sol = solve_contact(FlatRoad(), 0.3665, 0.0254, 336.0)
-        cp.save_figure(cp.contact_figure(sol, FlatRoad()), sys.argv[1])
+        sol = solve_contact(0.3665, 0.0254, 336.0, FlatRoad())
+        fig = tireshell.plots.contact.contact_figure(sol, FlatRoad())
+        tireshell.plots.base.save_figure(fig, sys.argv[1])
         assert "matplotlib" in sys.modules and "matplotlib.pyplot" not in sys.modules
         """,
         str(tmp_path / "f.png"),

@@ -102,6 +102,12 @@ def load_scale_from(args: argparse.Namespace) -> float | None:
             K=args.K,
         )
     except ParameterError as exc:
+        if exc.name == "foundation_modulus" and exc.value is not None:
+            raise ParameterError(
+                "--foundation-modulus",
+                exc.value,
+                "given instead of --thickness/--modulus, not with them",
+            ) from None
         if exc.value is None:  # a missing option: say which ones go together
             raise ParameterError(
                 "--" + exc.name.replace("_", "-"),

@@ -101,14 +101,15 @@ def read_table(path: str | os.PathLike[str], kinds: Mapping[str, str]) -> dict[s
     for col, kind in kinds.items():
         if col not in columns:
             raise ParameterError(
-                f"{name}: columns",
+                name,
                 [c for c, _ in header],
-                f"to include '{col}' (header like '{col} [in]')",
+                f"columns that include '{col}' (header like '{col} [in]')",
+                where="header",
             )
         index, unit = columns[col]
         if kind != "dimensionless" and not unit:
             raise ParameterError(
-                f"{name}: column '{col}'", "no unit", f"a unit in brackets, e.g. '{col} [in]'"
+                name, "no unit", f"a unit in brackets, e.g. '{col} [in]'", f"column '{col}'"
             )
         factor = si_factor(unit, kind, f"{name}: unit of column '{col}'")
         out[col] = factor * _column(rows, index, col, name)
@@ -121,17 +122,17 @@ def _column(rows: Sequence[Sequence[str]], index: int, col: str, name: str) -> F
     for line, row in enumerate(rows[1:], start=2):
         if len(row) != width:
             raise ParameterError(
-                f"{name}: line {line}", f"{len(row)} cells", f"{width} cells, as in the header"
+                name, f"{len(row)} cells", f"{width} cells, as in the header", f"line {line}"
             )
         try:
             value = float(row[index])
         except ValueError:
             raise ParameterError(
-                f"{name}: line {line}, column '{col}'", row[index], "a number"
+                name, row[index], "a number", f"line {line}, column '{col}'"
             ) from None
         if not math.isfinite(value):
             raise ParameterError(
-                f"{name}: line {line}, column '{col}'", row[index], "a finite number"
+                name, row[index], "a finite number", f"line {line}, column '{col}'"
             )
         values.append(value)
     return np.asarray(values, dtype=float)
