@@ -366,6 +366,9 @@ class BandOperator:
         xs = np.asarray(x, dtype=float)
         span = np.asarray(length, dtype=float)
         kappa = op._decay_rates()
+        if _confluent(np.concatenate([kappa, -kappa])):
+            # a double root (the free ring, K = 0): the two functions would coincide
+            raise ParameterError("K", op.K, "> 0 for two distinct solutions on a free arc")
 
         def f(k: complex) -> Any:
             return (-k) ** order * np.exp(-k * xs) + k**order * np.exp(-k * (span - xs))

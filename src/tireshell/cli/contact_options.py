@@ -7,7 +7,7 @@ import argparse
 from ..band.parameters import load_scale
 from ..common.errors import ParameterError
 from ..contact.solution import ContactSolverError
-from .options import Parser, add_band_options, add_surface_options, length, number
+from .options import Parser, add_band_options, add_K, add_radius, add_surface_options, length
 
 __all__ = [
     "CommandError",
@@ -52,12 +52,12 @@ def add_contact_options(p: Parser, with_deflection: bool) -> None:
         If True, also add the required ``--deflection`` (``contact``; ``load-deflection`` takes
         its deflections otherwise).
     """
-    p.add_argument("--radius", required=True, type=length("--radius"), help="band radius a")
+    add_radius(p)
     if with_deflection:
         p.add_argument(
             "--deflection", required=True, type=length("--deflection"), help="deflection H"
         )
-    p.add_argument("--K", required=True, type=number("--K"), help="kbar/alpha^2, Eq. (17)")
+    add_K(p)
     add_surface_options(p)
     p.add_argument(
         "--method",

@@ -19,7 +19,9 @@ from ..io.profiles import read_profile
 __all__ = [
     "SURFACES",
     "Parser",
+    "add_K",
     "add_band_options",
+    "add_radius",
     "add_surface_options",
     "as_option",
     "length",
@@ -132,6 +134,34 @@ def number(name: str) -> Callable[[str], float]:
         ``argparse.ArgumentTypeError`` for bad text.
     """
     return _quantity("dimensionless", name)
+
+
+def add_radius(p: argparse.ArgumentParser) -> None:
+    """``--radius``, required by every command that has a band.
+
+    Parameters
+    ----------
+    p : argparse.ArgumentParser
+        The command's parser.
+    """
+    p.add_argument("--radius", required=True, type=length("--radius"), help="band radius a")
+
+
+def add_K(p: argparse.ArgumentParser, required: bool = True, help: str | None = None) -> None:
+    """``--K``, the foundation ratio.
+
+    Parameters
+    ----------
+    p : argparse.ArgumentParser
+        The command's parser.
+    required : bool
+        Whether the option must be given.
+    help : str, optional
+        Its help text (default: the definition, Eq. 17).
+    """
+    p.add_argument(
+        "--K", required=required, type=number("--K"), help=help or "kbar/alpha^2, Eq. (17)"
+    )
 
 
 def add_band_options(p: argparse.ArgumentParser) -> None:

@@ -24,6 +24,7 @@ from scipy import optimize
 
 from ..common.checks import check_deflection, check_positive
 from ..common.errors import ParameterError
+from ..report.calibration import KFit
 from ..report.criterion import K_MAX, check_K
 from .loaddeflection import load_deflection
 from .solve import solve_contact
@@ -115,22 +116,8 @@ def calibrate_K_exact(
 
 
 @dataclass(frozen=True)
-class ExactKFit:
-    """``K`` fitted to patch lengths with the exact contact solution."""
-
-    K: float
-    K_stderr: float
-    rms_residual: float
-    n_points: int
-
-    def to_dict(self) -> dict[str, object]:
-        """SI JSON of the fit (unit-suffixed keys)."""
-        return {
-            "K": self.K,
-            "K_stderr": self.K_stderr,
-            "rms_residual_m": self.rms_residual,
-            "n_points": self.n_points,
-        }
+class ExactKFit(KFit):
+    """``K`` fitted to patch lengths with the exact contact solution (fields as :class:`KFit`)."""
 
 
 def fit_K_exact(

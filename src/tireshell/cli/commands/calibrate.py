@@ -8,7 +8,7 @@ from ...common.errors import ParameterError
 from ...contact.calibration import calibrate_K_exact, fit_K_exact
 from ...io.tables import read_table
 from ...report.calibration import calibrate_K, fit_K
-from ..options import Parser, length
+from ..options import Parser, add_radius, length
 from ..output import Output, Row, format_value
 
 __all__ = ["ALIASES", "HELP", "configure", "run"]
@@ -26,7 +26,7 @@ def configure(p: Parser) -> None:
     p : Parser
         The command's subparser, modified in place.
     """
-    p.add_argument("--radius", required=True, type=length("--radius"), help="band radius a")
+    add_radius(p)
     p.add_argument("--deflection", type=length("--deflection"), help="measured deflection H")
     p.add_argument("--patch-length", type=length("--patch-length"), help="measured patch length")
     p.add_argument("--data", help="CSV with columns 'deflection [unit]' and 'patch_length [unit]'")

@@ -8,7 +8,7 @@ from typing import Any
 from ...common.checks import check_positive
 from ...contact.calibration import fit_load_scale
 from ...io.tables import read_table
-from ..options import Parser, length, number
+from ..options import Parser, add_K, add_radius, length
 from ..output import Output, Row, format_value
 
 __all__ = ["ALIASES", "HELP", "configure", "run"]
@@ -25,11 +25,11 @@ def configure(p: Parser) -> None:
     p : Parser
         The command's subparser, modified in place.
     """
-    p.add_argument("--radius", required=True, type=length("--radius"), help="band radius a")
+    add_radius(p)
     p.add_argument(
         "--data", required=True, help="CSV with columns 'deflection [unit]' and 'load [unit]'"
     )
-    p.add_argument("--K", type=number("--K"), help="foundation ratio; fitted when omitted")
+    add_K(p, required=False, help="foundation ratio; fitted when omitted")
     p.add_argument("--width", type=length("--width"), help="band width b: also report E h^3 and k")
 
 

@@ -6,7 +6,7 @@ import argparse
 
 from ...common.checks import check_deflection, check_positive
 from ...report.criterion import report_patch_end
-from ..options import Parser, length, number
+from ..options import Parser, add_K, add_radius, length
 from ..output import Output, Row, format_value
 
 __all__ = ["HELP", "configure", "run"]
@@ -22,9 +22,9 @@ def configure(p: Parser) -> None:
     p : Parser
         The command's subparser, modified in place.
     """
-    p.add_argument("--radius", required=True, type=length("--radius"), help="band radius a")
+    add_radius(p)
     p.add_argument("--deflection", required=True, type=length("--deflection"), help="H")
-    p.add_argument("--K", required=True, type=number("--K"), help="kbar/alpha^2, Eq. (17)")
+    add_K(p)
 
 
 def run(args: argparse.Namespace) -> Output:

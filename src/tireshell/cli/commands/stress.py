@@ -15,7 +15,7 @@ from ...report.stresses import (
     outer_fibre_bending_stress,
     tension_margin,
 )
-from ..options import Parser, length, pressure
+from ..options import Parser, add_radius, length, pressure
 from ..output import Output, Row, format_value
 
 __all__ = ["HELP", "configure", "run"]
@@ -31,7 +31,7 @@ def configure(p: Parser) -> None:
     p : Parser
         The command's subparser, modified in place.
     """
-    p.add_argument("--radius", required=True, type=length("--radius"), help="band radius a")
+    add_radius(p)
     p.add_argument("--thickness", required=True, type=length("--thickness"), help="band h")
     p.add_argument("--modulus", required=True, type=pressure("--modulus"), help="Young's E")
     p.add_argument("--deflection", required=True, type=length("--deflection"), help="H")
