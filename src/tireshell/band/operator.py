@@ -40,6 +40,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Any
 
 import numpy as np
@@ -106,7 +107,7 @@ class BandOperator:
 
     # ------------------------------------------------------------------ derivative form
 
-    @property
+    @cached_property
     def derivative_coefficients(self) -> tuple[Coefficient, ...]:
         """``c_k`` of ``L = sum_k c_k d^k/dtheta^k``, ``k = 0..4``.
 
@@ -329,11 +330,25 @@ class BandOperator:
         coefficients = np.array(op.derivative_coefficients, dtype=float)
         return np.roots(coefficients[::-1]).astype(complex)
 
-    def _decay_rates(self) -> ComplexArray:
-        """One root ``kappa`` (``Re >= 0``) of each ``+-`` pair, the one with ``Im <= 0`` first."""
+    @cached_property
+    def _rates(self) -> ComplexArray:
+        """:meth:`_decay_rates`, computed once (the roots of ``E``)."""
         u = np.roots(np.array(self.even, dtype=float)[::-1]).astype(complex)
         kappa = np.sqrt(-(1.0 + u))
         return kappa[np.argsort(kappa.imag, kind="stable")]
+
+    def _decay_rates(self) -> ComplexArray:
+        """One root ``kappa`` (``Re >= 0``) of each ``+-`` pair, the one with ``Im <= 0`` first."""
+        return self._rates
+
+    @cached_property
+    def _arc_rates(self) -> ComplexArray:
+        """The decay rates, checked distinct (the free-arc solutions need two)."""
+        kappa = self._rates
+        if _confluent(np.concatenate([kappa, -kappa])):
+            # a double root (the free ring, K = 0): the two functions would coincide
+            raise ParameterError("K", self.K, "> 0 for two distinct solutions on a free arc")
+        return kappa
 
     def arc_basis(
         self, x: ArrayLike, length: ArrayLike, order: int = 0
@@ -365,10 +380,7 @@ class BandOperator:
             raise ParameterError("operator", "with odd derivatives", "symmetric for arc_basis")
         xs = np.asarray(x, dtype=float)
         span = np.asarray(length, dtype=float)
-        kappa = op._decay_rates()
-        if _confluent(np.concatenate([kappa, -kappa])):
-            # a double root (the free ring, K = 0): the two functions would coincide
-            raise ParameterError("K", op.K, "> 0 for two distinct solutions on a free arc")
+        kappa = op._arc_rates
 
         def f(k: complex) -> Any:
             return (-k) ** order * np.exp(-k * xs) + k**order * np.exp(-k * (span - xs))
@@ -414,16 +426,16 @@ class BandOperator:
         if op.K <= 0.0:
             raise ParameterError("K", op.K, "> 0 (the free ring, K = 0, moves rigidly)")
         t = np.mod(as_float_array("theta", theta), 2.0 * np.pi)
-        roots = op.characteristic_roots()
-        if _confluent(roots):
+        residues = op._residues
+        if residues is None:
             # a double root (e.g. a tension group S = 2 sqrt(K)): the mean of two neighbouring
             # operators is within the square of the perturbation
             return 0.5 * (
                 _perturbed(op, 1.0 + 1e-6).green_function(t, order)
                 + _perturbed(op, 1.0 - 1e-6).green_function(t, order)
             )
+        roots, slope = residues
         coefficients = op.derivative_coefficients
-        slope = sum(k * c * roots ** (k - 1) for k, c in enumerate(coefficients) if k)
         total = np.zeros(t.shape, dtype=complex)
         for lam, dp in zip(roots, slope, strict=True):
             if lam.real > 0.0:
@@ -435,6 +447,17 @@ class BandOperator:
         if order == op.order - 1:  # the jump 1/c_4 at the load: its mean there
             out = np.where(t == 0.0, out - 0.5 / coefficients[-1], out)
         return out
+
+    @cached_property
+    def _residues(self) -> tuple[ComplexArray, ComplexArray] | None:
+        """The characteristic roots and ``P'`` there; None when two roots coincide."""
+        roots = self.characteristic_roots()
+        if _confluent(roots):
+            return None
+        slope = sum(
+            k * c * roots ** (k - 1) for k, c in enumerate(self.derivative_coefficients) if k
+        )
+        return roots, np.asarray(slope, dtype=complex)
 
     def _single(self) -> BandOperator:
         if np.ndim(self.K) != 0:

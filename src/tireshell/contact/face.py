@@ -19,13 +19,17 @@ from __future__ import annotations
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.linalg import get_lapack_funcs
+from scipy.linalg import cho_factor, cho_solve, get_lapack_funcs
 
 from ..band.operator import BandOperator, periodic_convolve
 from .grid import runs
 from .solution import ContactSolverError
 
-__all__ = ["band_on_contact_set", "candidate_compliance"]
+__all__ = ["DENSE_FACE", "band_on_contact_set", "candidate_compliance"]
+
+#: Contact sets of at most this many nodes are solved densely in the compliance form (faster
+#: there; the banded system of moments, accurate on any grid, takes the larger ones).
+DENSE_FACE = 64
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.intp]
@@ -37,8 +41,10 @@ def band_on_contact_set(
 ) -> tuple[FloatArray, FloatArray]:
     """The band with ``zeta = g`` on the contact set and ``L_h zeta = 0`` elsewhere, in ``O(N)``.
 
-    ``L_h = E(u_h) + O(u_h) D_h`` is solved as the second-order system of the moments
-    ``m_0 = zeta``, ``m_(j+1) = u_h m_j`` (``j < d``, ``d`` the degree of ``E``):
+    A contact set of at most :data:`DENSE_FACE` nodes is solved densely in the compliance form
+    (faster there).  Otherwise ``L_h = E(u_h) + O(u_h) D_h`` is solved as the second-order
+    system of the moments ``m_0 = zeta``, ``m_(j+1) = u_h m_j`` (``j < d``, ``d`` the degree of
+    ``E``):
 
         u_h m_j - m_(j+1) = 0,     sum_j e_j m_j + e_d u_h m_(d-1) + sum_j o_j D_h m_j = q,
 
@@ -63,9 +69,35 @@ def band_on_contact_set(
         The band and the pressure ``L_h zeta`` at every node (zero up to rounding off the
         contact set).
     """
+    count = int(np.count_nonzero(active))
+    if count <= DENSE_FACE and operator.is_symmetric:
+        return _dense_face(active, g, operator)
     face = _Face(active, g, operator)
     x = face.system.solve()[:, 0]
     return face.moments_and_pressure(x)
+
+
+def _dense_face(
+    active: BoolArray, g: FloatArray, operator: BandOperator
+) -> tuple[FloatArray, FloatArray]:
+    """A small contact set in the compliance form: ``C_AA f_A = g_A`` (Cholesky), ``zeta = C f``.
+
+    Its condition number grows like the fourth power of the contact nodes, so it is used only
+    for a few of them (:data:`DENSE_FACE`), where it is the faster and still accurate to about
+    1e-8.
+    """
+    nodes = g.size
+    h = 2.0 * np.pi / nodes
+    unit = np.zeros(nodes)
+    unit[0] = 1.0 / h  # the pressure of a unit force on one node
+    column = operator.fd_solve(unit)
+    idx = np.flatnonzero(active)
+    force = np.zeros(nodes)
+    force[idx] = cho_solve(cho_factor(column[(idx[:, None] - idx[None, :]) % nodes]), g[idx])
+    q = force / h
+    zeta = operator.fd_solve(q)
+    zeta[idx] = g[idx]  # on the surface by definition (the solve matches it to rounding)
+    return zeta, q
 
 
 def candidate_compliance(
