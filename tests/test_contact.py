@@ -45,7 +45,7 @@ from tireshell.contact.face import band_on_contact_set
 from tireshell.contact.grid import grid
 from tireshell.contact.intersection import intersection_half_angle, intersection_length
 from tireshell.contact.lcp import LcpResult, solve_lcp, solve_lcp_nnls
-from tireshell.contact.solution import ContactSolution
+from tireshell.contact.solution import ContactSolution, ContactSolverError
 from tireshell.contact.solve import contact_problem, solve_contact
 from tireshell.contact.surfaces import Cleat, Drum, FlatRoad, Profile, Surface, surface_point
 from tireshell.report.criterion import interior_pressure, report_patch_end, report_patch_length
@@ -1134,3 +1134,16 @@ def test_fine_grid_keeps_one_patch() -> None:
 def test_nodes_out_of_range(nodes: int) -> None:
     with pytest.raises(ParameterError, match="nodes"):
         solve_contact(0.35, 0.02, 336.0, FlatRoad(), method="discrete", nodes=nodes)
+
+
+def test_grid_too_fine_for_the_rounding_of_the_gap_is_refused() -> None:
+    # inside a patch the pressure is the fourth difference of the gap, whose rounding grows
+    # like N^4: at K = 30 and H/a = 0.33 it reaches the distributed pressure on 65536 nodes
+    # (a 1.4 % load error if accepted); on 32768 nodes the answer still agrees with the
+    # semi-analytic solution to 1e-8
+    a, h, K = 0.3665, 0.12, 30.0
+    exact = solve_contact(a, h, K)
+    coarser = solve_contact(a, h, K, method="discrete", nodes=32768)
+    assert coarser.load_parameter == pytest.approx(exact.load_parameter, rel=1e-7)
+    with pytest.raises(ContactSolverError, match="32768 nodes or fewer"):
+        solve_contact(a, h, K, method="discrete", nodes=65536)

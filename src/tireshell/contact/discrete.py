@@ -18,8 +18,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .grid import grid, runs
-from .lcp import LcpResult, solve_lcp
-from .solution import ContactProblem, ContactSolution, resultants
+from .lcp import LcpResult, pressure_noise, solve_lcp
+from .solution import ContactProblem, ContactSolution, ContactSolverError, resultants
 from .zones import zone
 
 __all__ = ["solve_discrete", "solve_nested"]
@@ -28,6 +28,8 @@ FloatArray = NDArray[np.float64]
 
 #: Gap, relative to the largest gap, within which a node counts as touching for the zones.
 ZONE_GAP_TOLERANCE = 1e-12
+#: Largest rounding of the pressure, relative to the distributed pressure, that is accepted.
+NOISE_LIMIT = 0.5
 
 
 def solve_nested(problem: ContactProblem, nodes: int) -> tuple[LcpResult, FloatArray]:
@@ -82,6 +84,18 @@ def solve_discrete(problem: ContactProblem, nodes: int) -> ContactSolution:
         q_theta.append(pt)
         q_vals.append(pv)
     finite = np.isfinite(w)
+    noise = pressure_noise(g, problem.operator) / dtheta
+    peak = max((float(np.max(v)) for v in q_vals if v.size), default=0.0)
+    if peak > 0.0 and noise > NOISE_LIMIT * peak:
+        # inside a zone the pressure is the fourth difference of the gap: its rounding, which
+        # grows like N^4, would decide the contact set rather than the physics
+        safe = nodes * (NOISE_LIMIT * peak / noise) ** 0.25
+        coarser = max(n for n in (2**k for k in range(6, 17)) if n <= max(safe, 64))
+        raise ContactSolverError(
+            f"on {nodes} nodes the rounding of the gap (about {noise:.3g} in the pressure) "
+            f"exceeds {NOISE_LIMIT:g} of the distributed pressure ({peak:.3g}): "
+            f"use {coarser} nodes or fewer"
+        )
     return ContactSolution.build(
         problem,
         "discrete",
@@ -96,5 +110,6 @@ def solve_discrete(problem: ContactProblem, nodes: int) -> ContactSolution:
         diagnostics={
             "iterations": float(result.iterations),
             "min_gap": float(np.min(w[finite])) if finite.any() else 0.0,
+            "pressure_noise": noise,
         },
     )
