@@ -1,0 +1,95 @@
+"""Block principal pivoting on the contact set, one ``O(N)`` face solve a step.
+
+References
+----------
+.. [1] Judice, J. J. and Pires, F. M., "A block principal pivoting algorithm for large-scale
+   strictly monotone linear complementarity problems", Comput. Oper. Res. 21 (1994) 587-596.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..band.operator import BandOperator
+from .complementarity import LcpResult, check_contact_set, empty_result, result_of
+from .solution import ContactSolverError
+
+__all__ = ["UnsettledError", "pivot"]
+
+FloatArray = NDArray[np.float64]
+IntArray = NDArray[np.intp]
+BoolArray = NDArray[np.bool_]
+
+_BLOCK_CHANCES = 3
+
+
+class UnsettledError(ContactSolverError):
+    """Pivoting did not settle; carries its best contact set and the nodes wrong there."""
+
+    def __init__(self, message: str, contact: BoolArray, wrong: BoolArray) -> None:
+        super().__init__(message)
+        self.contact = contact
+        self.wrong = wrong
+
+
+def pivot(g: FloatArray, operator: BandOperator, start: BoolArray, steps: int) -> LcpResult:
+    """Block principal pivoting from the contact set ``start``.
+
+    The infeasible nodes change side together, those with a negative force first (they leave;
+    the penetrated ones enter at the next step), while their number keeps falling; after three
+    steps without progress one node changes side (Murty's rule).
+
+    Parameters
+    ----------
+    g : ndarray
+        Gap function at the nodes.
+    operator : BandOperator
+        The band operator.
+    start : ndarray of bool
+        Starting contact set.
+    steps : int
+        Face solves allowed.
+
+    Returns
+    -------
+    LcpResult
+
+    Raises
+    ------
+    UnsettledError
+        If the contact set does not settle in ``steps`` solves (a ContactSolverError that
+        carries the best contact set and the nodes wrong there).
+    """
+    empty = empty_result(g)
+    if empty is not None:
+        return empty
+    finite = np.isfinite(g)
+    in_set = start & finite
+    best, chances = g.size + 1, _BLOCK_CHANCES
+    best_set, best_wrong = in_set.copy(), np.zeros_like(in_set)
+    for iteration in range(1, steps + 1):
+        if not in_set.any():
+            in_set = finite & (g >= np.max(g))  # an empty set: start from the first touch
+        check = check_contact_set(g, operator, in_set)
+        wrong = check.leave | check.enter
+        count = int(np.count_nonzero(wrong))
+        if count == 0:
+            return result_of(check, iteration)
+        if count < best:
+            best, chances = count, _BLOCK_CHANCES
+            best_set, best_wrong = in_set.copy(), wrong
+        elif chances > 0:
+            chances -= 1
+        else:
+            in_set[np.flatnonzero(wrong)[-1]] ^= True
+            continue
+        # drop the nodes pulling on the band first: a negative force drags the band into the
+        # surface elsewhere, and letting those nodes in at the same step overshoots
+        if check.leave.any():
+            in_set &= ~check.leave
+        else:
+            in_set |= check.enter
+    raise UnsettledError(
+        f"active-set iteration did not settle in {steps} steps", best_set, best_wrong
+    )
