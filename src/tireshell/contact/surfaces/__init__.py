@@ -1,0 +1,30 @@
+"""Rigid surfaces the band can touch, described by one gap function.
+
+The base class and its helpers are in :mod:`.base`, the flat road and the drum in
+:mod:`.smooth`, cleats and measured profiles in :mod:`.obstacles`.
+
+A band point at angle ``theta`` (from the downward vertical through the axle, positive forward)
+moves along its ray; the surface crosses that ray at distance ``s(theta)`` from the axle.  The band
+cannot pass through it, so ``zeta >= g(theta) = 1 - s(theta)/a``.  ``g = -inf`` where the ray
+misses the surface.  Geometry is in the axle frame: ``x`` forward along the road, ``y`` up, axle at
+the origin; the level road lies at ``y = -(a - H)``, so ``H`` is always the deflection against the
+level road.
+
+Surfaces:
+
+* :class:`FlatRoad`: ``g = 1 - cos(theta0)/cos(theta)`` (Eq. 13 of the report).
+* :class:`Drum`: a convex test wheel of radius ``R_d`` under the tire.
+* :class:`Cleat`: a rectangular or rounded bar across a flat road.
+* :class:`Profile`: a measured road profile (elevation against ``x``), linear between points.
+
+References
+----------
+.. [1] "An Analog for the Static Loading of a Pneumatic Tire", Eqs. (12)-(14) and Section V
+   ("the tire running on a large test wheel", "surfaces other than the flat plane").
+"""
+
+from .base import Surface, check_setting, surface_point
+from .obstacles import Cleat, Profile
+from .smooth import Drum, FlatRoad
+
+__all__ = ["Cleat", "Drum", "FlatRoad", "Profile", "Surface", "check_setting", "surface_point"]

@@ -1,0 +1,134 @@
+"""The surface under the tire: one gap function for every kind of surface.
+
+A band point at angle ``theta`` (from the downward vertical through the axle, positive forward)
+moves along its ray; the surface crosses that ray at distance ``s(theta)`` from the axle.  The band
+cannot pass through it, so ``zeta >= g(theta) = 1 - s(theta)/a``.  ``g = -inf`` where the ray
+misses the surface.  Geometry is in the axle frame: ``x`` forward along the road, ``y`` up, axle at
+the origin; the level road lies at ``y = -(a - H)``, so ``H`` is always the deflection against the
+level road.
+
+References
+----------
+.. [1] "An Analog for the Static Loading of a Pneumatic Tire", Eqs. (12)-(14).
+"""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from ...common.checks import as_float_array, check_deflection, check_scalar_positive
+from ...common.errors import ParameterError
+
+__all__ = ["Surface", "check_setting", "surface_point"]
+
+FloatArray = NDArray[np.float64]
+
+
+def check_setting(radius: float, deflection: float) -> tuple[float, float]:
+    """Scalar band radius and deflection, checked (``0 <= H < a``).
+
+    Parameters
+    ----------
+    radius : float
+        Band radius ``a`` [m], > 0.
+    deflection : float
+        Tire deflection ``H`` [m], ``0 <= H < a``.
+
+    Returns
+    -------
+    radius, deflection : float
+        The same as Python floats [m].
+
+    Raises
+    ------
+    ParameterError
+        If ``radius`` is not a single positive number or ``deflection`` is out of range.
+    """
+    a = float(check_scalar_positive("radius", radius))
+    return a, float(check_deflection("deflection", deflection, a))
+
+
+class Surface(ABC):
+    """A rigid surface under the tire: the gap function ``g(theta) = 1 - s(theta)/a``."""
+
+    #: True for surfaces symmetric about ``theta = 0`` with smooth ``g`` (semi-analytic solver).
+    symmetric_smooth: bool = False
+
+    @abstractmethod
+    def distance(self, radius: float, deflection: float, theta: FloatArray) -> FloatArray:
+        """Distance ``s`` [m] from the axle to the surface along each ray; ``inf`` if missed."""
+
+    def gap(self, radius: float, deflection: float, theta: ArrayLike) -> FloatArray:
+        """Gap function ``g = 1 - s/a`` [-]; ``-inf`` where the ray misses the surface.
+
+        Examples
+        --------
+        >>> from tireshell.contact.surfaces import FlatRoad
+        >>> float(FlatRoad().gap(0.35, 0.02, 0.0) * 0.35)
+        0.02
+        """
+        a, h = check_setting(radius, deflection)
+        self.validate(a, h)
+        return self.gap_values(a, h, as_float_array("theta", theta))
+
+    def gap_values(self, radius: float, deflection: float, theta: FloatArray) -> FloatArray:
+        """:meth:`gap` without the checks (solvers call it on validated input)."""
+        return 1.0 - self.distance(radius, deflection, theta) / radius
+
+    def intersection_half_angle(self, radius: float, deflection: float) -> float | None:
+        """Half-angle where the undeformed circle leaves a symmetric surface, if known [rad]."""
+        return None
+
+    def pieces(self, radius: float, deflection: float, theta: FloatArray) -> NDArray[np.intp]:
+        """Index of the smooth piece of the surface each ray meets (-1 where it misses).
+
+        ``g`` is smooth along rays that meet the same piece; the report's criterion, which
+        needs four derivatives of ``g``, is evaluated only there.
+        """
+        hit = np.isfinite(self.distance(radius, deflection, theta))
+        return np.where(hit, 0, -1)
+
+    def validate(self, radius: float, deflection: float) -> None:  # noqa: B027 (optional hook)
+        """Raise :class:`ParameterError` when the surface does not fit the tire."""
+
+    def elevation(self, x: ArrayLike) -> FloatArray:
+        """Surface height above the level road at road position ``x`` [m] (for plots)."""
+        return np.zeros_like(as_float_array("x", x))
+
+    def jet(self, radius: float, deflection: float, theta: FloatArray, order: int) -> FloatArray:
+        """``g`` and its ``theta``-derivatives up to ``order``, shape ``(order + 1, *theta)``.
+
+        Only for :attr:`symmetric_smooth` surfaces.
+        """
+        raise ParameterError("surface", type(self).__name__, "a flat road or a drum for this")
+
+
+def surface_point(
+    surface: Surface, radius: float, deflection: float, theta: ArrayLike
+) -> tuple[FloatArray, FloatArray]:
+    """Road position ``x`` [m] and height above the level road [m] where each ray meets it.
+
+    Parameters
+    ----------
+    surface : Surface
+        The surface under the tire.
+    radius : float
+        Band radius ``a`` [m] (not checked).
+    deflection : float
+        Tire deflection ``H`` [m] (not checked); the level road is ``a - H`` below the axle.
+    theta : array_like
+        Angles of the rays from the downward vertical, positive forward [rad].
+
+    Returns
+    -------
+    x : ndarray
+        Position along the road from below the axle, positive forward [m].
+    height : ndarray
+        Height of the surface above the level road [m]; not finite where a ray misses it.
+    """
+    t = as_float_array("theta", theta)
+    s = surface.distance(radius, deflection, t)
+    return s * np.sin(t), -s * np.cos(t) + (radius - deflection)

@@ -1,0 +1,201 @@
+"""Obstacles and measured roads: cleats across the road and road profiles.
+
+Their gap functions come from rays against polylines (:mod:`.rays`) or a circular arc, with
+kinks and walls where the report's criterion, which needs four derivatives of ``g``, cannot be
+evaluated (:meth:`Surface.pieces`).
+
+References
+----------
+.. [1] "An Analog for the Static Loading of a Pneumatic Tire", Section V ("surfaces other than
+   the flat plane").
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from ...common.checks import as_float_array, check_positive
+from ...common.errors import ParameterError
+from .base import Surface
+from .rays import ray_polyline_distance
+from .smooth import FlatRoad
+
+__all__ = ["Cleat", "Profile"]
+
+FloatArray = NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class Cleat(Surface):
+    """A bar of height ``height`` and width ``width`` across a flat road [m].
+
+    ``position`` is the horizontal distance of its centre ahead of the axle [m].  ``shape``
+    ``"rect"`` has vertical walls and a flat top; ``"round"`` is a circular segment of that chord
+    and height.
+
+    Examples
+    --------
+    >>> cleat = Cleat(height=0.01, width=0.02, position=0.0)
+    >>> round(float(cleat.gap(0.3, 0.0, 0.0)[()]), 12)
+    0.033333333333
+    """
+
+    height: float
+    width: float
+    position: float = 0.0
+    shape: str = "rect"
+
+    def __post_init__(self) -> None:
+        check_positive("cleat_height", self.height)
+        check_positive("cleat_width", self.width)
+        as_float_array("cleat_position", self.position)
+        if self.shape not in ("rect", "round"):
+            raise ParameterError("cleat_shape", self.shape, "'rect' or 'round'")
+
+    def validate(self, radius: float, deflection: float) -> None:
+        if self.height >= radius - deflection:
+            raise ParameterError(
+                "cleat_height",
+                self.height,
+                f"< radius - deflection = {radius - deflection:g} (below the axle)",
+            )
+        if abs(self.position) + 0.5 * self.width >= radius:
+            raise ParameterError(
+                "cleat_width",
+                self.width,
+                f"< 2 (radius - |position|) = {2 * (radius - abs(self.position)):g}"
+                ": the band reaches no further than one radius from the axle",
+            )
+
+    def elevation(self, x: ArrayLike) -> FloatArray:
+        u = as_float_array("x", x) - self.position
+        half = 0.5 * self.width
+        if self.shape == "rect":
+            return np.where(np.abs(u) <= half, self.height, 0.0)
+        rho = (half**2 + self.height**2) / (2.0 * self.height)
+        inside = np.abs(u) <= half
+        return np.where(inside, np.sqrt(np.maximum(rho**2 - u**2, 0.0)) - (rho - self.height), 0.0)
+
+    def distance(self, radius: float, deflection: float, theta: FloatArray) -> FloatArray:
+        road = FlatRoad().distance(radius, deflection, theta)
+        base = -(radius - deflection)
+        if self.shape == "rect":
+            bump = ray_polyline_distance(theta, *self._outline(base))
+        else:
+            bump = self._arc_distance(theta, base)
+        return np.minimum(road, bump)
+
+    def pieces(self, radius: float, deflection: float, theta: FloatArray) -> NDArray[np.intp]:
+        """0 for the road, 1-3 for the walls and top of a rectangular cleat, 1 for a round one."""
+        road = FlatRoad().distance(radius, deflection, theta)
+        base = -(radius - deflection)
+        if self.shape == "rect":
+            px, py = self._outline(base)
+            bump = ray_polyline_distance(theta, px, py)
+            part = ray_polyline_distance(theta, px, py, segments=True).astype(np.intp) + 1
+        else:
+            bump = self._arc_distance(theta, base)
+            part = np.ones(np.shape(theta), dtype=np.intp)
+        return np.where(bump < road, part, np.where(np.isfinite(road), 0, -1))
+
+    def _outline(self, base: float) -> tuple[FloatArray, FloatArray]:
+        half = 0.5 * self.width
+        px = self.position + np.array([-half, -half, half, half])
+        py = base + np.array([0.0, self.height, self.height, 0.0])
+        return px, py
+
+    def _arc_distance(self, theta: FloatArray, base: float) -> FloatArray:
+        half = 0.5 * self.width
+        rho = (half**2 + self.height**2) / (2.0 * self.height)
+        top = base + self.height
+        cx, cy = self.position, top - rho
+        dx, dy = np.sin(theta), -np.cos(theta)
+        b = dx * cx + dy * cy
+        # |C|^2 - rho^2 with cy^2 - rho^2 = top^2 - 2 top rho: no cancellation for flat arcs
+        c = cx**2 + top**2 - 2.0 * top * rho
+        disc = b**2 - c
+        root = np.sqrt(np.where(disc >= 0.0, disc, 0.0))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            s = c / (b + root)  # the near root b - sqrt(disc), in a form that keeps its digits
+        y = s * dy
+        hit = (disc >= 0.0) & (s > 0.0) & (y >= base)
+        return np.where(hit, s, np.inf)
+
+
+class Profile(Surface):
+    """A measured road profile: ``elevation`` [m] above the level road at positions ``x`` [m].
+
+    ``x`` is measured along the road from below the axle and must increase strictly (errors
+    number the points from 1, the first data row of a CSV being point 1); the profile
+    is linear between points and must cover the region where the band can touch.
+
+    Examples
+    --------
+    >>> p = Profile([-0.5, 0.5], [0.0, 0.0])
+    >>> bool(np.isclose(p.gap(0.3, 0.01, 0.0)[()], FlatRoad().gap(0.3, 0.01, 0.0)[()]))
+    True
+    """
+
+    def __init__(self, x: ArrayLike, elevation: ArrayLike) -> None:
+        xs = as_float_array("profile x", x)
+        es = as_float_array("profile elevation", elevation)
+        if xs.ndim != 1 or xs.shape != es.shape or xs.size < 2:
+            raise ParameterError(
+                "profile",
+                f"{xs.size} x and {es.size} elevation values",
+                "two 1-D arrays of the same length, at least 2 points",
+            )
+        bad = np.flatnonzero(np.diff(xs) <= 0.0)
+        if bad.size:
+            raise ParameterError(
+                "profile x",
+                float(xs[bad[0] + 1]),
+                f"> the previous x = {xs[bad[0]]:g} (strictly increasing)",
+                where=f"point {int(bad[0]) + 2}",
+            )
+        self.x = xs
+        self.elevation_m = es
+
+    def __repr__(self) -> str:
+        return f"Profile({self.x.size} points, x in [{self.x[0]:g}, {self.x[-1]:g}] m)"
+
+    def validate(self, radius: float, deflection: float) -> None:
+        top = float(self.elevation_m.max())
+        if top >= radius - deflection:
+            raise ParameterError(
+                "profile elevation", top, f"< radius - deflection = {radius - deflection:g}"
+            )
+        # the undeformed circle dips below the highest point for |x| < sqrt(a^2 - depth^2); the
+        # band bulges a little beyond, hence the 10 % margin
+        depth = radius - deflection - top
+        need = min(1.1 * math.sqrt(max(radius**2 - depth**2, 0.0)), radius)
+        if self.x[0] > -need or self.x[-1] < need:
+            raise ParameterError(
+                "profile x range",
+                f"[{self.x[0]:g}, {self.x[-1]:g}]",
+                f"covering the contact region [-{need:g}, {need:g}]",
+            )
+
+    def elevation(self, x: ArrayLike) -> FloatArray:
+        return np.interp(as_float_array("x", x), self.x, self.elevation_m)
+
+    def distance(self, radius: float, deflection: float, theta: FloatArray) -> FloatArray:
+        base = -(radius - deflection)
+        return ray_polyline_distance(theta, self.x, base + self.elevation_m)
+
+    def pieces(self, radius: float, deflection: float, theta: FloatArray) -> NDArray[np.intp]:
+        """Index of the straight stretch of the profile each ray meets.
+
+        Consecutive collinear segments form one stretch; every real kink starts a new one.
+        """
+        base = -(radius - deflection)
+        segment = ray_polyline_distance(theta, self.x, base + self.elevation_m, segments=True)
+        slope = np.diff(self.elevation_m) / np.diff(self.x)
+        kink = np.abs(np.diff(slope)) > 1e-12 * (1.0 + np.abs(slope[1:]))
+        stretch = np.concatenate(([0], np.cumsum(kink)))
+        index = np.maximum(segment, 0).astype(np.intp)
+        return np.where(segment >= 0, stretch[index], -1).astype(np.intp)

@@ -1,0 +1,123 @@
+"""The smooth symmetric surfaces: the level road (Eq. 13) and a test drum.
+
+Both have closed-form gap functions, whose derivatives (Taylor jets) the report's criterion and
+the semi-analytic contact solution need.
+
+References
+----------
+.. [1] "An Analog for the Static Loading of a Pneumatic Tire", Eqs. (13)-(15) and Section V
+   ("the tire running on a large test wheel").
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from ...band.geometry import shape_derivatives
+from ...common.checks import as_float_array, check_positive
+from ...common.errors import ParameterError
+from .base import Surface
+from .jets import jet_cos_sin, jet_div, jet_mul, jet_sqrt, jet_to_derivatives
+
+__all__ = ["Drum", "FlatRoad"]
+
+FloatArray = NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class FlatRoad(Surface):
+    """The level road: ``g = 1 - cos(theta0)/cos(theta)``, Eq. (13), for ``|theta| < pi/2``.
+
+    Examples
+    --------
+    >>> g = FlatRoad().gap(1.0, 0.1, [0.0, 0.1, 2.0])
+    >>> [round(float(v), 6) for v in g[:2]], bool(np.isneginf(g[2]))
+    ([0.1, 0.095481], True)
+    """
+
+    symmetric_smooth = True
+
+    def intersection_half_angle(self, radius: float, deflection: float) -> float:
+        """``theta0`` of Eq. (14)."""
+        return 2.0 * math.asin(math.sqrt(deflection / (2.0 * radius)))
+
+    def gap_values(self, radius: float, deflection: float, theta: FloatArray) -> FloatArray:
+        # ((1 - c0) - (1 - cos)) / cos with 1 - cos = 2 sin^2(theta/2): no cancellation
+        c = np.cos(theta)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            g = (deflection / radius - 2.0 * np.sin(0.5 * theta) ** 2) / c
+        return np.where(c > 0.0, g, -np.inf)
+
+    def distance(self, radius: float, deflection: float, theta: FloatArray) -> FloatArray:
+        c = np.cos(theta)
+        with np.errstate(divide="ignore"):
+            return np.where(c > 0.0, (radius - deflection) / np.where(c > 0, c, 1.0), np.inf)
+
+    def jet(self, radius: float, deflection: float, theta: FloatArray, order: int) -> FloatArray:
+        # the closed forms of Eqs. (13) and (15)
+        if order > 4:
+            raise ParameterError("order", order, "<= 4 for the flat road")
+        return shape_derivatives(deflection / radius, theta, order)
+
+
+@dataclass(frozen=True)
+class Drum(Surface):
+    """A convex test wheel (drum) of radius ``radius`` [m] centred below the axle.
+
+    The tire's deflection ``H`` is measured as against a level road: the drum's top is at
+    ``a - H`` below the axle, its centre at ``a - H + R_d``.
+
+    Examples
+    --------
+    >>> round(float(Drum(1.0).gap(0.3, 0.01, 0.0)[()]), 12)
+    0.033333333333
+    """
+
+    radius: float
+    symmetric_smooth = True
+
+    def __post_init__(self) -> None:
+        check_positive("drum_radius", self.radius)
+
+    def elevation(self, x: ArrayLike) -> FloatArray:
+        """Height of the drum surface relative to its top, ``sqrt(R^2 - x^2) - R`` [m]."""
+        u = as_float_array("x", x)
+        return np.where(
+            np.abs(u) <= self.radius,
+            np.sqrt(np.maximum(self.radius**2 - u**2, 0.0)) - self.radius,
+            -np.inf,
+        )
+
+    def intersection_half_angle(self, radius: float, deflection: float) -> float:
+        """Angle at the axle of the triangle axle - drum centre - circle crossing."""
+        d = radius - deflection + self.radius
+        # law of cosines with d^2 - R_d^2 = (a - H)(d + R_d): no cancellation for huge drums
+        cosine = (radius**2 + (radius - deflection) * (d + self.radius)) / (2.0 * radius * d)
+        return math.acos(min(1.0, cosine))
+
+    def distance(self, radius: float, deflection: float, theta: FloatArray) -> FloatArray:
+        d = radius - deflection + self.radius  # axle to drum centre
+        disc = self.radius**2 - (d * np.sin(theta)) ** 2
+        hit = (disc >= 0.0) & (np.cos(theta) > 0.0)
+        # nearest root of s^2 - 2 s d cos + d^2 - R_d^2 = 0, in the form that keeps its digits
+        # when d ~ R_d: s = (d^2 - R_d^2) / (d cos + sqrt(disc))
+        root = np.sqrt(np.where(hit, disc, 0.0))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            s = (radius - deflection) * (d + self.radius) / (d * np.cos(theta) + root)
+        return np.where(hit, s, np.inf)
+
+    def jet(self, radius: float, deflection: float, theta: FloatArray, order: int) -> FloatArray:
+        d = radius - deflection + self.radius
+        jc, js = jet_cos_sin(np.asarray(theta, dtype=float), order)
+        inner = -jet_mul(d * js, d * js)
+        inner[0] += self.radius**2
+        numerator = np.zeros_like(jc)
+        numerator[0] = (radius - deflection) * (d + self.radius)
+        s = jet_div(numerator, d * jc + jet_sqrt(inner))
+        jet = -s / radius
+        jet[0] += 1.0
+        return jet_to_derivatives(jet)
