@@ -38,7 +38,7 @@ References
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable
 from dataclasses import dataclass
 from functools import cached_property
 from typing import Any
@@ -48,15 +48,22 @@ from numpy.typing import ArrayLike, NDArray
 
 from ..common.checks import as_float_array, check_nonnegative
 from ..common.errors import ParameterError
+from .closed_forms import confluent, periodic_green_function, symmetric_arc_basis
+from .polynomials import (
+    add,
+    centred_sum,
+    horner,
+    horner_apply,
+    kernel_polynomial,
+    periodic_convolve,
+    polynomial_in,
+)
 
 __all__ = ["BandOperator", "periodic_convolve"]
 
 FloatArray = NDArray[np.float64]
 ComplexArray = NDArray[np.complex128]
 Coefficient = Any  # a float, or an array of them for vectorised scalar kernels
-
-#: Relative distance below which two characteristic roots count as one (confluent).
-_CONFLUENT = 1e-7
 
 
 @dataclass(frozen=True, eq=False)
@@ -114,9 +121,9 @@ class BandOperator:
         ``E(u)`` with ``u`` the operator ``-d^2/dtheta^2 - 1``, plus ``O(u) d/dtheta``.
         """
         u = (-1.0, 0.0, -1.0)  # -1 - D^2
-        total = _polynomial_in(u, self.even, start=(1.0,))
+        total = polynomial_in(u, self.even, start=(1.0,))
         if not self.is_symmetric:
-            total = _add(total, _polynomial_in(u, self.odd, start=(0.0, 1.0)))
+            total = add(total, polynomial_in(u, self.odd, start=(0.0, 1.0)))
         return tuple(total)
 
     @property
@@ -156,10 +163,10 @@ class BandOperator:
         return self._evaluate((m - 1.0) * (m + 1.0), m)
 
     def _evaluate(self, u: FloatArray, s: FloatArray) -> Any:
-        value = _horner(self.even, u)
+        value = horner(self.even, u)
         if self.is_symmetric:
             return value
-        return value + 1j * s * _horner(self.odd, u)
+        return value + 1j * s * horner(self.odd, u)
 
     def apply(self, values: ArrayLike) -> FloatArray:
         """``L[values]`` spectrally, for samples on ``theta_j = 2 pi j/N`` (last axis).
@@ -226,9 +233,9 @@ class BandOperator:
         """
         op = self._single()
         u, d = self.difference_kernels(spacing)
-        weights = _kernel_polynomial(u, op.even, np.array([1.0]))
+        weights = kernel_polynomial(u, op.even, np.array([1.0]))
         if not op.is_symmetric:
-            weights = _centred_sum(weights, _kernel_polynomial(u, op.odd, d))
+            weights = centred_sum(weights, kernel_polynomial(u, op.odd, d))
         return weights
 
     def apply_stencil(self, values: ArrayLike, spacing: float) -> FloatArray:
@@ -292,13 +299,13 @@ class BandOperator:
         def u(x: Any) -> Any:
             return -second_derivative(x) - x
 
-        out = _horner_apply(u, self.even, value)
+        out = horner_apply(u, self.even, value)
         if not self.is_symmetric:
             if first_derivative is None:
                 raise ParameterError(
                     "first_derivative", None, "given for an operator with odd terms"
                 )
-            out = out + _horner_apply(u, self.odd, first_derivative(value))
+            out = out + horner_apply(u, self.odd, first_derivative(value))
         return out
 
     def fd_solve(self, rhs: ArrayLike) -> FloatArray:
@@ -345,7 +352,7 @@ class BandOperator:
     def _arc_rates(self) -> ComplexArray:
         """The decay rates, checked distinct (the free-arc solutions need two)."""
         kappa = self._rates
-        if _confluent(np.concatenate([kappa, -kappa])):
+        if confluent(np.concatenate([kappa, -kappa])):
             # a double root (the free ring, K = 0): the two functions would coincide
             raise ParameterError("K", self.K, "> 0 for two distinct solutions on a free arc")
         return kappa
@@ -382,15 +389,7 @@ class BandOperator:
         span = np.asarray(length, dtype=float)
         kappa = op._arc_rates
 
-        def f(k: complex) -> Any:
-            return (-k) ** order * np.exp(-k * xs) + k**order * np.exp(-k * (span - xs))
-
-        if abs(kappa[0] - np.conj(kappa[1])) <= _CONFLUENT * abs(kappa[0]) and kappa[0].imag:
-            value = f(kappa[0])
-            return value.real, value.imag
-        # real rates give real functions; an imaginary rate i b gives 2 cos(b (x - l/2)) after
-        # the unit-modulus factor exp(i b l/2)
-        return tuple(np.real(f(k) * np.exp(1j * k.imag * 0.5 * span)) for k in kappa)  # type: ignore[return-value]
+        return symmetric_arc_basis(kappa, xs, span, order)
 
     def green_function(self, theta: ArrayLike, order: int = 0) -> FloatArray:
         """Band deflection under a unit line load at ``theta = 0``, or a derivative.
@@ -435,24 +434,13 @@ class BandOperator:
                 + _perturbed(op, 1.0 - 1e-6).green_function(t, order)
             )
         roots, slope = residues
-        coefficients = op.derivative_coefficients
-        total = np.zeros(t.shape, dtype=complex)
-        for lam, dp in zip(roots, slope, strict=True):
-            if lam.real > 0.0:
-                wave = np.exp(-lam * (2.0 * np.pi - t)) / (1.0 - np.exp(-2.0 * np.pi * lam))
-            else:
-                wave = -np.exp(lam * t) / (1.0 - np.exp(2.0 * np.pi * lam))
-            total -= lam**order * wave / dp
-        out = total.real
-        if order == op.order - 1:  # the jump 1/c_4 at the load: its mean there
-            out = np.where(t == 0.0, out - 0.5 / coefficients[-1], out)
-        return out
+        return periodic_green_function(roots, slope, op.derivative_coefficients[-1], t, order)
 
     @cached_property
     def _residues(self) -> tuple[ComplexArray, ComplexArray] | None:
         """The characteristic roots and ``P'`` there; None when two roots coincide."""
         roots = self.characteristic_roots()
-        if _confluent(roots):
+        if confluent(roots):
             return None
         slope = sum(
             k * c * roots ** (k - 1) for k, c in enumerate(self.derivative_coefficients) if k
@@ -463,105 +451,6 @@ class BandOperator:
         if np.ndim(self.K) != 0:
             raise ParameterError("K", self.K, "a single number for a grid or closed form")
         return self
-
-
-# ---------------------------------------------------------------------- polynomial helpers
-
-
-def periodic_convolve(values: FloatArray, kernel: FloatArray) -> FloatArray:
-    """``sum_j kernel[j] values[i + j - q]`` on a periodic last axis (a centred kernel).
-
-    Parameters
-    ----------
-    values : ndarray
-        Samples on a uniform periodic grid (last axis), any unit.
-    kernel : ndarray
-        Weights for the offsets ``-q..q``, ``q = (kernel.size - 1) // 2`` (odd length), e.g. a
-        finite-difference stencil (unit of the result per unit of ``values``).
-
-    Returns
-    -------
-    ndarray
-        The periodic convolution, same shape as ``values`` (unit of ``values`` times that of
-        ``kernel``).
-
-    Examples
-    --------
-    >>> periodic_convolve(np.array([1.0, 2.0, 3.0, 4.0]), np.array([0.0, 0.0, 1.0]))
-    array([2., 3., 4., 1.])
-    """
-    reach = (kernel.size - 1) // 2
-    out = np.zeros_like(values)
-    for j, weight in enumerate(kernel):
-        if weight:
-            out = out + weight * np.roll(values, reach - j, axis=-1)
-    return out
-
-
-def _horner(coefficients: Sequence[Coefficient], x: Any) -> Any:
-    out: Any = np.zeros_like(np.asarray(x, dtype=float)) if not coefficients else 0.0
-    for c in reversed(coefficients):
-        out = out * x + c
-    return out
-
-
-def _horner_apply(u: Callable[[Any], Any], coefficients: Sequence[Coefficient], v: Any) -> Any:
-    """``P(u)[v]`` for an operator ``u`` (a callable), by Horner's rule."""
-    out: Any = 0.0 * v
-    for c in reversed(coefficients):
-        out = u(out) + c * v
-    return out
-
-
-def _add(p: Sequence[Coefficient], q: Sequence[Coefficient]) -> list[Coefficient]:
-    n = max(len(p), len(q))
-    return [(p[i] if i < len(p) else 0.0) + (q[i] if i < len(q) else 0.0) for i in range(n)]
-
-
-def _mul(p: Sequence[Coefficient], q: Sequence[Coefficient]) -> list[Coefficient]:
-    out: list[Coefficient] = [0.0] * (len(p) + len(q) - 1)
-    for i, a in enumerate(p):
-        for j, b in enumerate(q):
-            out[i + j] = out[i + j] + a * b
-    return out
-
-
-def _polynomial_in(
-    u: Sequence[float], coefficients: Sequence[Coefficient], start: Sequence[float]
-) -> list[Coefficient]:
-    """``sum_j coefficients[j] u^j start`` as a polynomial in ``D`` (lists, lowest first)."""
-    total: list[Coefficient] = [0.0]
-    power: list[Coefficient] = list(start)
-    for c in coefficients:
-        total = _add(total, [c * p for p in power])
-        power = _mul(power, u)
-    return total
-
-
-def _centred_sum(a: FloatArray, b: FloatArray) -> FloatArray:
-    """Sum of two centred kernels of odd lengths."""
-    if a.size < b.size:
-        a, b = b, a
-    pad = (a.size - b.size) // 2
-    return a + np.pad(b, pad)
-
-
-def _kernel_polynomial(
-    u: FloatArray, coefficients: Sequence[Coefficient], start: FloatArray
-) -> FloatArray:
-    """Stencil of ``sum_j coefficients[j] u^j start`` (centred kernels, by convolution)."""
-    total = np.zeros(1)
-    power = start
-    for c in coefficients:
-        total = _centred_sum(total, float(c) * power)
-        power = np.convolve(power, u)
-    return total
-
-
-def _confluent(roots: ComplexArray) -> bool:
-    scale = float(np.max(np.abs(roots)))
-    gaps = np.abs(roots[:, None] - roots[None, :]) + np.eye(roots.size) * scale
-    return bool(np.min(gaps) <= _CONFLUENT * scale)
 
 
 def _perturbed(op: BandOperator, factor: float) -> BandOperator:

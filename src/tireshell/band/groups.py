@@ -1,0 +1,304 @@
+"""The report's dimensionless groups and the load scale, from the band and its foundation.
+
+The running band is a thin ring of radius ``a``, width ``b``, thickness ``h`` and Young's modulus
+``E``, on an elastic foundation of modulus ``k``.  As in Eq. (9) of the report the foundation
+pressure is ``-k zeta`` with ``zeta = w/a`` dimensionless, so ``k`` is a pressure [Pa] (the
+pressure per unit dimensionless deflection; the Winkler modulus per metre of radial deflection is
+``k/a`` [Pa/m]).  Likewise the damping pressure is ``-c dzeta/dt``, so ``c`` is in [Pa s].
+
+All functions take SI floats or NumPy arrays and broadcast.
+
+References
+----------
+.. [1] "An Analog for the Static Loading of a Pneumatic Tire", report (1960s), Sections III-IV.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from ..common.checks import (
+    as_float_array,
+    check_positive,
+    scalar_or_array,
+)
+from ..common.errors import ParameterError
+
+__all__ = [
+    "alpha_squared",
+    "check_thin",
+    "foundation_ratio",
+    "kbar",
+    "load_scale",
+    "pbar",
+    "time_scale",
+]
+
+FloatArray = NDArray[np.float64]
+
+
+def alpha_squared(radius: ArrayLike, thickness: ArrayLike) -> float | FloatArray:
+    """Bending parameter ``alpha^2 = h^2 / (12 a^2)`` (Section III).
+
+    Parameters
+    ----------
+    radius : array_like
+        Undeformed band radius ``a`` [m].
+    thickness : array_like
+        Band thickness ``h`` [m], with ``h < a``.
+
+    Returns
+    -------
+    float or ndarray
+        ``alpha^2`` [-].
+
+    Examples
+    --------
+    >>> round(alpha_squared(0.35, 0.01), 15)
+    6.8027210884e-05
+    """
+    a = check_positive("radius", radius)
+    h = check_positive("thickness", thickness)
+    check_thin(a, h)
+    return scalar_or_array(h**2 / (12.0 * a**2))
+
+
+def kbar(
+    radius: ArrayLike, thickness: ArrayLike, modulus: ArrayLike, foundation_modulus: ArrayLike
+) -> float | FloatArray:
+    """Dimensionless foundation modulus ``kbar = k a / (E h)``, Eq. (11).
+
+    Parameters
+    ----------
+    radius : array_like
+        Band radius ``a`` [m].
+    thickness : array_like
+        Band thickness ``h`` [m], ``h < a``.
+    modulus : array_like
+        Young's modulus ``E`` of the band [Pa].
+    foundation_modulus : array_like
+        Foundation modulus ``k`` [Pa] (pressure per unit ``zeta = w/a``).
+
+    Returns
+    -------
+    float or ndarray
+        ``kbar`` [-].
+
+    Examples
+    --------
+    >>> kbar(0.35, 0.01, 1.0e8, 1.0e5)
+    0.035
+    """
+    a, h, e, k = _band(
+        "radius",
+        radius,
+        "thickness",
+        thickness,
+        "modulus",
+        modulus,
+        "foundation_modulus",
+        foundation_modulus,
+    )
+    return scalar_or_array(k * a / (e * h))
+
+
+def pbar(
+    radius: ArrayLike, thickness: ArrayLike, modulus: ArrayLike, pressure: ArrayLike
+) -> float | FloatArray:
+    """Dimensionless pressure ``pbar = p a / (E h)``, Eq. (11).
+
+    Parameters
+    ----------
+    radius : array_like
+        Band radius ``a`` [m].
+    thickness : array_like
+        Band thickness ``h`` [m], ``h < a``.
+    modulus : array_like
+        Young's modulus ``E`` [Pa].
+    pressure : array_like
+        Pressure ``p`` [Pa], positive inward; either sign.
+
+    Returns
+    -------
+    float or ndarray
+        ``pbar`` [-].
+
+    Examples
+    --------
+    >>> pbar(0.35, 0.01, 1.0e8, 2.0e5)
+    0.07
+    """
+    a, h, e = _band("radius", radius, "thickness", thickness, "modulus", modulus)
+    p = as_float_array("pressure", pressure)
+    return scalar_or_array(p * a / (e * h))
+
+
+def foundation_ratio(
+    radius: ArrayLike, thickness: ArrayLike, modulus: ArrayLike, foundation_modulus: ArrayLike
+) -> float | FloatArray:
+    """The tire's single static parameter ``K = kbar/alpha^2 = 12 (k/E)(a/h)^3``, Eq. (17).
+
+    Parameters
+    ----------
+    radius : array_like
+        Band radius ``a`` [m].
+    thickness : array_like
+        Band thickness ``h`` [m], ``h < a``.
+    modulus : array_like
+        Young's modulus ``E`` of the band [Pa].
+    foundation_modulus : array_like
+        Foundation modulus ``k`` [Pa].
+
+    Returns
+    -------
+    float or ndarray
+        ``K`` [-].
+
+    Examples
+    --------
+    >>> round(foundation_ratio(0.35, 0.01, 1.0e8, 1.0e5), 6)
+    514.5
+    """
+    a, h, e, k = _band(
+        "radius",
+        radius,
+        "thickness",
+        thickness,
+        "modulus",
+        modulus,
+        "foundation_modulus",
+        foundation_modulus,
+    )
+    return scalar_or_array(12.0 * (k / e) * (a / h) ** 3)
+
+
+def time_scale(radius: ArrayLike, modulus: ArrayLike, density: ArrayLike) -> float | FloatArray:
+    """Seconds per unit of dimensionless time: ``t = tau * a sqrt(rho/E)`` (Section III).
+
+    Parameters
+    ----------
+    radius : array_like
+        Band radius ``a`` [m].
+    modulus : array_like
+        Young's modulus ``E`` [Pa].
+    density : array_like
+        Band density ``rho`` [kg/m^3].
+
+    Returns
+    -------
+    float or ndarray
+        ``a sqrt(rho/E)`` [s].
+
+    Examples
+    --------
+    >>> round(time_scale(0.35, 1.0e8, 1000.0), 12)
+    0.001106797181
+    """
+    a = check_positive("radius", radius)
+    e = check_positive("modulus", modulus)
+    rho = check_positive("density", density)
+    return scalar_or_array(a * np.sqrt(rho / e))
+
+
+def load_scale(
+    radius: float,
+    width: float | None,
+    *,
+    thickness: float | None = None,
+    modulus: float | None = None,
+    foundation_modulus: float | None = None,
+    K: float | None = None,
+) -> float:
+    """Force per unit dimensionless load, ``b E h^3/(12 a^2)``.
+
+    From the band (``thickness`` and ``modulus``), or from the foundation
+    (``foundation_modulus`` and ``K``): by Eq. (17) ``E h^3 = 12 k a^3/K``, so the scale is
+    ``b k a/K``.  A line load of dimensionless magnitude ``F`` (the integral of
+    ``pbar/alpha^2`` over ``theta``) is a force ``F * load_scale`` on the band.
+
+    Parameters
+    ----------
+    radius : float
+        Band radius ``a`` [m].
+    width : float
+        Band width ``b`` [m].
+    thickness, modulus : float, optional
+        Band thickness ``h`` [m] and Young's modulus ``E`` [Pa], given together.
+    foundation_modulus : float, optional
+        Foundation modulus ``k`` [Pa], instead of ``thickness`` and ``modulus``, with ``K``.
+    K : float, optional
+        Foundation ratio (Eq. 17) [-], with ``foundation_modulus``.
+
+    Returns
+    -------
+    float
+        The load scale [N].
+
+    Raises
+    ------
+    ParameterError
+        Naming the missing or conflicting parameter when neither pair is complete.
+
+    Examples
+    --------
+    >>> s1 = load_scale(0.35, 0.15, thickness=0.01, modulus=1e8)
+    >>> k = 1e5
+    >>> s2 = load_scale(0.35, 0.15, foundation_modulus=k,
+    ...                 K=foundation_ratio(0.35, 0.01, 1e8, k))
+    >>> bool(np.isclose(s1, s2))
+    True
+    """
+    by_band = thickness is not None or modulus is not None
+    if foundation_modulus is not None and by_band:
+        raise ParameterError(
+            "foundation_modulus", foundation_modulus, "given instead of thickness and modulus"
+        )
+    if width is None:
+        given = "thickness/modulus" if by_band else "foundation_modulus"
+        raise ParameterError("width", None, f"given with {given} (forces need the band width)")
+    a = float(check_positive("radius", radius))
+    b = float(check_positive("width", width))
+    if by_band:
+        for name, value in (("thickness", thickness), ("modulus", modulus)):
+            if value is None:
+                other = "modulus" if name == "thickness" else "thickness"
+                raise ParameterError(name, None, f"given with {other} (or foundation_modulus)")
+        _, h, e = _band("radius", a, "thickness", thickness, "modulus", modulus)
+        return b * float(e) * float(h) ** 3 / (12.0 * a**2)
+    if foundation_modulus is None:
+        raise ParameterError(
+            "thickness", None, "given with modulus, or foundation_modulus instead, for forces"
+        )
+    if K is None:
+        raise ParameterError("K", None, "given with foundation_modulus")
+    k = float(check_positive("foundation_modulus", foundation_modulus))
+    return b * k * a / float(check_positive("K", K))
+
+
+def _band(*named: object) -> tuple[FloatArray, ...]:
+    """Check (name, value) pairs as positive, the radius and thickness also as thin."""
+    values = {
+        str(named[i]): check_positive(str(named[i]), named[i + 1])  # type: ignore[arg-type]
+        for i in range(0, len(named), 2)
+    }
+    if "radius" in values and "thickness" in values:
+        check_thin(values["radius"], values["thickness"])
+    return tuple(values.values())
+
+
+def check_thin(a: FloatArray, h: FloatArray) -> None:
+    """Check ``h < a`` element-wise (broadcasting): a thin band is thinner than its radius.
+
+    Parameters
+    ----------
+    a : ndarray
+        Band radius [m].
+    h : ndarray
+        Band thickness [m].
+    """
+    bad = np.broadcast_to(h >= a, np.broadcast_shapes(a.shape, h.shape))
+    if np.any(bad):
+        hb = np.broadcast_to(h, bad.shape)[bad].ravel()[0]
+        ab = np.broadcast_to(a, bad.shape)[bad].ravel()[0]
+        raise ParameterError("thickness", float(hb), f"< radius = {float(ab):g}")
