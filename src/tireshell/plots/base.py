@@ -13,6 +13,9 @@ import os
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Literal
 
+import numpy as np
+from numpy.typing import NDArray
+
 from ..common.errors import ParameterError
 from ..io.files import write_atomic_with
 
@@ -26,11 +29,14 @@ __all__ = [
     "GREY",
     "MM",
     "PLOT_FORMATS",
+    "POINT_STYLE",
     "SKY",
     "VERMILLION",
     "YELLOW",
     "check_plot_path",
+    "grid_with",
     "legend",
+    "mark_point",
     "new_canvas",
     "new_figure",
     "require_matplotlib",
@@ -159,6 +165,73 @@ def legend(
         Legend position.
     """
     ax.legend(loc=loc, fontsize=8.5, frameon=True, framealpha=0.95, edgecolor="0.8")
+
+
+POINT_STYLE: dict[str, Any] = {
+    "marker": "o",
+    "markersize": 7,
+    "markerfacecolor": VERMILLION,
+    "markeredgecolor": "black",
+    "markeredgewidth": 0.8,
+    "zorder": 5,
+}
+
+
+def grid_with(
+    lo: float, hi: float, n: int, *extra: float, dense_above: float | None = None
+) -> NDArray[np.float64]:
+    """Uniform grid on ``[lo, hi]`` that contains the ``extra`` points exactly.
+
+    With ``dense_above``, points crowd geometrically just above that value, where a curve with a
+    square-root onset (the Eq. (16) patch near its threshold) needs them.
+
+    Parameters
+    ----------
+    lo, hi : float
+        The interval.
+    n : int
+        Points of the uniform part.
+    *extra : float
+        Points to include exactly.
+    dense_above : float, optional
+        Where to crowd points.
+
+    Returns
+    -------
+    ndarray
+        The sorted grid.
+
+    Examples
+    --------
+    >>> grid_with(0.0, 1.0, 3, 0.3).tolist()
+    [0.0, 0.3, 0.5, 1.0]
+    """
+    parts = [np.linspace(lo, hi, n), np.asarray(extra, dtype=float)]
+    if dense_above is not None and lo <= dense_above < hi:
+        span = hi - dense_above
+        parts.append(dense_above + span * np.geomspace(1e-6, 1.0, n // 2))
+        parts.append(np.array([dense_above]))
+    x = np.unique(np.concatenate(parts))
+    return x[(x >= lo) & (x <= hi)]
+
+
+def mark_point(ax: Axes, x: float, y: float, label: str, gid: str, **style: Any) -> None:
+    """One marked point (calibration points, worked examples).
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        Where to draw.
+    x, y : float
+        The point.
+    label : str
+        Its legend entry.
+    gid : str
+        Its id in SVG output.
+    **style
+        Marker style overriding the house style.
+    """
+    ax.plot([x], [y], linestyle="none", **{**POINT_STYLE, **style}, label=label, gid=gid)
 
 
 def check_plot_path(path: str | os.PathLike[str], name: str = "plot") -> tuple[Path, str]:

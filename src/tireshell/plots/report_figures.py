@@ -20,24 +20,25 @@ from __future__ import annotations
 import os
 from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from ..band import geometry
 from ..common.errors import ParameterError
-from ..report import calibration, criterion, reference, stresses
+from ..report import calibration, criterion, reference
 from .base import (
     BLUE,
     GREEN,
     GREY,
-    VERMILLION,
-    YELLOW,
+    grid_with,
     legend,
+    mark_point,
     new_figure,
     require_matplotlib,
     save_as,
 )
+from .stress_figure import figure8
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
@@ -48,7 +49,7 @@ __all__ = [
     "REPORT_FIGURES",
     "figure5",
     "figure7",
-    "figure8",
+    "figure8",  # re-exported from tireshell.plots.stress_figure
     "write_report_figures",
 ]
 
@@ -63,42 +64,6 @@ REPORT_FIGURES: dict[str, str] = {
 FIG5_MAX_DEFLECTION_IN = 2.0
 #: Upper end of the deflection-parameter axis of Fig. 7, ``H/D`` [-].
 FIG7_MAX_DEFLECTION_PARAMETER = 0.3
-#: Upper end of the deflection-parameter axis of Fig. 8, ``H/a`` [-].
-FIG8_MAX_DEFLECTION_RATIO = 0.4
-#: Band of the critical pressure parameter quoted in Section VI, below Eq. (25) [-].
-FIG8_BAND = (0.5, 1.2)
-
-
-def _grid_with(
-    lo: float, hi: float, n: int, *extra: float, dense_above: float | None = None
-) -> NDArray[np.float64]:
-    """Uniform grid on ``[lo, hi]`` that contains the ``extra`` points exactly.
-
-    With ``dense_above``, points crowd geometrically just above that value, where a curve with a
-    square-root onset (the Eq. (16) patch near its threshold) needs them.
-    """
-    parts = [np.linspace(lo, hi, n), np.asarray(extra, dtype=float)]
-    if dense_above is not None and lo <= dense_above < hi:
-        span = hi - dense_above
-        parts.append(dense_above + span * np.geomspace(1e-6, 1.0, n // 2))
-        parts.append(np.array([dense_above]))
-    x = np.unique(np.concatenate(parts))
-    return x[(x >= lo) & (x <= hi)]
-
-
-def _point(ax: Axes, x: float, y: float, label: str, gid: str, **style: Any) -> None:
-    """One marked point (calibration points, worked examples)."""
-    ax.plot([x], [y], linestyle="none", **{**_POINT_STYLE, **style}, label=label, gid=gid)
-
-
-_POINT_STYLE: dict[str, Any] = {
-    "marker": "o",
-    "markersize": 7,
-    "markerfacecolor": VERMILLION,
-    "markeredgecolor": "black",
-    "markeredgewidth": 0.8,
-    "zorder": 5,
-}
 
 
 def _patch_curves(
@@ -121,7 +86,7 @@ def _patch_curves(
         gid="geometric",
     )
     ax.plot(x, length, color=BLUE, linewidth=2.0, label=labels["calculation"], gid="calculation")
-    _point(ax, *calibration_point, label=labels["calibration"], gid="calibration")
+    mark_point(ax, *calibration_point, label=labels["calibration"], gid="calibration")
     ax.axvline(
         threshold,
         color=GREEN,
@@ -180,7 +145,7 @@ def figure5(radius: float | None = None, K: float = reference.AUTO_K) -> Figure:
     h_min = float(criterion.min_deflection(a, k))
     h_cal = reference.AUTO_DEFLECTION
     h_max = FIG5_MAX_DEFLECTION_IN * inch
-    h = _grid_with(0.0, h_max, 401, h_cal, dense_above=h_min)
+    h = grid_with(0.0, h_max, 401, h_cal, dense_above=h_min)
     length = np.asarray(criterion.report_patch_length(a, h, k))
     chord = np.asarray(geometry.geometric_length(a, h))
 
@@ -268,7 +233,7 @@ def figure7(K: float = reference.AIRCRAFT_K) -> Figure:
     k = float(criterion.check_K(K))
     d_cal = reference.AIRCRAFT_DEFLECTION_PARAMETER
     d_min = 0.5 * float(criterion.min_deflection_ratio(k))
-    d = _grid_with(0.0, FIG7_MAX_DEFLECTION_PARAMETER, 401, d_cal, dense_above=d_min)
+    d = grid_with(0.0, FIG7_MAX_DEFLECTION_PARAMETER, 401, d_cal, dense_above=d_min)
     length = np.asarray(calibration.footprint_length_parameter(d, k))
     # chord 2 sqrt(H (2a - H)) over D = 2a, with d = H/(2a): 2 sqrt(d (1 - d))
     chord = np.asarray(geometry.geometric_length(0.5, d))
@@ -294,105 +259,6 @@ def figure7(K: float = reference.AIRCRAFT_K) -> Figure:
     ax.set_xlabel("Vertical-deflection parameter $H/D$ [-]")
     ax.set_ylabel("Footprint-length parameter $L/D$ [-]")
     legend(ax, loc="lower right")
-    return fig
-
-
-def figure8() -> Figure:
-    """Fig. 8: critical pressure parameter ``p_i a^2/(E h^2)`` vs. deflection ``H/a``.
-
-    Draws Eq. (25), ``(2/cos^2(theta0) - 1)/2`` with ``H/a = 1 - cos(theta0)`` (Eq. 14), the
-    least inflation pressure that keeps the whole running band in tension.  The band 0.5-1.2
-    that Section VI quotes "for most values of deflection" is shaded, with the deflection where
-    the curve leaves it (:func:`~tireshell.report.stresses.deflection_ratio_for_parameter` of
-    1.2) and the Section VI worked example (parameter 1) marked.
-
-    Returns
-    -------
-    matplotlib.figure.Figure
-        One Axes; its lines carry the gids ``"critical_pressure"``, ``"band_limit"`` (the
-        point where the curve reaches 1.2), ``"band_limit_line"`` and ``"example"``; the shaded
-        band has the gid ``"band"``.
-
-    Raises
-    ------
-    ImportError
-        If matplotlib is not installed.
-
-    References
-    ----------
-    .. [1] "An Analog for the Static Loading of a Pneumatic Tire", Section VI, Fig. 8;
-       Eqs. (14), (24) and (25).
-
-    Examples
-    --------
-    >>> fig = figure8()
-    >>> fig.axes[0].get_ylabel()
-    'Critical pressure parameter $p_i a^2/(E h^2)$ [-]'
-    """
-    lo, hi = FIG8_BAND
-    r_hi = float(stresses.deflection_ratio_for_parameter(hi))
-    r_ex = float(stresses.deflection_ratio_for_parameter(reference.STRESS_EXAMPLE_PARAMETER))
-    r = _grid_with(0.0, FIG8_MAX_DEFLECTION_RATIO, 401, r_hi, r_ex)
-    theta0 = np.asarray(geometry.theta0_from_deflection(1.0, r))
-    parameter = np.asarray(stresses.max_critical_pressure_parameter(theta0))
-
-    fig, ax = new_figure("Fig. 8  Critical pressure to keep the running band in tension")
-    ax.axhspan(
-        lo,
-        hi,
-        color=YELLOW,
-        alpha=0.18,
-        linewidth=0,
-        label=f"Range {lo:g}–{hi:g} quoted in Section VI",
-        gid="band",
-    )
-    ax.plot(
-        r,
-        parameter,
-        color=BLUE,
-        linewidth=2.0,
-        label=r"Eq. (25): $\frac{1}{2}\left(\frac{2}{\cos^2\theta_0} - 1\right)$",
-        gid="critical_pressure",
-    )
-    ax.plot(
-        [r_hi, r_hi],
-        [0.0, hi],
-        color=VERMILLION,
-        linestyle=":",
-        linewidth=1.4,
-        gid="band_limit_line",
-    )
-    _point(ax, r_hi, hi, label=f"Reaches {hi:g} at $H/a$ = {r_hi:.3f}", gid="band_limit")
-    _point(
-        ax,
-        r_ex,
-        reference.STRESS_EXAMPLE_PARAMETER,
-        label=(
-            f"Section VI example: parameter {reference.STRESS_EXAMPLE_PARAMETER:g}"
-            f" at $H/a$ = {r_ex:.3f}"
-        ),
-        gid="example",
-        marker="s",
-        markersize=6,
-        markerfacecolor="white",
-        markeredgecolor=BLUE,
-        markeredgewidth=1.4,
-    )
-    ax.annotate(
-        f"$H/a$ = {r_hi:.3f}",
-        xy=(r_hi, 0.0),
-        xytext=(4, 6),
-        textcoords="offset points",
-        ha="left",
-        va="bottom",
-        fontsize=8,
-        color=VERMILLION,
-    )
-    ax.set_xlim(0.0, FIG8_MAX_DEFLECTION_RATIO)
-    ax.set_ylim(0.0, None)
-    ax.set_xlabel(r"Deflection parameter $H/a = 1 - \cos\theta_0$ [-]")
-    ax.set_ylabel("Critical pressure parameter $p_i a^2/(E h^2)$ [-]")
-    legend(ax, loc="upper left")
     return fig
 
 

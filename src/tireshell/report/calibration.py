@@ -40,7 +40,8 @@ from ..common.checks import (
     scalar_or_array,
 )
 from ..common.errors import ParameterError
-from .criterion import K_MAX, check_K, flat_road_polynomial, report_patch_end, taylor_at_one
+from .criterion import K_MAX, check_K, report_patch_end
+from .quintic import flat_road_polynomial, taylor_at_one
 
 __all__ = [
     "KFit",

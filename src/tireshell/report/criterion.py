@@ -37,10 +37,7 @@ References
 
 from __future__ import annotations
 
-from collections.abc import Iterable
 from dataclasses import dataclass
-from math import comb
-from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -48,7 +45,7 @@ from numpy.typing import ArrayLike, NDArray
 from ..band.geometry import check_theta, check_theta0, shape_derivatives
 from ..band.operator import BandOperator
 from ..common.checks import check_deflection, check_positive, check_range, scalar_or_array
-from ..common.errors import ParameterError
+from .quintic import flat_road_polynomial, solve_quintic, taylor_at_one, threshold_excess
 
 __all__ = [
     "K_MAX",
@@ -70,9 +67,6 @@ BoolArray = NDArray[np.bool_]
 #: Largest K accepted (a bound on the input range, well past any tire: measured K are in the
 #: hundreds); beyond it the band is in the rigid-foundation limit for all practical purposes.
 K_MAX = 1.0e12
-
-_SPLIT = 134217729.0  # 2**27 + 1, Dekker's splitting constant for double precision
-_NEWTON_MAX_ITERATIONS = 100
 
 
 def check_K(K: ArrayLike) -> FloatArray:
@@ -153,88 +147,6 @@ def interior_pressure(theta0: ArrayLike, K: ArrayLike, theta: ArrayLike) -> floa
     return scalar_or_array(BandOperator(k).apply_to_jet(jet))
 
 
-def flat_road_polynomial(operator: BandOperator) -> tuple[Any, list[Any]]:
-    """The pressure (12) on the flat-road shape as a polynomial in ``s = sec(theta)``.
-
-    ``q = E(-1) - cos(theta0) M(s)``; returns ``E(-1)`` and the coefficients of ``M``, lowest
-    power first, each a number or an array broadcasting like ``K`` (see the module docstring).
-
-    Parameters
-    ----------
-    operator : BandOperator
-        A symmetric band operator (``K`` may be an array).
-
-    Returns
-    -------
-    (float or ndarray, list)
-        ``E(-1)`` and the coefficients ``M_n``.
-
-    Examples
-    --------
-    >>> constant, m = flat_road_polynomial(BandOperator(336.0))
-    >>> float(constant), [float(c) for c in m]
-    (337.0, [0.0, 336.0, 0.0, -16.0, 0.0, 24.0])
-    """
-    if not operator.is_symmetric:
-        raise ParameterError("operator", "with odd derivatives", "symmetric on the flat road")
-    powers = _u_powers_of_secant(len(operator.even))
-    terms = [(e, powers[j]) for j, e in enumerate(operator.even) if np.any(np.asarray(e) != 0)]
-    m = [_sum(e * float(p[n]) for e, p in terms if p[n]) for n in range(powers[0].size)]
-    constant = _sum(e * (-1.0) ** j for j, e in enumerate(operator.even))
-    return constant, m
-
-
-def _sum(terms: Iterable[Any]) -> Any:
-    """Sum of numbers and arrays; 0.0 when empty (keeps scalars scalar)."""
-    total: Any = 0.0
-    for t in terms:
-        total = total + t  # type: ignore[operator]
-    return total
-
-
-def _u_powers_of_secant(count: int) -> list[FloatArray]:
-    """``u^j[sec]`` for ``j < count``, as coefficient rows in powers of ``s = sec(theta)``."""
-    length = 2 * count  # u raises the degree by two
-    n = np.arange(length, dtype=float)
-
-    def second(p: FloatArray) -> FloatArray:  # d^2/dtheta^2 of sum p_n s^n
-        out = -(n**2) * p
-        out[2:] += (n * (n + 1.0) * p)[:-2]
-        return out
-
-    first = np.zeros(length)
-    first[1] = 1.0
-    powers = [first]
-    for _ in range(1, count):
-        powers.append(-second(powers[-1]) - powers[-1])
-    return powers
-
-
-def taylor_at_one(m: list[Any]) -> list[Any]:
-    """Coefficients of ``M(1 + v)`` in ``v`` from those of ``M(s)`` (lowest first).
-
-    Parameters
-    ----------
-    m : list
-        Coefficients of a polynomial in ``s``, numbers or arrays.
-
-    Returns
-    -------
-    list
-        Coefficients of the same polynomial in ``v = s - 1``.
-
-    Examples
-    --------
-    >>> [float(c) for c in taylor_at_one([0.0, 336.0, 0.0, -16.0, 0.0, 24.0])]
-    [344.0, 408.0, 192.0, 224.0, 120.0, 24.0]
-    """
-    degree = len(m)
-    return [
-        _sum(comb(i, j) * m[i] for i in range(j, degree) if np.any(np.asarray(m[i]) != 0))
-        for j in range(degree)
-    ]
-
-
 def min_deflection_ratio(K: ArrayLike) -> float | FloatArray:
     """Deflection ratio below which Eq. (16) has no root: ``H_min/a = 7/(K + 8)``.
 
@@ -258,7 +170,7 @@ def min_deflection_ratio(K: ArrayLike) -> float | FloatArray:
     """
     op = BandOperator(check_K(K))
     constant, m = flat_road_polynomial(op)
-    at_one = np.asarray(_sum(m), dtype=float)  # M(1)
+    at_one = np.asarray(sum(m), dtype=float)  # M(1)
     return scalar_or_array((at_one - constant) / at_one)
 
 
@@ -287,91 +199,6 @@ def min_deflection(radius: ArrayLike, K: ArrayLike) -> float | FloatArray:
 
 
 # ---------------------------------------------------------------------- error-free arithmetic
-
-
-def _two_sum(a: FloatArray, b: FloatArray) -> tuple[FloatArray, FloatArray]:
-    s = a + b
-    bb = s - a
-    return s, (a - (s - bb)) + (b - bb)
-
-
-def _two_product(a: FloatArray, b: FloatArray) -> tuple[FloatArray, FloatArray]:
-    p = a * b
-    ca, cb = _SPLIT * a, _SPLIT * b
-    ah, bh = ca - (ca - a), cb - (cb - b)
-    al, bl = a - ah, b - bh
-    return p, ((ah * bh - p) + ah * bl + al * bh) + al * bl
-
-
-def _excess_over_threshold(r: FloatArray, op: BandOperator) -> FloatArray:
-    """``r M(1) - (M(1) - E(-1))`` (``(8 + K) r - 7`` for Eq. 12), its sign exact.
-
-    ``M`` and ``E(-1)`` are linear in the coefficients ``e_j`` of ``E``; each ``e_j`` adds
-    ``e_j (r A_j - B_j)`` with ``A_j = u^j[sec](1)`` and ``B_j = A_j - (-1)^j`` (small
-    integers; ``B_0 = 0``).  Summed in floating point first; where the terms cancel by more
-    than half (towards the threshold, where the sign and the relative accuracy of the sum
-    matter) the products and sums are formed error-free.
-    """
-    powers = _u_powers_of_secant(len(op.even))
-    terms = [
-        (np.asarray(e, dtype=float), float(powers[j].sum()), float(powers[j].sum()) - (-1.0) ** j)
-        for j, e in enumerate(op.even)
-        if not (np.ndim(e) == 0 and e == 0.0)
-    ]
-    total: FloatArray = np.asarray(sum(e * (a * r - b) for e, a, b in terms), dtype=float)
-    size = sum(np.abs(e) * (np.abs(a) * r + np.abs(b)) for e, a, b in terms)
-    near = np.abs(total) <= 0.5 * size
-    if np.any(near):
-        total = np.array(np.broadcast_to(total, r.shape))
-        total[near] = _exact_excess(r[near], [(_at(e, near), a, b) for e, a, b in terms])
-    return total
-
-
-def _at(e: FloatArray, where: BoolArray) -> FloatArray:
-    return e if e.ndim == 0 else np.broadcast_to(e, where.shape)[where]
-
-
-def _exact_excess(r: FloatArray, terms: list[tuple[FloatArray, float, float]]) -> FloatArray:
-    """``sum_j e_j (r A_j - B_j)`` with error-free products and sums (Dekker)."""
-    total, error = np.zeros_like(r), np.zeros_like(r)
-    for e, a, b in terms:
-        p, dp = _two_product(np.broadcast_to(e * a, r.shape), r)
-        total, ds = _two_sum(total, p)
-        error += dp + ds
-        if b:
-            total, ds = _two_sum(total, np.broadcast_to(-e * b, r.shape))
-            error += ds
-    return total + error
-
-
-def _solve_v(rhs: FloatArray, q: list[Any]) -> FloatArray:
-    """Positive root of ``Q(v) = sum_j q[j] v^j = rhs`` (``q[0] = 0``, all ``q[j] > 0``).
-
-    Each ``q[j]`` is a number or an array aligned with ``rhs``.  Newton's method on a convex
-    increasing function, started right of its root (the linear and the highest term alone
-    reaching ``rhs`` bound the root from above), decreases monotonically onto it; the whole
-    array is stepped in place until the largest relative step is a few ulps.
-    """
-    degree = len(q) - 1
-    top = q[degree]
-    v = np.minimum(rhs / q[1], np.power(rhs / top, 1.0 / degree))  # type: ignore[operator]
-    value, slope = np.empty_like(v), np.empty_like(v)
-    tolerance = 4.0 * np.finfo(float).eps
-    for _ in range(_NEWTON_MAX_ITERATIONS):
-        np.multiply(top, v, out=value)  # type: ignore[call-overload]
-        slope[...] = degree * top  # type: ignore[operator]
-        for j in range(degree - 1, 0, -1):
-            value += q[j]  # type: ignore[misc]
-            value *= v
-            slope *= v
-            slope += j * q[j]  # type: ignore[operator]
-        value -= rhs
-        value /= slope  # the Newton step, >= 0 up to rounding
-        v -= value
-        value /= v
-        if not np.max(value, initial=0.0) > tolerance:
-            return v
-    raise RuntimeError("Eq. (16) Newton iteration did not converge; please report this input")
 
 
 @dataclass(frozen=True)
@@ -473,7 +300,7 @@ def report_patch_end(deflection_ratio: ArrayLike, K: ArrayLike) -> PatchEnd:
     k0 = check_K(K)
     r, k = (np.array(x, dtype=float) for x in np.broadcast_arrays(r0, k0))
     op = BandOperator(k)
-    excess = _excess_over_threshold(r, op)
+    excess = threshold_excess(r, op)
     has_patch = excess > 0.0
     v = np.zeros(r.shape)
     if np.any(has_patch):
@@ -482,7 +309,7 @@ def report_patch_end(deflection_ratio: ArrayLike, K: ArrayLike) -> PatchEnd:
             row if np.ndim(row) == 0 else np.broadcast_to(row, r.shape)[has_patch]
             for row in taylor_at_one(m)
         ]
-        v[has_patch] = _solve_v(excess[has_patch] / (1.0 - r[has_patch]), q)
+        v[has_patch] = solve_quintic(excess[has_patch] / (1.0 - r[has_patch]), q)
     # sec(theta) = 1 + v  =>  sin^2(theta/2) = v / (2 (1 + v)), well conditioned at small theta
     half_angle = 2.0 * np.arcsin(np.sqrt(v / (2.0 * (1.0 + v))))
     theta0 = 2.0 * np.arcsin(np.sqrt(r / 2.0))
