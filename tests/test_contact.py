@@ -1120,11 +1120,11 @@ def test_report_criterion_skips_cleat_walls() -> None:
 
 
 def test_fine_grid_keeps_one_patch() -> None:
-    # on fine grids rounding leaves some touching nodes without force: still one zone
-    # (the second of the two tests beyond 4096 nodes: the largest grid accepted)
+    # on the finest grid this case accepts (32768 nodes, see the next test) the zone-finding
+    # must still see one patch closed by two edge line loads, at the exact patch end
     a, h, K = 14.43 * 0.0254, 0.0254, 336.0
     exact = solve_contact(a, h, K)
-    fine = solve_contact(a, h, K, FlatRoad(), method="discrete", nodes=65536)
+    fine = solve_contact(a, h, K, FlatRoad(), method="discrete", nodes=32768)
     assert fine.regime == "patch" and len(fine.zones) == 1 and len(fine.line_loads) == 2
     assert fine.half_angle == pytest.approx(exact.half_angle, rel=1e-4)
     assert fine.edge_line_load == pytest.approx(exact.edge_line_load, rel=2e-3)
@@ -1136,14 +1136,23 @@ def test_nodes_out_of_range(nodes: int) -> None:
         solve_contact(0.35, 0.02, 336.0, FlatRoad(), method="discrete", nodes=nodes)
 
 
-def test_grid_too_fine_for_the_rounding_of_the_gap_is_refused() -> None:
+@pytest.mark.parametrize(
+    ("radius", "ratio", "K", "surface"),
+    [(0.3665, 0.33, 30.0, FlatRoad()), (0.3665, 0.08, 336.0, Drum(0.854))],
+)
+def test_grid_too_fine_for_the_rounding_of_the_gap_is_refused(
+    radius: float, ratio: float, K: float, surface: Surface
+) -> None:
     # inside a patch the pressure is the fourth difference of the gap, whose rounding grows
-    # like N^4: at K = 30 and H/a = 0.33 it reaches the distributed pressure on 65536 nodes
-    # (a 1.4 % load error if accepted); on 32768 nodes the answer still agrees with the
-    # semi-analytic solution to 1e-8
-    a, h, K = 0.3665, 0.12, 30.0
-    exact = solve_contact(a, h, K)
-    coarser = solve_contact(a, h, K, method="discrete", nodes=32768)
-    assert coarser.load_parameter == pytest.approx(exact.load_parameter, rel=1e-7)
-    with pytest.raises(ContactSolverError, match="32768 nodes or fewer"):
-        solve_contact(a, h, K, method="discrete", nodes=65536)
+    # like N^4 (16 times per doubling): on 32768 nodes it moves the distributed pressure by
+    # several per cent, on 65536 by more than its own size; the solver refuses both and names
+    # the finest grid whose pressure still agrees with the one on half as many nodes, where
+    # load and peak agree with the semi-analytic solution (discretisation error ~ N^-2)
+    exact = solve_contact(radius, ratio * radius, K, surface)
+    for nodes in (32768, 65536):
+        with pytest.raises(ContactSolverError, match="use 16384 nodes or fewer"):
+            solve_contact(radius, ratio * radius, K, surface, method="discrete", nodes=nodes)
+    safe = solve_contact(radius, ratio * radius, K, surface, method="discrete", nodes=16384)
+    assert safe.diagnostics["pressure_difference_to_coarser"] <= 0.01
+    assert safe.load_parameter == pytest.approx(exact.load_parameter, rel=1e-6)
+    assert safe.peak_pressure == pytest.approx(exact.peak_pressure, rel=1e-2)

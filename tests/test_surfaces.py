@@ -2,9 +2,10 @@
 
 References are independent of :mod:`tireshell.contact.surfaces`: Eq. (13) as printed, the drum
 crossing found by root-finding along the ray, sympy derivatives of the closed forms (and of a
-composite function for the Taylor arithmetic of :mod:`tireshell.contact.surfaces.jets`), brute-force ray
-marching (a point-in-solid test stepped along each ray, then bisection) for the cleats and
-measured profiles, and every ray against every segment for :mod:`tireshell.contact.surfaces.rays`.
+composite function for the Taylor arithmetic of :mod:`tireshell.contact.surfaces.jets`),
+brute-force ray marching (a point-in-solid test stepped along each ray, then bisection) for the
+cleats and measured profiles, and every ray against every segment for
+:mod:`tireshell.contact.surfaces.rays`.
 """
 
 from __future__ import annotations
@@ -19,9 +20,15 @@ import sympy as sp
 from scipy.optimize import brentq
 
 from tireshell.common.errors import ParameterError
-from tireshell.contact.surfaces.jets import jet_cos_sin, jet_div, jet_mul, jet_sqrt, jet_to_derivatives
-from tireshell.contact.surfaces.rays import ray_polyline_distance
 from tireshell.contact.surfaces import Cleat, Drum, FlatRoad, Profile, surface_point
+from tireshell.contact.surfaces.jets import (
+    jet_cos_sin,
+    jet_div,
+    jet_mul,
+    jet_sqrt,
+    jet_to_derivatives,
+)
+from tireshell.contact.surfaces.rays import ray_polyline_distance
 from tireshell.io.profiles import read_profile
 
 A, H = 0.35, 0.03

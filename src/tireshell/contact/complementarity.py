@@ -53,7 +53,7 @@ BoolArray = NDArray[np.bool_]
 #: Penetration tolerated, relative to the largest gap (the solves round at about 1e-16).
 GAP_TOLERANCE = 1e-13
 #: Multiple of the rounding estimate below which a negative force counts as zero.
-_NOISE_FACTOR = 8.0
+_NOISE_FACTOR = 2.0
 
 
 class LcpResult(NamedTuple):
@@ -67,6 +67,8 @@ class LcpResult(NamedTuple):
     """The band ``zeta`` [-]."""
     iterations: int
     """Solves on a face over all grids (NNLS: candidate sets tried)."""
+    coarser: LcpResult | None = None
+    """The solution on the grid of half as many nodes it started from (coarse to fine)."""
 
 
 def compliance_column(nodes: int, operator: BandOperator) -> FloatArray:

@@ -19,7 +19,7 @@ from numpy.typing import NDArray
 
 from .grid import grid, runs
 from .lcp import LcpResult, pressure_noise, solve_lcp
-from .solution import ContactProblem, ContactSolution, ContactSolverError, resultants
+from .solution import ContactProblem, ContactSolution, ContactSolverError, LineLoad, resultants
 from .zones import zone
 
 __all__ = ["solve_discrete", "solve_nested"]
@@ -28,8 +28,12 @@ FloatArray = NDArray[np.float64]
 
 #: Gap, relative to the largest gap, within which a node counts as touching for the zones.
 ZONE_GAP_TOLERANCE = 1e-12
-#: Largest rounding of the pressure, relative to the distributed pressure, that is accepted.
-NOISE_LIMIT = 0.5
+#: Largest rms difference of the distributed pressure from that on half as many nodes,
+#: relative to its peak, that is accepted.
+PRESSURE_AGREEMENT = 0.01
+_SAMPLED = 12  # nodes a zone needs for its pressure to be compared
+#: Grids of at most this many nodes are not checked against the coarser one.
+CHECKED_FROM = 4096
 
 
 def solve_nested(problem: ContactProblem, nodes: int) -> tuple[LcpResult, FloatArray]:
@@ -69,9 +73,41 @@ def solve_discrete(problem: ContactProblem, nodes: int) -> ContactSolution:
         With ``method="discrete"``.
     """
     result, g = solve_nested(problem, nodes)
-    force, w = result.force, result.gap
     theta = grid(nodes)
-    dtheta = 2.0 * np.pi / nodes
+    found = _zones(result, g, theta)
+    zones, line_loads, q_theta, q_vals = found
+    noise = pressure_noise(g, problem.operator) / (2.0 * np.pi / nodes)
+    agreement = 0.0
+    if result.coarser is not None and nodes > CHECKED_FROM:
+        agreement = _check_against_coarser(result, g, found)
+    finite = np.isfinite(result.gap)
+    return ContactSolution.build(
+        problem,
+        "discrete",
+        theta=theta,
+        zeta=result.deflection,
+        zones=zones,
+        line_loads=line_loads,
+        pressure_theta=np.concatenate(q_theta) if q_theta else np.zeros(0),
+        pressure=np.concatenate(q_vals) if q_vals else np.zeros(0),
+        loads=resultants(theta, result.force),
+        nodes=nodes,
+        diagnostics={
+            "iterations": float(result.iterations),
+            "min_gap": float(np.min(result.gap[finite])) if finite.any() else 0.0,
+            "pressure_noise": noise,
+            "pressure_difference_to_coarser": agreement,
+        },
+    )
+
+
+_Zones = tuple[list[tuple[float, float]], list[LineLoad], list[FloatArray], list[FloatArray]]
+
+
+def _zones(result: LcpResult, g: FloatArray, theta: FloatArray) -> _Zones:
+    """Zones, line loads and distributed pressure read off the nodal forces."""
+    force, w = result.force, result.gap
+    dtheta = 2.0 * np.pi / theta.size
     zones, line_loads, q_theta, q_vals = [], [], [], []
     # a zone is where the band touches the surface: loaded nodes, and nodes at zero gap whose
     # force rounded to zero (the contact set of the stiffness solve has a gap of exactly zero)
@@ -83,33 +119,53 @@ def solve_discrete(problem: ContactProblem, nodes: int) -> ContactSolution:
         line_loads.extend(loads)
         q_theta.append(pt)
         q_vals.append(pv)
-    finite = np.isfinite(w)
-    noise = pressure_noise(g, problem.operator) / dtheta
-    peak = max((float(np.max(v)) for v in q_vals if v.size), default=0.0)
-    if peak > 0.0 and noise > NOISE_LIMIT * peak:
-        # inside a zone the pressure is the fourth difference of the gap: its rounding, which
-        # grows like N^4, would decide the contact set rather than the physics
-        safe = nodes * (NOISE_LIMIT * peak / noise) ** 0.25
-        coarser = max(n for n in (2**k for k in range(6, 17)) if n <= max(safe, 64))
+    return zones, line_loads, q_theta, q_vals
+
+
+def _check_against_coarser(result: LcpResult, g: FloatArray, fine: _Zones) -> float:
+    """Refuse a fine solution whose distributed pressure the rounding of the gap decides.
+
+    Inside a zone the pressure is the fourth difference of the gap, whose rounding grows like
+    ``N^4``.  The pressure on half as many nodes (16 times less rounding) is the reference: on
+    each zone of both grids, the rms difference may not exceed :data:`PRESSURE_AGREEMENT` of
+    the reference's peak (on grids this fine the discretisation error between the two is far
+    smaller).  Returns that relative difference (0 without distributed pressure).
+    """
+    coarse = result.coarser
+    assert coarse is not None
+    nodes = g.size
+    reference = _zones(coarse, g[:: nodes // coarse.force.size], grid(coarse.force.size))
+    peak = max((float(np.max(v)) for v in reference[3] if v.size), default=0.0)
+    if peak <= 0.0:  # point contacts only: nothing distributed to compare
+        return 0.0
+    difference = 0.0
+    for theta, q in zip(fine[2], fine[3], strict=True):
+        for ref_theta, ref_q in zip(reference[2], reference[3], strict=True):
+            difference = max(difference, _rms_difference(theta, q, ref_theta, ref_q) / peak)
+    if difference > PRESSURE_AGREEMENT:
+        safe = coarse.force.size
+        while safe > CHECKED_FROM and difference * (safe / nodes) ** 4 > PRESSURE_AGREEMENT:
+            safe //= 2
         raise ContactSolverError(
-            f"on {nodes} nodes the rounding of the gap (about {noise:.3g} in the pressure) "
-            f"exceeds {NOISE_LIMIT:g} of the distributed pressure ({peak:.3g}): "
-            f"use {coarser} nodes or fewer"
+            f"on {nodes} nodes the distributed pressure differs from that on "
+            f"{coarse.force.size} nodes by {difference:.1e} of its peak (rms): the rounding of "
+            f"the gap, amplified by the fourth difference, decides it; use {safe} nodes or fewer"
         )
-    return ContactSolution.build(
-        problem,
-        "discrete",
-        theta=theta,
-        zeta=result.deflection,
-        zones=zones,
-        line_loads=line_loads,
-        pressure_theta=np.concatenate(q_theta) if q_theta else np.zeros(0),
-        pressure=np.concatenate(q_vals) if q_vals else np.zeros(0),
-        loads=resultants(theta, force),
-        nodes=nodes,
-        diagnostics={
-            "iterations": float(result.iterations),
-            "min_gap": float(np.min(w[finite])) if finite.any() else 0.0,
-            "pressure_noise": noise,
-        },
-    )
+    return difference
+
+
+def _rms_difference(
+    theta: FloatArray, q: FloatArray, ref_theta: FloatArray, ref_q: FloatArray
+) -> float:
+    """Rms of ``q`` against ``ref_q`` interpolated, where the two zones overlap (0 if not)."""
+    if theta.size < _SAMPLED or ref_theta.size < _SAMPLED:
+        return 0.0
+    centre = float(np.angle(np.mean(np.exp(1j * theta))))
+    t = np.angle(np.exp(1j * (theta - centre)))
+    rt = np.angle(np.exp(1j * (ref_theta - centre)))
+    order = np.argsort(rt)
+    rt, rq = rt[order], ref_q[order]
+    inside = (t > rt[3]) & (t < rt[-4])  # clear of the edges, where the line loads sit
+    if np.count_nonzero(inside) < _SAMPLED // 2:
+        return 0.0
+    return float(np.sqrt(np.mean((q[inside] - np.interp(t[inside], rt, rq)) ** 2)))

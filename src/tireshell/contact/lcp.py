@@ -125,7 +125,9 @@ def solve_lcp(g: FloatArray, operator: BandOperator, active: IntArray | None = N
         # the contact set of the coarser solution: loaded nodes and nodes at zero gap (a force
         # that rounds to zero must not open a hole in the start)
         touching = (result.force > 0.0) | (result.gap == 0.0)
+        previous = result._replace(coarser=None)
         result = _finish(g[:: g.size // fine], operator, _refine(touching, fine // coarse))
+        result = result._replace(coarser=previous)
         total += result.iterations
     return result._replace(iterations=total)
 
