@@ -39,7 +39,7 @@ References
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import cached_property
 from typing import Any
 
@@ -454,4 +454,4 @@ class BandOperator:
 
 
 def _perturbed(op: BandOperator, factor: float) -> BandOperator:
-    return BandOperator(op.K * factor)
+    return replace(op, K=op.K * factor)

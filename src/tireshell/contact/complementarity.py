@@ -26,11 +26,11 @@ from typing import NamedTuple
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.linalg import cholesky, solve_triangular
+from scipy.linalg import LinAlgError, cholesky, solve_triangular
 from scipy.optimize import nnls
 
 from ..band.operator import BandOperator
-from .face import band_on_contact_set
+from .face import band_on_contact_set, compliance_block, compliance_column
 from .solution import ContactSolverError
 
 __all__ = [
@@ -69,32 +69,6 @@ class LcpResult(NamedTuple):
     """Solves on a face over all grids (NNLS: candidate sets tried)."""
     coarser: LcpResult | None = None
     """The solution on the grid of half as many nodes it started from (coarse to fine)."""
-
-
-def compliance_column(nodes: int, operator: BandOperator) -> FloatArray:
-    """First column of the circulant compliance ``C = L_h^{-1}/h`` (deflection per force).
-
-    Parameters
-    ----------
-    nodes : int
-        Grid size ``N``.
-    operator : BandOperator
-        The band operator.
-
-    Returns
-    -------
-    ndarray
-        ``C[:, 0]`` [-].
-
-    Examples
-    --------
-    >>> column = compliance_column(64, BandOperator(336.0))
-    >>> bool(column[0] == column.max())
-    True
-    """
-    unit = np.zeros(nodes)
-    unit[0] = nodes / (2.0 * np.pi)  # a unit force is a pressure 1/h on one node
-    return operator.fd_solve(unit)
 
 
 def pressure_noise(g: FloatArray, operator: BandOperator) -> float:
@@ -221,9 +195,15 @@ def nnls_forces(compliance: FloatArray, gap: FloatArray) -> FloatArray:
     ndarray
         The non-negative forces [-].
     """
-    r = cholesky(compliance)
-    rhs = solve_triangular(r, gap, trans="T")
-    forces, _ = nnls(r, rhs, maxiter=50 * gap.size)
+    try:
+        r = cholesky(compliance)
+        rhs = solve_triangular(r, gap, trans="T")
+        forces, _ = nnls(r, rhs, maxiter=50 * gap.size)
+    except (LinAlgError, RuntimeError) as exc:  # not positive definite, or NNLS out of steps
+        raise ContactSolverError(
+            f"the dense solve on {gap.size} candidate nodes failed ({exc}): the compliance "
+            "block is too badly conditioned on this grid; try a coarser one"
+        ) from exc
     return forces
 
 
@@ -257,9 +237,7 @@ def solve_lcp_nnls(g: FloatArray, operator: BandOperator) -> LcpResult:
     candidates = np.flatnonzero(finite & (g > -reach))
     for attempt in range(1, 6):
         force = np.zeros(nodes)
-        force[candidates] = nnls_forces(
-            column[(candidates[:, None] - candidates[None, :]) % nodes], g[candidates]
-        )
+        force[candidates] = nnls_forces(compliance_block(column, candidates), g[candidates])
         zeta = operator.fd_solve(force / h)
         w = zeta - g
         outside = finite & (w < -GAP_TOLERANCE * reach)

@@ -19,13 +19,19 @@ from __future__ import annotations
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.linalg import cho_factor, cho_solve, get_lapack_funcs
+from scipy.linalg import LinAlgError, cho_factor, cho_solve, get_lapack_funcs
 
 from ..band.operator import BandOperator, periodic_convolve
 from .grid import runs
 from .solution import ContactSolverError
 
-__all__ = ["DENSE_FACE", "band_on_contact_set", "candidate_compliance"]
+__all__ = [
+    "DENSE_FACE",
+    "band_on_contact_set",
+    "candidate_compliance",
+    "compliance_block",
+    "compliance_column",
+]
 
 #: Contact sets of at most this many nodes are solved densely in the compliance form (faster
 #: there; the banded system of moments, accurate on any grid, takes the larger ones).
@@ -77,6 +83,56 @@ def band_on_contact_set(
     return face.moments_and_pressure(x)
 
 
+def compliance_column(nodes: int, operator: BandOperator) -> FloatArray:
+    """First column of the circulant compliance ``C = L_h^{-1}/h`` (deflection per force).
+
+    Parameters
+    ----------
+    nodes : int
+        Grid size ``N``.
+    operator : BandOperator
+        The band operator.
+
+    Returns
+    -------
+    ndarray
+        ``C[:, 0]`` [-].
+
+    Examples
+    --------
+    >>> column = compliance_column(64, BandOperator(336.0))
+    >>> bool(column[0] == column.max())
+    True
+    """
+    unit = np.zeros(nodes)
+    unit[0] = nodes / (2.0 * np.pi)  # a unit force is a pressure 1/h on one node
+    return operator.fd_solve(unit)
+
+
+def compliance_block(column: FloatArray, nodes_at: IntArray) -> FloatArray:
+    """The block ``C[i, j]``, ``i, j`` in ``nodes_at``, of the circulant compliance.
+
+    Parameters
+    ----------
+    column : ndarray
+        Its first column, :func:`compliance_column` [-].
+    nodes_at : ndarray of int
+        Node indices.
+
+    Returns
+    -------
+    ndarray
+        The symmetric block, ``column[(i - j) mod N]`` [-].
+
+    Examples
+    --------
+    >>> block = compliance_block(compliance_column(64, BandOperator(336.0)), np.array([0, 63]))
+    >>> bool(block[0, 1] == block[1, 0] and block[0, 0] == block[1, 1])
+    True
+    """
+    return column[np.subtract.outer(nodes_at, nodes_at) % column.size]
+
+
 def _dense_face(
     active: BoolArray, g: FloatArray, operator: BandOperator
 ) -> tuple[FloatArray, FloatArray]:
@@ -88,12 +144,13 @@ def _dense_face(
     """
     nodes = g.size
     h = 2.0 * np.pi / nodes
-    unit = np.zeros(nodes)
-    unit[0] = 1.0 / h  # the pressure of a unit force on one node
-    column = operator.fd_solve(unit)
     idx = np.flatnonzero(active)
     force = np.zeros(nodes)
-    force[idx] = cho_solve(cho_factor(column[(idx[:, None] - idx[None, :]) % nodes]), g[idx])
+    try:
+        factor = cho_factor(compliance_block(compliance_column(nodes, operator), idx))
+    except LinAlgError as exc:  # rounding made the small block indefinite
+        raise ContactSolverError(f"the dense face on {idx.size} nodes failed: {exc}") from exc
+    force[idx] = cho_solve(factor, g[idx])
     q = force / h
     zeta = operator.fd_solve(q)
     zeta[idx] = g[idx]  # on the surface by definition (the solve matches it to rounding)

@@ -21,8 +21,6 @@ FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.intp]
 BoolArray = NDArray[np.bool_]
 
-_BLOCK_CHANCES = 3
-
 
 class UnsettledError(ContactSolverError):
     """Pivoting did not settle; carries its best contact set and the nodes wrong there."""
@@ -37,8 +35,10 @@ def pivot(g: FloatArray, operator: BandOperator, start: BoolArray, steps: int) -
     """Block principal pivoting from the contact set ``start``.
 
     The infeasible nodes change side together, those with a negative force first (they leave;
-    the penetrated ones enter at the next step), while their number keeps falling; after three
-    steps without progress one node changes side (Murty's rule).
+    the penetrated ones enter at the next step).  Only a few steps are taken from a good start
+    (the coarser grid's answer); a start that does not settle in them is handed on, with the
+    contact set that had the fewest wrong nodes, to the windowed solve
+    (:mod:`tireshell.contact.window`), so no anti-cycling rule is needed here.
 
     Parameters
     ----------
@@ -66,7 +66,7 @@ def pivot(g: FloatArray, operator: BandOperator, start: BoolArray, steps: int) -
         return empty
     finite = np.isfinite(g)
     in_set = start & finite
-    best, chances = g.size + 1, _BLOCK_CHANCES
+    best = g.size + 1
     best_set, best_wrong = in_set.copy(), np.zeros_like(in_set)
     for iteration in range(1, steps + 1):
         if not in_set.any():
@@ -77,13 +77,7 @@ def pivot(g: FloatArray, operator: BandOperator, start: BoolArray, steps: int) -
         if count == 0:
             return result_of(check, iteration)
         if count < best:
-            best, chances = count, _BLOCK_CHANCES
-            best_set, best_wrong = in_set.copy(), wrong
-        elif chances > 0:
-            chances -= 1
-        else:
-            in_set[np.flatnonzero(wrong)[-1]] ^= True
-            continue
+            best, best_set, best_wrong = count, in_set.copy(), wrong
         # drop the nodes pulling on the band first: a negative force drags the band into the
         # surface elsewhere, and letting those nodes in at the same step overshoots
         if check.leave.any():

@@ -11,7 +11,8 @@ forms:
   distributed pressure ``q = L[g]``; outside it is free (``L[zeta] = 0``), given in closed form by
   :meth:`~tireshell.band.operator.BandOperator.arc_basis`.  At the edge ``zeta``, ``zeta'`` and
   ``zeta''`` are continuous (no concentrated moment), which fixes the two free constants and
-  ``beta``; the jump of ``zeta'''`` is the edge line load ``P = zeta'''(beta+) - g'''(beta)``.
+  ``beta``; the jump of ``zeta'''`` is the edge line load ``P = c4 (zeta'''(beta+) - g'''(beta))``
+  (``c4`` the coefficient of ``zeta''''`` in the operator, 1 in Eq. 12).
 
 Every solution is checked against the contact conditions (``P >= 0``, ``q >= 0``, ``zeta >= g``)
 before it is returned.
@@ -164,7 +165,9 @@ def _band(
 
 def _patch(problem: ContactProblem, theta: FloatArray, beta: float) -> ContactSolution:
     g, c, length = _matched_arc(problem, np.asarray(beta))
-    edge_load = float(_free_derivative(problem, c, length, 0.0, 3)) - float(g[3])
+    # the line load is the jump of the highest-order term: c4 times the jump of zeta'''
+    lead = float(problem.operator.derivative_coefficients[-1])
+    edge_load = lead * (float(_free_derivative(problem, c, length, 0.0, 3)) - float(g[3]))
     q_theta = np.linspace(-beta, beta, _PRESSURE_POINTS)
     q = holding_pressure(problem, q_theta)
     x, w = _QUADRATURE

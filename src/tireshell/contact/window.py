@@ -17,12 +17,11 @@ from ..band.operator import BandOperator
 from .complementarity import (
     LcpResult,
     check_contact_set,
-    compliance_column,
     empty_result,
     nnls_forces,
     result_of,
 )
-from .face import candidate_compliance
+from .face import candidate_compliance, compliance_block, compliance_column
 from .grid import runs
 from .solution import ContactSolverError
 
@@ -124,6 +123,6 @@ def _window_forces(
     else:
         column = compliance_column(nodes, operator)
         free_band = np.zeros(candidates.size)
-        compliance = column[(candidates[:, None] - candidates[None, :]) % nodes]
+        compliance = compliance_block(column, candidates)
     compliance = 0.5 * (compliance + compliance.T)
     return nnls_forces(compliance, g[candidates] - free_band)

@@ -222,6 +222,7 @@ def solve_quintic(rhs: FloatArray, q: list[Any]) -> FloatArray:
     >>> round(float(solve_quintic(np.array([3.0]), [0.0, 1.0, 1.0])[0]), 12)  # v + v^2 = 3
     1.302775637732
     """
+    _check_positive_coefficients(rhs, q)
     degree = len(q) - 1
     top = q[degree]
     v = np.minimum(rhs / q[1], np.power(rhs / top, 1.0 / degree))  # type: ignore[operator]
@@ -242,3 +243,14 @@ def solve_quintic(rhs: FloatArray, q: list[Any]) -> FloatArray:
         if not np.max(value, initial=0.0) > tolerance:
             return v
     raise RuntimeError("Eq. (16) Newton iteration did not converge; please report this input")
+
+
+def _check_positive_coefficients(rhs: FloatArray, q: list[Any]) -> None:
+    """The start and the monotone descent need ``rhs > 0`` and every ``q[j] > 0``."""
+    if len(q) < 2:
+        raise ParameterError("q", q, "coefficients q[0..d] with degree d >= 1")
+    for name, value in [("rhs", rhs)] + [(f"q[{j}]", c) for j, c in enumerate(q) if j]:
+        bad = ~(np.asarray(value) > 0.0)  # also catches NaN
+        if np.any(bad):
+            shown = float(np.asarray(value)[bad].flat[0]) if np.ndim(value) else float(value)
+            raise ParameterError(name, shown, "> 0")
