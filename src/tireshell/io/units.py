@@ -28,7 +28,7 @@ KINDS: dict[str, tuple[str, str]] = {
     "pressure": ("[mass] / [length] / [time] ** 2", "24psi, 165kPa or 1.65e5Pa"),
     "force": ("[length] * [mass] / [time] ** 2", "1200lbf, 5.3kN or 5300N"),
     "stiffness": ("[mass] / [time] ** 2", "1500lbf/in or 260kN/m"),
-    "dimensionless": ("", "0.06 or 6%"),
+    "dimensionless": ("", "336, 0.06 or 6%"),
 }
 
 
@@ -93,7 +93,9 @@ def _parse(text: str, dimensionality: str, name: str, example: str) -> float:
     except ValueError:
         pass
     ureg = registry()
-    quantity = _quantity(lambda: ureg.Quantity(text), name, text, example)
+    # a dimensionless number needs no unit; the others need one of the right kind
+    wanted = "a number" if not dimensionality else "a number with a known unit"
+    quantity = _quantity(lambda: ureg.Quantity(text), name, text, f"{wanted}, such as {example}")
     if not isinstance(quantity, ureg.Quantity):
         return float(quantity)
     if not _has_dimensionality(quantity, dimensionality):
@@ -101,13 +103,13 @@ def _parse(text: str, dimensionality: str, name: str, example: str) -> float:
     return float(quantity.to_base_units().magnitude)
 
 
-def _quantity(make: Any, name: str, text: str, example: str) -> Any:
+def _quantity(make: Any, name: str, text: str, valid: str) -> Any:
     import pint
 
     try:
         return make()
     except (pint.errors.PintError, ValueError, SyntaxError, TypeError, AttributeError):
-        raise ParameterError(name, text, f"a number with a known unit, such as {example}") from None
+        raise ParameterError(name, text, valid) from None
 
 
 def _has_dimensionality(quantity: Any, dimensionality: str) -> bool:
@@ -178,7 +180,8 @@ def si_factor(unit: str, kind: str | None, name: str) -> float:
     if text in ("", "-", "1"):
         text = "dimensionless"
     example = KINDS[kind][1] if kind else "in, mm, psi or kPa"
-    quantity = _quantity(lambda: ureg.Quantity(1.0, ureg.Unit(text)), name, unit, example)
+    valid = f"a known unit, such as {example}"
+    quantity = _quantity(lambda: ureg.Quantity(1.0, ureg.Unit(text)), name, unit, valid)
     if kind is not None and not _has_dimensionality(quantity, _check_kind(kind)):
         raise ParameterError(name, unit, f"a unit of {kind}, such as {example}")
     return float(quantity.to_base_units().magnitude)
