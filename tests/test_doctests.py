@@ -66,6 +66,66 @@ def test_every_public_function_documents_parameters_and_returns() -> None:
     assert missing == []
 
 
+#: Classes whose methods are documented in a change of their own; remove an entry once its
+#: methods have their numpydoc sections.
+DOCUMENTED_ELSEWHERE = {"tireshell.band.operator.BandOperator"}
+
+#: Methods that override ``argparse.ArgumentParser`` methods keep argparse's documentation.
+ARGPARSE_OVERRIDES = {
+    f"tireshell.cli.options.Parser.{m}"
+    for m in ("add_argument", "add_mutually_exclusive_group", "error")
+}
+
+
+def _public_methods() -> list[tuple[str, object]]:
+    """Public functions, classmethods and staticmethods (not properties) of every class in a
+    module's ``__all__`` and defined there, inherited ones included; methods inherited from
+    outside tireshell (argparse, builtins) are theirs to document."""
+    found = []
+    for name in MODULES:
+        module = importlib.import_module(name)
+        for attr in module.__all__:
+            cls = getattr(module, attr)
+            qualified_class = f"{name}.{attr}"
+            if not inspect.isclass(cls) or cls.__module__ != name:
+                continue
+            if qualified_class in DOCUMENTED_ELSEWHERE:
+                continue
+            for member in dir(cls):
+                if member.startswith("_"):
+                    continue
+                raw = inspect.getattr_static(cls, member)
+                if isinstance(raw, classmethod | staticmethod):
+                    function = raw.__func__
+                elif inspect.isfunction(raw):
+                    function = raw
+                else:
+                    continue  # properties, data, descriptors of builtin bases
+                if not function.__module__.startswith("tireshell."):
+                    continue
+                qualified = f"{qualified_class}.{member}"
+                if qualified not in ARGPARSE_OVERRIDES:
+                    found.append((qualified, getattr(cls, member)))
+    return found
+
+
+def test_every_public_method_documents_parameters_and_returns() -> None:
+    """As for the functions; ``inspect.getdoc``, so an override may inherit its docstring."""
+    methods = _public_methods()
+    assert len(methods) > 50  # the walk finds the methods
+    missing = []
+    for qualified, method in methods:
+        doc = inspect.getdoc(method) or ""
+        signature = inspect.signature(method)  # type: ignore[arg-type]
+        arguments = [p for p in signature.parameters if p not in ("self", "cls")]
+        if arguments and "Parameters\n---" not in doc:
+            missing.append(f"{qualified}: Parameters")
+        returns = "Returns\n---" in doc or "Yields\n---" in doc
+        if signature.return_annotation not in ("None", None) and not returns:
+            missing.append(f"{qualified}: Returns")
+    assert missing == []
+
+
 def test_everything_listed_in_all_exists() -> None:
     for name in MODULES:
         module = importlib.import_module(name)

@@ -98,7 +98,29 @@ class BandFields:
     @classmethod
     def from_samples(cls, zeta: ArrayLike, psi: ArrayLike | None = None) -> BandFields:
         """Fields from samples of ``zeta`` and ``psi`` (default: ``psi`` with ``psi' = zeta``
-        up to its mean, the inextensional band of Eq. 7a, which needs a zero-mean ``zeta``)."""
+        up to its mean, the inextensional band of Eq. 7a, which needs a zero-mean ``zeta``).
+
+        Parameters
+        ----------
+        zeta : array_like
+            Samples of ``zeta = w/a`` [-], positive inward, at ``theta_j = 2 pi j / n``,
+            ``j = 0..n-1`` (last axis).
+        psi : array_like, optional
+            Samples of ``psi = phi - theta`` [-] at the same points, the shape of ``zeta``;
+            default the zero-mean inextensional ``psi`` (``psi' = zeta``, Eq. 7a).
+
+        Returns
+        -------
+        BandFields
+            ``zeta``, ``psi`` and their first and second spectral ``theta``-derivatives
+            (``z1, z2, p1, p2``) [-].
+
+        Raises
+        ------
+        ParameterError
+            If ``psi`` does not have the shape of ``zeta``, or ``psi`` is not given and
+            ``zeta`` does not have zero mean.
+        """
         z = as_float_array("zeta", zeta)
         if psi is None:
             psi = _inextensional_psi(z)
@@ -109,12 +131,24 @@ class BandFields:
         return cls(z, p, d(z, 1), d(z, 2), d(p, 1), d(p, 2))
 
     def bending(self) -> FloatArray:
-        """``zeta'''' + 2 zeta'' + zeta``, the ring bending operator."""
+        """``zeta'''' + 2 zeta'' + zeta``, the ring bending operator.
+
+        Returns
+        -------
+        ndarray
+            ``zeta'''' + 2 zeta'' + zeta`` at the grid points, with spectral derivatives [-].
+        """
         # the band operator with no foundation
         return BandOperator(0.0).apply(self.zeta)
 
     def membrane_strain(self) -> FloatArray:
-        """Circumferential strain ``epsilon_phi = psi' - zeta``, Eq. (7a)."""
+        """Circumferential strain ``epsilon_phi = psi' - zeta``, Eq. (7a).
+
+        Returns
+        -------
+        ndarray
+            ``psi' - zeta`` at the grid points [-]; zero for an inextensional band.
+        """
         return self.p1 - self.zeta
 
 

@@ -116,6 +116,26 @@ class BandParameters:
         """Parameters for the dimensionless problems, fixed by ``K`` alone (Eq. 12).
 
         Dimensional properties other than ``foundation_modulus`` may be added as keywords.
+
+        Parameters
+        ----------
+        K : float
+            Foundation ratio ``K = kbar/alpha^2`` (Eq. 17) [-], > 0.
+        **dimensions : float
+            Any of ``radius`` [m], ``width`` [m], ``thickness`` [m], ``modulus`` [Pa],
+            ``density`` [kg/m^3] and ``damping`` [Pa s], as in the constructor; the
+            foundation modulus is then implied by ``K``
+            (:attr:`implied_foundation_modulus`).
+
+        Returns
+        -------
+        BandParameters
+            With ``K_given = K``.
+
+        Raises
+        ------
+        ParameterError
+            If ``K`` or a dimension is out of range, or ``foundation_modulus`` is given.
         """
         return cls(K_given=K, **dimensions)
 
@@ -192,6 +212,22 @@ class BandParameters:
         return BandOperator(self.K)
 
     def pbar(self, pressure: ArrayLike) -> float | FloatArray:
-        """``pbar = p a/(E h)``, Eq. (11) [-], for a pressure [Pa] (positive inward)."""
+        """``pbar = p a/(E h)``, Eq. (11) [-], for a pressure [Pa] (positive inward).
+
+        Parameters
+        ----------
+        pressure : array_like
+            Pressure ``p`` [Pa], positive inward; either sign.
+
+        Returns
+        -------
+        float or ndarray
+            ``pbar`` [-], shaped like ``pressure``.
+
+        Raises
+        ------
+        ParameterError
+            If the band's ``radius``, ``thickness`` or ``modulus`` is not given.
+        """
         a, h, e = self._need("radius", "thickness", "modulus")
         return pbar(a, h, e, pressure)

@@ -46,7 +46,15 @@ class Output:
     notes: list[str] = field(default_factory=list)
 
     def text(self) -> str:
-        """The human summary."""
+        """The human summary.
+
+        Returns
+        -------
+        str
+            The title, then one line per row (a :class:`Row` whose key is missing from the
+            payload or None is skipped) with values in engineering units
+            (:func:`format_value`), then the notes; lines joined by newlines.
+        """
         labelled = [r for r in self.rows if not isinstance(r, str)]
         width = max((len(r.label) for r in labelled), default=0)
         lines = [self.title]

@@ -45,7 +45,18 @@ class ParameterError(ValueError):
         super().__init__(f"{label} = {describe(value)} is invalid: must be {valid}")
 
     def renamed(self, name: str) -> ParameterError:
-        """The same error for a parameter called ``name`` (e.g. the command-line option)."""
+        """The same error for a parameter called ``name`` (e.g. the command-line option).
+
+        Parameters
+        ----------
+        name : str
+            The new name of the parameter (``"--radius"``).
+
+        Returns
+        -------
+        ParameterError
+            A new error with this name and the same value, valid range and location.
+        """
         return ParameterError(name, self.value, self.valid, self.where)
 
 

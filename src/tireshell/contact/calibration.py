@@ -207,7 +207,14 @@ class LoadScaleFit:
     rms_residual: float
 
     def to_dict(self) -> dict[str, object]:
-        """SI JSON of the fit (unit-suffixed keys)."""
+        """SI JSON of the fit (unit-suffixed keys).
+
+        Returns
+        -------
+        dict
+            ``K`` and ``K_stderr`` [-], ``load_scale_N`` and ``load_scale_stderr_N`` [N],
+            ``rms_residual_N`` [N].
+        """
         return {
             "K": self.K,
             "K_stderr": self.K_stderr,
@@ -218,12 +225,38 @@ class LoadScaleFit:
 
     def modulus_thickness_cubed(self, radius: float, width: float) -> float:
         """``E h^3`` [N m] of the band implied by the load scale (12 times the bending stiffness
-        per unit width)."""
+        per unit width).
+
+        Parameters
+        ----------
+        radius : float
+            Band radius ``a`` [m], > 0.
+        width : float
+            Band width ``b`` [m], > 0.
+
+        Returns
+        -------
+        float
+            ``E h^3 = 12 a^2 S / b`` [N m] (Young's modulus [Pa] times thickness cubed [m^3]).
+        """
         b = float(check_positive("width", width))
         return 12.0 * float(check_positive("radius", radius)) ** 2 * self.load_scale / b
 
     def foundation_modulus(self, radius: float, width: float) -> float:
-        """``k = K E h^3/(12 a^3)`` [Pa] implied (Eq. 17)."""
+        """``k = K E h^3/(12 a^3)`` [Pa] implied (Eq. 17).
+
+        Parameters
+        ----------
+        radius : float
+            Band radius ``a`` [m], > 0.
+        width : float
+            Band width ``b`` [m], > 0.
+
+        Returns
+        -------
+        float
+            Foundation modulus ``k = K S/(a b)`` [Pa] (pressure per unit ``zeta = w/a``).
+        """
         b = float(check_positive("width", width))
         return self.K * self.load_scale / (float(check_positive("radius", radius)) * b)
 

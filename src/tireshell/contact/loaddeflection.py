@@ -63,11 +63,33 @@ class LoadDeflectionCurve:
     K: float
 
     def load(self, load_scale: float) -> FloatArray:
-        """Vertical force [N] for the load scale ``b E h^3/(12 a^2)`` [N]."""
+        """Vertical force [N] for the load scale ``b E h^3/(12 a^2)`` [N].
+
+        Parameters
+        ----------
+        load_scale : float
+            Load scale ``S = b E h^3/(12 a^2)`` [N], > 0.
+
+        Returns
+        -------
+        ndarray
+            Vertical load ``W = S F`` on the axle [N] at each deflection.
+        """
         return self.load_parameter * float(check_positive("load_scale", load_scale))
 
     def stiffness(self, load_scale: float) -> FloatArray:
-        """Vertical stiffness ``dW/dH`` [N/m]."""
+        """Vertical stiffness ``dW/dH`` [N/m].
+
+        Parameters
+        ----------
+        load_scale : float
+            Load scale ``S = b E h^3/(12 a^2)`` [N], > 0.
+
+        Returns
+        -------
+        ndarray
+            ``S dF/dH`` [N/m] at each deflection; NaN for a curve of one point.
+        """
         return self.stiffness_parameter * float(check_positive("load_scale", load_scale))
 
     def to_dict(self, load_scale: float | None = None) -> dict[str, object]:
@@ -77,6 +99,14 @@ class LoadDeflectionCurve:
         ----------
         load_scale : float, optional
             ``b E h^3/(12 a^2)`` [N]; adds the loads and stiffnesses in newtons.
+
+        Returns
+        -------
+        dict
+            ``radius_m``, ``K``, ``points``, the lists ``deflection_m``, ``load_parameter``
+            [-], ``stiffness_parameter_per_m`` [1/m], ``patch_length_m``, ``regime``; and
+            ``load_scale_N``, ``load_N``, ``stiffness_N_per_m`` (None without
+            ``load_scale``).
         """
 
         def finite(values: FloatArray) -> list[float | None]:

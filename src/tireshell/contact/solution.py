@@ -84,11 +84,37 @@ class ContactProblem:
         return float(self.operator.K)
 
     def gap(self, theta: FloatArray) -> FloatArray:
-        """Gap function ``g(theta)`` of the surface [-] (``-inf`` where it is out of reach)."""
+        """Gap function ``g(theta)`` of the surface [-] (``-inf`` where it is out of reach).
+
+        Parameters
+        ----------
+        theta : ndarray
+            Ray angles from the downward vertical through the axle (the centre of the contact
+            patch on the level road), positive forward [rad].
+
+        Returns
+        -------
+        ndarray
+            ``g = 1 - s/a`` [-], shaped like ``theta``: the least ``zeta = w/a`` the band can
+            have there (:meth:`Surface.gap_values`, without checks).
+        """
         return self.surface.gap_values(self.radius, self.deflection, theta)
 
     def road_position(self, theta: FloatArray) -> FloatArray:
-        """Road position ``x`` [m] where the rays at ``theta`` meet the surface."""
+        """Road position ``x`` [m] where the rays at ``theta`` meet the surface.
+
+        Parameters
+        ----------
+        theta : ndarray
+            Ray angles from the downward vertical through the axle (the centre of the contact
+            patch on the level road), positive forward [rad].
+
+        Returns
+        -------
+        ndarray
+            Position along the road from below the axle, positive forward [m], shaped like
+            ``theta``; not finite where a ray misses the surface.
+        """
         return surface_point(self.surface, self.radius, self.deflection, theta)[0]
 
 
@@ -162,6 +188,36 @@ class ContactSolution:
 
         ``loads`` are the vertical and horizontal resultants when the solver has them (the sum
         of its nodal forces); otherwise they are integrated from the pressure and line loads.
+
+        Parameters
+        ----------
+        problem : ContactProblem
+            What was solved.
+        method : str
+            ``"exact"``, ``"discrete"`` or ``"report"``.
+        theta, zeta : ndarray
+            The deformed band on the whole circumference: angles [rad] and ``zeta = w/a``
+            [-], positive inward.
+        zones : list of (float, float)
+            Contact zones as ``(start, end)`` angles [rad], in any order; ``start == end``
+            for a point contact.  Default none.
+        line_loads : list of LineLoad
+            Concentrated line loads ``P`` [-] (zone edges, point contacts), in any order.
+        pressure_theta, pressure : ndarray, optional
+            Distributed pressure ``q = pbar/alpha^2`` [-], positive inward, at angles [rad]
+            inside the zones (line loads excluded); default none.
+        loads : (float, float), optional
+            Vertical load ``F`` and horizontal force (positive forward) [-], if the solver
+            has them; default integrated (trapezoidal rule) from the pressure plus the line
+            loads.
+        **extra
+            Further fields of :class:`ContactSolution` (``nodes``, ``solve_seconds``,
+            ``diagnostics``, ``note``).
+
+        Returns
+        -------
+        ContactSolution
+            Zones and line loads sorted by angle, the regime derived from the zones.
         """
         order = sorted(range(len(zones)), key=lambda i: zones[i][0])
         ordered = [(float(zones[i][0]), float(zones[i][1])) for i in order]
@@ -186,7 +242,20 @@ class ContactSolution:
         )
 
     def replaced(self, **changes: Any) -> ContactSolution:
-        """A copy with some fields changed (timing, notes)."""
+        """A copy with some fields changed (timing, notes).
+
+        Parameters
+        ----------
+        **changes
+            New values of fields of :class:`ContactSolution`, by name (``solve_seconds``
+            [s], ``note``, ...).
+
+        Returns
+        -------
+        ContactSolution
+            A new solution; this one is unchanged.  Derived fields (regime, loads) are not
+            recomputed.
+        """
         return replace(self, **changes)
 
     # ------------------------------------------------------------------ the problem
@@ -254,7 +323,18 @@ class ContactSolution:
         return float(np.max(self.pressure)) if self.pressure.size else 0.0
 
     def load(self, load_scale: float) -> float:
-        """Vertical force [N] for ``load_scale = b E h^3/(12 a^2)`` [N]."""
+        """Vertical force [N] for ``load_scale = b E h^3/(12 a^2)`` [N].
+
+        Parameters
+        ----------
+        load_scale : float
+            Load scale ``S = b E h^3/(12 a^2)`` [N].
+
+        Returns
+        -------
+        float
+            Vertical load ``W = S F`` on the axle [N].
+        """
         return self.load_parameter * load_scale
 
     def to_dict(self, load_scale: float | None = None) -> dict[str, Any]:
@@ -264,6 +344,18 @@ class ContactSolution:
         ----------
         load_scale : float, optional
             ``b E h^3/(12 a^2)`` [N]; adds the forces in newtons.
+
+        Returns
+        -------
+        dict
+            The problem (``radius_m``, ``deflection_m``, ``K``), ``method``, ``regime``, the
+            zones as angles [rad] and road positions [m], ``half_angle_rad`` (None for
+            several zones), ``patch_length_m`` and ``geometric_length_m``, the dimensionless
+            loads and peak pressure [-] (``edge_line_load_parameter`` None unless a single
+            patch has two equal edge loads; ``point_load_parameter`` None unless a point
+            contact), the ``line_loads`` (angle [rad], ``P`` [-], road position [m]),
+            ``load_scale_N``, ``load_N`` and ``horizontal_load_N`` (None without
+            ``load_scale``), ``nodes`` and ``solve_seconds``.
         """
         x_loads = (
             self.problem.road_position(np.array([p.theta for p in self.line_loads]))

@@ -187,7 +187,13 @@ class KFit:
     n_points: int
 
     def to_dict(self) -> dict[str, object]:
-        """SI JSON of the fit (unit-suffixed keys)."""
+        """SI JSON of the fit (unit-suffixed keys).
+
+        Returns
+        -------
+        dict
+            ``K`` and ``K_stderr`` [-], ``rms_residual_m`` [m] and ``n_points``.
+        """
         return {
             "K": self.K,
             "K_stderr": self.K_stderr,

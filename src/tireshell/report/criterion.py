@@ -237,6 +237,11 @@ class PatchEnd:
         ----------
         radius : array_like
             Band radius ``a`` [m].
+
+        Returns
+        -------
+        float or ndarray
+            Patch length ``L`` on the road [m]; 0 where ``has_patch`` is False.
         """
         a = check_positive("radius", radius)
         c0 = 1.0 - np.asarray(self.deflection_ratio)
@@ -249,12 +254,32 @@ class PatchEnd:
         ----------
         radius : array_like
             Band radius ``a`` [m].
+
+        Returns
+        -------
+        float or ndarray
+            Length of the chord the level road cuts from the undeformed circle [m].
         """
         a = check_positive("radius", radius)
         return scalar_or_array(2.0 * a * np.sin(np.asarray(self.theta0)))
 
     def to_dict(self, radius: float) -> dict[str, object]:
-        """SI JSON of the solution for a band of ``radius`` [m] (unit-suffixed keys)."""
+        """SI JSON of the solution for a band of ``radius`` [m] (unit-suffixed keys).
+
+        For a scalar solution (one deflection ratio and one ``K``).
+
+        Parameters
+        ----------
+        radius : float
+            Band radius ``a`` [m], > 0.
+
+        Returns
+        -------
+        dict
+            ``radius_m``, ``deflection_m``, ``K``, ``theta0_rad``, ``half_angle_rad``,
+            ``patch_length_m``, ``geometric_length_m``, ``has_patch`` and
+            ``min_deflection_m`` (the threshold deflection ``7 a/(K + 8)``).
+        """
         a = float(check_positive("radius", radius))
         return {
             "radius_m": a,

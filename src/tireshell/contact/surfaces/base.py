@@ -59,10 +59,50 @@ class Surface(ABC):
 
     @abstractmethod
     def distance(self, radius: float, deflection: float, theta: FloatArray) -> FloatArray:
-        """Distance ``s`` [m] from the axle to the surface along each ray; ``inf`` if missed."""
+        """Distance ``s`` [m] from the axle to the surface along each ray; ``inf`` if missed.
+
+        Parameters
+        ----------
+        radius : float
+            Band radius ``a`` [m].
+        deflection : float
+            Deflection ``H`` against the level road [m]; the level road is ``a - H`` below the
+            axle.
+        theta : ndarray
+            Ray angles from the downward vertical through the axle (the centre of the contact
+            patch on the level road), positive forward [rad].
+
+        Returns
+        -------
+        ndarray
+            Distance ``s`` from the axle to the nearest point of the surface along each ray
+            [m], shaped like ``theta``; ``inf`` where the ray misses the surface.
+        """
 
     def gap(self, radius: float, deflection: float, theta: ArrayLike) -> FloatArray:
         """Gap function ``g = 1 - s/a`` [-]; ``-inf`` where the ray misses the surface.
+
+        Parameters
+        ----------
+        radius : float
+            Band radius ``a`` [m], > 0.
+        deflection : float
+            Deflection ``H`` against the level road [m], ``0 <= H < a``.
+        theta : array_like
+            Ray angles from the downward vertical through the axle (the centre of the contact
+            patch on the level road), positive forward [rad].
+
+        Returns
+        -------
+        ndarray
+            ``g(theta) = 1 - s(theta)/a`` [-], shaped like ``theta``: the least ``zeta = w/a``
+            the band can have there (positive inward); ``-inf`` where the ray misses.
+
+        Raises
+        ------
+        ParameterError
+            If ``radius`` or ``deflection`` is out of range, or the surface does not fit the
+            tire (:meth:`validate`).
 
         Examples
         --------
@@ -75,11 +115,44 @@ class Surface(ABC):
         return self.gap_values(a, h, as_float_array("theta", theta))
 
     def gap_values(self, radius: float, deflection: float, theta: FloatArray) -> FloatArray:
-        """:meth:`gap` without the checks (solvers call it on validated input)."""
+        """:meth:`gap` without the checks (solvers call it on validated input).
+
+        Parameters
+        ----------
+        radius : float
+            Band radius ``a`` [m], checked (:func:`check_setting`).
+        deflection : float
+            Deflection ``H`` against the level road [m], checked, ``0 <= H < a``.
+        theta : ndarray
+            Ray angles from the downward vertical through the axle (the centre of the contact
+            patch on the level road), positive forward [rad].
+
+        Returns
+        -------
+        ndarray
+            ``g(theta) = 1 - s(theta)/a`` [-], shaped like ``theta``; ``-inf`` where the ray
+            misses the surface.
+        """
         return 1.0 - self.distance(radius, deflection, theta) / radius
 
     def intersection_half_angle(self, radius: float, deflection: float) -> float | None:
-        """Half-angle where the undeformed circle leaves a symmetric surface, if known [rad]."""
+        """Half-angle where the undeformed circle leaves a symmetric surface, if known [rad].
+
+        Parameters
+        ----------
+        radius : float
+            Band radius ``a`` [m].
+        deflection : float
+            Deflection ``H`` against the level road [m]; the level road is ``a - H`` below the
+            axle.
+
+        Returns
+        -------
+        float or None
+            Angle from the downward vertical at which the undeformed circle of radius ``a``
+            crosses the surface [rad]; None when the surface does not define it (the base
+            class, hence every surface that does not override this).
+        """
         return None
 
     def pieces(self, radius: float, deflection: float, theta: FloatArray) -> NDArray[np.intp]:
@@ -87,21 +160,92 @@ class Surface(ABC):
 
         ``g`` is smooth along rays that meet the same piece; the report's criterion, which
         needs four derivatives of ``g``, is evaluated only there.
+
+        Parameters
+        ----------
+        radius : float
+            Band radius ``a`` [m].
+        deflection : float
+            Deflection ``H`` against the level road [m]; the level road is ``a - H`` below the
+            axle.
+        theta : ndarray
+            Ray angles from the downward vertical through the axle (the centre of the contact
+            patch on the level road), positive forward [rad].
+
+        Returns
+        -------
+        ndarray of int
+            Piece index, shaped like ``theta``, -1 where the ray misses; the base class, for a
+            surface of one smooth piece, gives 0 wherever the ray meets it.
         """
         hit = np.isfinite(self.distance(radius, deflection, theta))
         return np.where(hit, 0, -1)
 
     def validate(self, radius: float, deflection: float) -> None:  # noqa: B027 (optional hook)
-        """Raise :class:`ParameterError` when the surface does not fit the tire."""
+        """Raise :class:`ParameterError` when the surface does not fit the tire.
+
+        The base class accepts every setting; a surface with limits (obstacle height, profile
+        extent) overrides it.
+
+        Parameters
+        ----------
+        radius : float
+            Band radius ``a`` [m].
+        deflection : float
+            Deflection ``H`` against the level road [m]; the level road is ``a - H`` below the
+            axle.
+
+        Raises
+        ------
+        ParameterError
+            If the surface does not fit a band of this radius at this deflection.
+        """
 
     def elevation(self, x: ArrayLike) -> FloatArray:
-        """Surface height above the level road at road position ``x`` [m] (for plots)."""
+        """Surface height above the level road at road position ``x`` [m] (for plots).
+
+        Parameters
+        ----------
+        x : array_like
+            Position along the road from below the axle, positive forward [m].
+
+        Returns
+        -------
+        ndarray
+            Height of the surface above the level road [m], shaped like ``x``; the base class
+            gives 0 (the level road itself).
+        """
         return np.zeros_like(as_float_array("x", x))
 
     def jet(self, radius: float, deflection: float, theta: FloatArray, order: int) -> FloatArray:
         """``g`` and its ``theta``-derivatives up to ``order``, shape ``(order + 1, *theta)``.
 
         Only for :attr:`symmetric_smooth` surfaces.
+
+        Parameters
+        ----------
+        radius : float
+            Band radius ``a`` [m].
+        deflection : float
+            Deflection ``H`` against the level road [m]; the level road is ``a - H`` below the
+            axle.
+        theta : ndarray
+            Ray angles from the downward vertical through the axle (the centre of the contact
+            patch on the level road), positive forward [rad].
+        order : int
+            Highest derivative, >= 0.
+
+        Returns
+        -------
+        ndarray
+            Shape ``(order + 1,) + theta.shape``; row ``k`` is ``g^(k)(theta)`` [rad^-k]
+            (row 0: ``g`` [-]).
+
+        Raises
+        ------
+        ParameterError
+            In the base class, always: only the flat road and the drum, which override this,
+            have closed-form derivatives.
         """
         raise ParameterError("surface", type(self).__name__, "a flat road or a drum for this")
 

@@ -57,6 +57,22 @@ class Cleat(Surface):
             raise ParameterError("cleat_shape", self.shape, "'rect' or 'round'")
 
     def validate(self, radius: float, deflection: float) -> None:
+        """Raise :class:`ParameterError` when the cleat does not fit the tire.
+
+        Parameters
+        ----------
+        radius : float
+            Band radius ``a`` [m].
+        deflection : float
+            Deflection ``H`` against the level road [m]; the level road is ``a - H`` below the
+            axle.
+
+        Raises
+        ------
+        ParameterError
+            If the cleat reaches the axle height (``height >= a - H``), or reaches one radius
+            from the axle or further along the road (``|position| + width/2 >= a``).
+        """
         if self.height >= radius - deflection:
             raise ParameterError(
                 "cleat_height",
@@ -72,6 +88,19 @@ class Cleat(Surface):
             )
 
     def elevation(self, x: ArrayLike) -> FloatArray:
+        """Height of the cleat above the level road at road position ``x`` [m] (for plots).
+
+        Parameters
+        ----------
+        x : array_like
+            Position along the road from below the axle, positive forward [m].
+
+        Returns
+        -------
+        ndarray
+            Height above the level road [m], shaped like ``x``: ``height`` across the top of a
+            rectangular cleat, the circular segment of a round one, 0 off the cleat.
+        """
         u = as_float_array("x", x) - self.position
         half = 0.5 * self.width
         if self.shape == "rect":
@@ -90,7 +119,26 @@ class Cleat(Surface):
         return np.minimum(road, bump)
 
     def pieces(self, radius: float, deflection: float, theta: FloatArray) -> NDArray[np.intp]:
-        """0 for the road, 1-3 for the walls and top of a rectangular cleat, 1 for a round one."""
+        """0 for the road, 1-3 for the walls and top of a rectangular cleat, 1 for a round one.
+
+        Parameters
+        ----------
+        radius : float
+            Band radius ``a`` [m].
+        deflection : float
+            Deflection ``H`` against the level road [m]; the level road is ``a - H`` below the
+            axle.
+        theta : ndarray
+            Ray angles from the downward vertical through the axle (the centre of the contact
+            patch on the level road), positive forward [rad].
+
+        Returns
+        -------
+        ndarray of int
+            Piece index, shaped like ``theta``: 0 the road; for a rectangular cleat 1 its wall
+            at ``position - width/2``, 2 its top, 3 its wall at ``position + width/2``; 1 a
+            round cleat; -1 where the ray misses the surface.
+        """
         road = FlatRoad().distance(radius, deflection, theta)
         base = -(radius - deflection)
         if self.shape == "rect":
@@ -164,6 +212,23 @@ class Profile(Surface):
         return f"Profile({self.x.size} points, x in [{self.x[0]:g}, {self.x[-1]:g}] m)"
 
     def validate(self, radius: float, deflection: float) -> None:
+        """Raise :class:`ParameterError` when the profile does not fit the tire.
+
+        Parameters
+        ----------
+        radius : float
+            Band radius ``a`` [m].
+        deflection : float
+            Deflection ``H`` against the level road [m]; the level road is ``a - H`` below the
+            axle.
+
+        Raises
+        ------
+        ParameterError
+            If the highest point reaches the axle height (``>= a - H``), or the profile does
+            not cover the region where the band can touch: ``|x|`` up to 1.1 times the
+            half-chord of the undeformed circle at the highest point, at most ``a``.
+        """
         top = float(self.elevation_m.max())
         if top >= radius - deflection:
             raise ParameterError(
@@ -181,6 +246,19 @@ class Profile(Surface):
             )
 
     def elevation(self, x: ArrayLike) -> FloatArray:
+        """Height of the profile above the level road at road position ``x`` [m] (for plots).
+
+        Parameters
+        ----------
+        x : array_like
+            Position along the road from below the axle, positive forward [m].
+
+        Returns
+        -------
+        ndarray
+            Height above the level road [m], shaped like ``x``: linear between the points,
+            the end values beyond them.
+        """
         return np.interp(as_float_array("x", x), self.x, self.elevation_m)
 
     def distance(self, radius: float, deflection: float, theta: FloatArray) -> FloatArray:
@@ -191,6 +269,23 @@ class Profile(Surface):
         """Index of the straight stretch of the profile each ray meets.
 
         Consecutive collinear segments form one stretch; every real kink starts a new one.
+
+        Parameters
+        ----------
+        radius : float
+            Band radius ``a`` [m].
+        deflection : float
+            Deflection ``H`` against the level road [m]; the level road is ``a - H`` below the
+            axle.
+        theta : ndarray
+            Ray angles from the downward vertical through the axle (the centre of the contact
+            patch on the level road), positive forward [rad].
+
+        Returns
+        -------
+        ndarray of int
+            Stretch index, counted from 0 at the first point of the profile, shaped like
+            ``theta``; -1 where the ray misses the profile.
         """
         base = -(radius - deflection)
         segment = ray_polyline_distance(theta, self.x, base + self.elevation_m, segments=True)

@@ -42,7 +42,21 @@ class FlatRoad(Surface):
     symmetric_smooth = True
 
     def intersection_half_angle(self, radius: float, deflection: float) -> float:
-        """``theta0`` of Eq. (14)."""
+        """``theta0`` of Eq. (14).
+
+        Parameters
+        ----------
+        radius : float
+            Band radius ``a`` [m].
+        deflection : float
+            Deflection ``H`` against the level road [m]; the level road is ``a - H`` below the
+            axle.
+
+        Returns
+        -------
+        float
+            Half-angle ``theta0`` of the geometric patch, ``cos(theta0) = 1 - H/a`` [rad].
+        """
         return 2.0 * math.asin(math.sqrt(deflection / (2.0 * radius)))
 
     def gap_values(self, radius: float, deflection: float, theta: FloatArray) -> FloatArray:
@@ -58,6 +72,32 @@ class FlatRoad(Surface):
             return np.where(c > 0.0, (radius - deflection) / np.where(c > 0, c, 1.0), np.inf)
 
     def jet(self, radius: float, deflection: float, theta: FloatArray, order: int) -> FloatArray:
+        """``g`` of Eq. (13) and its ``theta``-derivatives up to ``order`` (<= 4), Eq. (15).
+
+        Parameters
+        ----------
+        radius : float
+            Band radius ``a`` [m].
+        deflection : float
+            Deflection ``H`` against the level road [m]; the level road is ``a - H`` below the
+            axle.
+        theta : ndarray
+            Ray angles from the downward vertical through the axle (the centre of the contact
+            patch), positive forward [rad], ``|theta| < pi/2``.
+        order : int
+            Highest derivative, 0 to 4.
+
+        Returns
+        -------
+        ndarray
+            Shape ``(order + 1,) + theta.shape``; row ``k`` is ``g^(k)(theta)`` [rad^-k]
+            (row 0: ``g`` [-]).
+
+        Raises
+        ------
+        ParameterError
+            If ``order > 4``.
+        """
         # the closed forms of Eqs. (13) and (15)
         if order > 4:
             raise ParameterError("order", order, "<= 4 for the flat road")
@@ -84,7 +124,22 @@ class Drum(Surface):
         check_positive("drum_radius", self.radius)
 
     def elevation(self, x: ArrayLike) -> FloatArray:
-        """Height of the drum surface relative to its top, ``sqrt(R^2 - x^2) - R`` [m]."""
+        """Height of the drum surface relative to its top, ``sqrt(R^2 - x^2) - R`` [m].
+
+        The top of the drum is on the level road, so this is also the height above it.
+
+        Parameters
+        ----------
+        x : array_like
+            Position along the road from below the axle (above the drum centre), positive
+            forward [m].
+
+        Returns
+        -------
+        ndarray
+            Height of the drum surface relative to its top [m], ``<= 0``, shaped like ``x``;
+            ``-inf`` where ``|x| > R``.
+        """
         u = as_float_array("x", x)
         return np.where(
             np.abs(u) <= self.radius,
@@ -93,7 +148,22 @@ class Drum(Surface):
         )
 
     def intersection_half_angle(self, radius: float, deflection: float) -> float:
-        """Angle at the axle of the triangle axle - drum centre - circle crossing."""
+        """Angle at the axle of the triangle axle - drum centre - circle crossing.
+
+        Parameters
+        ----------
+        radius : float
+            Band radius ``a`` [m].
+        deflection : float
+            Deflection ``H`` against the level road [m]; the level road is ``a - H`` below the
+            axle.
+
+        Returns
+        -------
+        float
+            Angle from the downward vertical at which the undeformed circle of radius ``a``
+            crosses the drum [rad]; 0 when ``H = 0``.
+        """
         d = radius - deflection + self.radius
         # law of cosines with d^2 - R_d^2 = (a - H)(d + R_d): no cancellation for huge drums
         cosine = (radius**2 + (radius - deflection) * (d + self.radius)) / (2.0 * radius * d)
@@ -111,6 +181,27 @@ class Drum(Surface):
         return np.where(hit, s, np.inf)
 
     def jet(self, radius: float, deflection: float, theta: FloatArray, order: int) -> FloatArray:
+        """``g`` and its ``theta``-derivatives up to ``order``, by Taylor arithmetic.
+
+        Parameters
+        ----------
+        radius : float
+            Band radius ``a`` [m].
+        deflection : float
+            Deflection ``H`` against the level road [m]; the level road is ``a - H`` below the
+            axle.
+        theta : ndarray
+            Ray angles from the downward vertical through the axle (the centre of the contact
+            patch), positive forward [rad], on rays that meet the drum.
+        order : int
+            Highest derivative, >= 0.
+
+        Returns
+        -------
+        ndarray
+            Shape ``(order + 1,) + theta.shape``; row ``k`` is ``g^(k)(theta)`` [rad^-k]
+            (row 0: ``g`` [-]).
+        """
         d = radius - deflection + self.radius
         jc, js = jet_cos_sin(np.asarray(theta, dtype=float), order)
         inner = -jet_mul(d * js, d * js)
