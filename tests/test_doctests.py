@@ -66,10 +66,6 @@ def test_every_public_function_documents_parameters_and_returns() -> None:
     assert missing == []
 
 
-#: Classes whose methods are documented in a change of their own; remove an entry once its
-#: methods have their numpydoc sections.
-DOCUMENTED_ELSEWHERE = {"tireshell.band.operator.BandOperator"}
-
 #: Methods that override ``argparse.ArgumentParser`` methods keep argparse's documentation.
 ARGPARSE_OVERRIDES = {
     f"tireshell.cli.options.Parser.{m}"
@@ -88,8 +84,6 @@ def _public_methods() -> list[tuple[str, object]]:
             cls = getattr(module, attr)
             qualified_class = f"{name}.{attr}"
             if not inspect.isclass(cls) or cls.__module__ != name:
-                continue
-            if qualified_class in DOCUMENTED_ELSEWHERE:
                 continue
             for member in dir(cls):
                 if member.startswith("_"):

@@ -17,12 +17,23 @@ References
 
 from __future__ import annotations
 
-from typing import Any
+from dataclasses import replace
+from functools import cached_property
+from typing import TYPE_CHECKING, Any, Self, cast
 
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
-__all__ = ["CONFLUENT", "confluent", "periodic_green_function", "symmetric_arc_basis"]
+from ..common.checks import as_float_array
+from ..common.errors import ParameterError
+
+__all__ = [
+    "CONFLUENT",
+    "ClosedForms",
+    "confluent",
+    "periodic_green_function",
+    "symmetric_arc_basis",
+]
 
 FloatArray = NDArray[np.float64]
 ComplexArray = NDArray[np.complex128]
@@ -122,3 +133,165 @@ def symmetric_arc_basis(
     # real rates give real functions; an imaginary rate i b gives 2 cos(b (x - l/2)) after
     # the unit-modulus factor exp(i b l/2)
     return tuple(np.real(f(k) * np.exp(1j * k.imag * 0.5 * span)) for k in kappa)  # type: ignore[return-value]
+
+
+class ClosedForms:
+    """The closed forms of a band operator, mixed into
+    :class:`~tireshell.band.operator.BandOperator` (which supplies the members declared below).
+
+    Examples
+    --------
+    >>> from tireshell.band.operator import BandOperator
+    >>> kappa = BandOperator(336.0).characteristic_roots()
+    >>> bool(np.allclose(kappa**4 + 2 * kappa**2 + 337.0, 0.0))
+    True
+    """
+
+    if TYPE_CHECKING:  # supplied by BandOperator
+        K: Any
+
+        @property
+        def even(self) -> tuple[Any, ...]: ...
+
+        @property
+        def is_symmetric(self) -> bool: ...
+
+        @property
+        def derivative_coefficients(self) -> tuple[Any, ...]: ...
+
+        @property
+        def order(self) -> int: ...
+
+        def scalar(self) -> Self: ...
+
+    def characteristic_roots(self) -> ComplexArray:
+        """Roots ``lambda`` of ``sum_k c_k lambda^k = 0``: ``L[exp(lambda theta)] = 0``.
+
+        For a symmetric operator they come as ``+-kappa`` for each root ``u_r`` of ``E``, with
+        ``kappa^2 = -(1 + u_r)``; for Eq. (12) ``kappa^2 = -1 -+ i sqrt(K)``.
+
+        Returns
+        -------
+        ndarray
+            The ``order`` complex roots [-].
+        """
+        op = self.scalar()
+        if op.is_symmetric:
+            kappa = op._decay_rates()
+            return np.concatenate([kappa, -kappa])
+        coefficients = np.array(op.derivative_coefficients, dtype=float)
+        return np.roots(coefficients[::-1]).astype(complex)
+
+    @cached_property
+    def _rates(self) -> ComplexArray:
+        """:meth:`_decay_rates`, computed once (the roots of ``E``)."""
+        u = np.roots(np.array(self.even, dtype=float)[::-1]).astype(complex)
+        kappa = np.sqrt(-(1.0 + u))
+        return kappa[np.argsort(kappa.imag, kind="stable")]
+
+    def _decay_rates(self) -> ComplexArray:
+        """One root ``kappa`` (``Re >= 0``) of each ``+-`` pair, the one with ``Im <= 0`` first."""
+        return self._rates
+
+    @cached_property
+    def _arc_rates(self) -> ComplexArray:
+        """The decay rates, checked distinct (the free-arc solutions need two)."""
+        kappa = self._rates
+        if confluent(np.concatenate([kappa, -kappa])):
+            # a double root (the free ring, K = 0): the two functions would coincide
+            raise ParameterError("K", self.K, "> 0 for two distinct solutions on a free arc")
+        return kappa
+
+    def arc_basis(
+        self, x: ArrayLike, length: ArrayLike, order: int = 0
+    ) -> tuple[FloatArray, FloatArray]:
+        """Two real solutions of ``L = 0`` symmetric on a free arc, or their derivatives.
+
+        The arc runs over ``0 <= x <= length``; with ``kappa`` the decay rates,
+        ``f = exp(-kappa x) + exp(-kappa (length - x))`` is symmetric about ``length/2`` and
+        stays finite for any ``K`` (each term decays away from its own end).  For complex
+        conjugate rates the basis is ``(Re f, Im f)``; for real or imaginary ones one real ``f``
+        each.  Only for symmetric operators.
+
+        Parameters
+        ----------
+        x : array_like
+            Position along the arc [rad].
+        length : array_like
+            Arc length [rad], broadcasting with ``x``.
+        order : int
+            Derivative order in ``x``.
+
+        Returns
+        -------
+        tuple of ndarray
+            ``(f1^(order)(x), f2^(order)(x))``.
+        """
+        op = self.scalar()
+        if not op.is_symmetric:
+            raise ParameterError("operator", "with odd derivatives", "symmetric for arc_basis")
+        xs = np.asarray(x, dtype=float)
+        span = np.asarray(length, dtype=float)
+        kappa = op._arc_rates
+
+        return symmetric_arc_basis(kappa, xs, span, order)
+
+    def green_function(self, theta: ArrayLike, order: int = 0) -> FloatArray:
+        """Band deflection under a unit line load at ``theta = 0``, or a derivative.
+
+        ``G`` solves ``L[G] = delta(theta)`` on the circle: ``G = (1/2 pi) sum_n
+        exp(i n theta)/Lhat(n)``, evaluated in closed form by residues [1]: for
+        ``0 < theta < 2 pi``
+
+            G^(m)(theta) = -sum_j lambda_j^m exp(lambda_j theta) / (P'(lambda_j)
+            (exp(2 pi lambda_j) - 1)),
+
+        over the characteristic roots ``lambda_j`` of ``P(lambda) = sum_k c_k lambda^k``, each
+        term written in the form that decays.  At the load ``(theta = 0 mod 2 pi)`` the
+        third derivative jumps by ``1/c_4``; the mean of its two sides is returned there.
+
+        Parameters
+        ----------
+        theta : array_like
+            Angle from the load [rad]; any real value (periodic).
+        order : int
+            Derivative order 0-3.
+
+        Returns
+        -------
+        ndarray
+            ``G^(order)(theta)``, deflection ``zeta`` per unit dimensionless line load [-].
+
+        Examples
+        --------
+        >>> from tireshell.band.operator import BandOperator
+        >>> m = np.arange(1, 20001)
+        >>> series = (1 / 337 + 2 * np.sum(1 / ((m * m - 1.0) ** 2 + 336))) / (2 * np.pi)
+        >>> bool(np.isclose(BandOperator(336.0).green_function(0.0), series, rtol=1e-12))
+        True
+        """
+        op = self.scalar()
+        if not isinstance(order, int | np.integer) or not 0 <= order < op.order:
+            raise ParameterError("order", order, f"an integer from 0 to {op.order - 1}")
+        if op.K <= 0.0:
+            raise ParameterError("K", op.K, "> 0 (the free ring, K = 0, moves rigidly)")
+        t = np.mod(as_float_array("theta", theta), 2.0 * np.pi)
+        residues = op._residues
+        if residues is None:
+            # a double root (e.g. a tension group S = 2 sqrt(K)): the mean of two neighbouring
+            # operators is within the square of the perturbation
+            above, below = (replace(cast(Any, op), K=op.K * f) for f in (1.0 + 1e-6, 1.0 - 1e-6))
+            return 0.5 * (above.green_function(t, order) + below.green_function(t, order))
+        roots, slope = residues
+        return periodic_green_function(roots, slope, op.derivative_coefficients[-1], t, order)
+
+    @cached_property
+    def _residues(self) -> tuple[ComplexArray, ComplexArray] | None:
+        """The characteristic roots and ``P'`` there; None when two roots coincide."""
+        roots = self.characteristic_roots()
+        if confluent(roots):
+            return None
+        slope = sum(
+            k * c * roots ** (k - 1) for k, c in enumerate(self.derivative_coefficients) if k
+        )
+        return roots, np.asarray(slope, dtype=complex)

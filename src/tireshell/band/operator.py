@@ -22,7 +22,8 @@ third derivatives), and derives every other form from those two polynomials:
   ``E(u_h) + i s_h O(u_h)`` with ``u_h = (4/h^2) sin^2(m h/2) - 1`` and ``s_h = sin(m h)/h``,
   and its inverse by FFT (the compliance of the discretised contact problem);
 * the characteristic roots, and from them the closed-form solutions of ``L[zeta] = 0`` on a
-  free arc and the periodic Green's function (the band under a unit line load).
+  free arc and the periodic Green's function (the band under a unit line load), written in
+  :mod:`tireshell.band.closed_forms` and inherited from its :class:`ClosedForms`.
 
 A new term of the band equation (a hoop tension, the convective terms of rolling) is a new
 coefficient of ``E`` or ``O`` in :attr:`BandOperator.even` / :attr:`BandOperator.odd`, and every
@@ -32,14 +33,12 @@ References
 ----------
 .. [1] "An Analog for the Static Loading of a Pneumatic Tire", Eqs. (10)-(12).
 .. [2] Flügge, W., "Stresses in Shells", Springer, 1960 (the ring operator ``(n^2 - 1)^2``).
-.. [3] Stakgold, I., "Green's Functions and Boundary Value Problems", Wiley, 1979 (Green's
-   functions of constant-coefficient operators by residues).
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from functools import cached_property
 from typing import Any
 
@@ -48,7 +47,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from ..common.checks import as_float_array, check_nonnegative
 from ..common.errors import ParameterError
-from .closed_forms import confluent, periodic_green_function, symmetric_arc_basis
+from .closed_forms import ClosedForms
 from .polynomials import (
     add,
     centred_sum,
@@ -67,7 +66,7 @@ Coefficient = Any  # a float, or an array of them for vectorised scalar kernels
 
 
 @dataclass(frozen=True, eq=False)
-class BandOperator:
+class BandOperator(ClosedForms):
     """The band operator ``L`` of Eq. (12): ``zeta'''' + 2 zeta'' + (1 + K) zeta``.
 
     Parameters
@@ -139,6 +138,11 @@ class BandOperator:
         jet : array_like
             Rows ``k = 0..order``: ``f`` and its ``theta``-derivatives (more rows are ignored).
 
+        Returns
+        -------
+        ndarray
+            ``L[f]``, the shape of one row [-].
+
         Examples
         --------
         On ``f = cos(theta)`` (rows ``cos, -sin, -cos, sin, cos`` at ``theta = 0``):
@@ -158,6 +162,16 @@ class BandOperator:
         """``Lhat(n) = E(n^2 - 1) + i n O(n^2 - 1)``: ``L`` on ``exp(i n theta)`` [-].
 
         Real (a float array) for a symmetric operator, complex otherwise.
+
+        Parameters
+        ----------
+        n : array_like
+            Wave numbers (circumferential harmonics) [-].
+
+        Returns
+        -------
+        ndarray
+            ``Lhat(n)`` [-].
         """
         m = np.asarray(n, dtype=float)
         return self._evaluate((m - 1.0) * (m + 1.0), m)
@@ -173,6 +187,16 @@ class BandOperator:
 
         Exact for band-limited fields; the Nyquist mode of an even grid has no odd derivative.
 
+        Parameters
+        ----------
+        values : array_like
+            Samples of ``zeta`` [-] at ``N`` equally spaced angles from ``theta = 0`` (last axis).
+
+        Returns
+        -------
+        ndarray
+            ``L[values]``, same shape [-].
+
         Examples
         --------
         >>> theta = 2 * np.pi * np.arange(32) / 32
@@ -182,7 +206,7 @@ class BandOperator:
         v = as_float_array("values", values)
         nodes = v.shape[-1]
         m = np.fft.rfftfreq(nodes, d=1.0 / nodes)
-        multiplier = np.asarray(self._single().symbol(m), dtype=complex)
+        multiplier = np.asarray(self.scalar().symbol(m), dtype=complex)
         if nodes % 2 == 0 and not self.is_symmetric:
             multiplier[-1] = multiplier[-1].real
         return np.fft.irfft(np.fft.rfft(v, axis=-1) * multiplier, n=nodes, axis=-1)
@@ -195,8 +219,18 @@ class BandOperator:
         For the ``rfft`` modes ``m = 0..nodes/2``: ``E(u_h) + i s_h O(u_h)`` with
         ``u_h = (4/h^2) sin^2(m h/2) - 1``, ``s_h = sin(m h)/h``, ``h = 2 pi/nodes``; they tend
         to :meth:`symbol` as ``h -> 0``, with an error of order ``h^2``.
+
+        Parameters
+        ----------
+        nodes : int
+            Grid size ``N``.
+
+        Returns
+        -------
+        ndarray
+            The eigenvalues for ``m = 0..N/2`` [-] (real for a symmetric operator).
         """
-        op = self._single()
+        op = self.scalar()
         h = 2.0 * np.pi / nodes
         m = np.fft.rfftfreq(nodes, d=1.0 / nodes)
         u = (4.0 / h**2) * np.sin(0.5 * m * h) ** 2 - 1.0
@@ -210,6 +244,16 @@ class BandOperator:
         ``(v_{i+1} - v_{i-1})/(2h)``, as weights of the offsets ``-1, 0, 1``.  Every difference
         form of ``L`` (stencil, Horner application, the second-order system of the contact
         solver) is built from these two.
+
+        Parameters
+        ----------
+        spacing : float
+            Grid step ``h`` [rad].
+
+        Returns
+        -------
+        u, d : ndarray
+            The weights of ``u_h`` and of the central first difference, 3 each.
 
         Examples
         --------
@@ -226,12 +270,22 @@ class BandOperator:
 
         Offsets ``j = -q..q`` (``q = 2`` for the band), in that order.
 
+        Parameters
+        ----------
+        spacing : float
+            Grid step ``h`` [rad].
+
+        Returns
+        -------
+        ndarray
+            The ``2 q + 1`` weights.
+
         Examples
         --------
         >>> BandOperator(0.0).stencil(1.0)
         array([ 1., -2.,  3., -2.,  1.])
         """
-        op = self._single()
+        op = self.scalar()
         u, d = self.difference_kernels(spacing)
         weights = kernel_polynomial(u, op.even, np.array([1.0]))
         if not op.is_symmetric:
@@ -245,6 +299,18 @@ class BandOperator:
         (``K v + u_h[u_h[v]]`` for Eq. 12) keeps the rounding of the factored symbol instead of
         summing weights of size ``1/h^4``.
 
+        Parameters
+        ----------
+        values : array_like
+            Periodic samples [-] (last axis).
+        spacing : float
+            Grid step ``h`` [rad].
+
+        Returns
+        -------
+        ndarray
+            ``L_h[values]``, same shape [-].
+
         Examples
         --------
         >>> h = 2 * np.pi / 64
@@ -257,7 +323,7 @@ class BandOperator:
         u, d = self.difference_kernels(spacing)
         # act() applies u = -d^2 - 1 as -second(x) - x: pass the kernel's d^2 part
         second = -(u + np.array([0.0, 1.0, 0.0]))
-        return self._single().act(
+        return self.scalar().act(
             v, lambda x: periodic_convolve(x, second), lambda x: periodic_convolve(x, d)
         )
 
@@ -311,6 +377,17 @@ class BandOperator:
     def fd_solve(self, rhs: ArrayLike) -> FloatArray:
         """Periodic solution ``v`` of ``L_h[v] = rhs`` on ``len(rhs)`` points, by FFT.
 
+        Parameters
+        ----------
+        rhs : array_like
+            Samples of the right-hand side, a pressure ``q`` [-], at ``theta_j = 2 pi j/N``
+            (last axis).
+
+        Returns
+        -------
+        ndarray
+            ``v`` [-], same shape.
+
         Examples
         --------
         >>> op = BandOperator(336.0)
@@ -322,136 +399,19 @@ class BandOperator:
         nodes = q.shape[-1]
         return np.fft.irfft(np.fft.rfft(q, axis=-1) / self.fd_symbol(nodes), n=nodes, axis=-1)
 
-    # ------------------------------------------------------------------ closed forms
-
-    def characteristic_roots(self) -> ComplexArray:
-        """Roots ``lambda`` of ``sum_k c_k lambda^k = 0``: ``L[exp(lambda theta)] = 0``.
-
-        For a symmetric operator they come as ``+-kappa`` for each root ``u_r`` of ``E``, with
-        ``kappa^2 = -(1 + u_r)``; for Eq. (12) ``kappa^2 = -1 -+ i sqrt(K)``.
-        """
-        op = self._single()
-        if op.is_symmetric:
-            kappa = op._decay_rates()
-            return np.concatenate([kappa, -kappa])
-        coefficients = np.array(op.derivative_coefficients, dtype=float)
-        return np.roots(coefficients[::-1]).astype(complex)
-
-    @cached_property
-    def _rates(self) -> ComplexArray:
-        """:meth:`_decay_rates`, computed once (the roots of ``E``)."""
-        u = np.roots(np.array(self.even, dtype=float)[::-1]).astype(complex)
-        kappa = np.sqrt(-(1.0 + u))
-        return kappa[np.argsort(kappa.imag, kind="stable")]
-
-    def _decay_rates(self) -> ComplexArray:
-        """One root ``kappa`` (``Re >= 0``) of each ``+-`` pair, the one with ``Im <= 0`` first."""
-        return self._rates
-
-    @cached_property
-    def _arc_rates(self) -> ComplexArray:
-        """The decay rates, checked distinct (the free-arc solutions need two)."""
-        kappa = self._rates
-        if confluent(np.concatenate([kappa, -kappa])):
-            # a double root (the free ring, K = 0): the two functions would coincide
-            raise ParameterError("K", self.K, "> 0 for two distinct solutions on a free arc")
-        return kappa
-
-    def arc_basis(
-        self, x: ArrayLike, length: ArrayLike, order: int = 0
-    ) -> tuple[FloatArray, FloatArray]:
-        """Two real solutions of ``L = 0`` symmetric on a free arc, or their derivatives.
-
-        The arc runs over ``0 <= x <= length``; with ``kappa`` the decay rates,
-        ``f = exp(-kappa x) + exp(-kappa (length - x))`` is symmetric about ``length/2`` and
-        stays finite for any ``K`` (each term decays away from its own end).  For complex
-        conjugate rates the basis is ``(Re f, Im f)``; for real or imaginary ones one real ``f``
-        each.  Only for symmetric operators.
-
-        Parameters
-        ----------
-        x : array_like
-            Position along the arc [rad].
-        length : array_like
-            Arc length [rad], broadcasting with ``x``.
-        order : int
-            Derivative order in ``x``.
+    def scalar(self) -> BandOperator:
+        """This operator, checked to have a single ``K`` (grid methods and closed forms).
 
         Returns
         -------
-        tuple of ndarray
-            ``(f1^(order)(x), f2^(order)(x))``.
+        BandOperator
+            ``self``.
+
+        Raises
+        ------
+        ParameterError
+            If ``K`` is an array.
         """
-        op = self._single()
-        if not op.is_symmetric:
-            raise ParameterError("operator", "with odd derivatives", "symmetric for arc_basis")
-        xs = np.asarray(x, dtype=float)
-        span = np.asarray(length, dtype=float)
-        kappa = op._arc_rates
-
-        return symmetric_arc_basis(kappa, xs, span, order)
-
-    def green_function(self, theta: ArrayLike, order: int = 0) -> FloatArray:
-        """Band deflection under a unit line load at ``theta = 0``, or a derivative.
-
-        ``G`` solves ``L[G] = delta(theta)`` on the circle: ``G = (1/2 pi) sum_n
-        exp(i n theta)/Lhat(n)``, evaluated in closed form by residues [3]: for
-        ``0 < theta < 2 pi``
-
-            G^(m)(theta) = -sum_j lambda_j^m exp(lambda_j theta) / (P'(lambda_j)
-            (exp(2 pi lambda_j) - 1)),
-
-        over the characteristic roots ``lambda_j`` of ``P(lambda) = sum_k c_k lambda^k``, each
-        term written in the form that decays.  At the load ``(theta = 0 mod 2 pi)`` the
-        third derivative jumps by ``1/c_4``; the mean of its two sides is returned there.
-
-        Parameters
-        ----------
-        theta : array_like
-            Angle from the load [rad]; any real value (periodic).
-        order : int
-            Derivative order 0-3.
-
-        Examples
-        --------
-        >>> m = np.arange(1, 20001)
-        >>> series = (1 / 337 + 2 * np.sum(1 / ((m * m - 1.0) ** 2 + 336))) / (2 * np.pi)
-        >>> bool(np.isclose(BandOperator(336.0).green_function(0.0), series, rtol=1e-12))
-        True
-        """
-        op = self._single()
-        if not isinstance(order, int | np.integer) or not 0 <= order < op.order:
-            raise ParameterError("order", order, f"an integer from 0 to {op.order - 1}")
-        if op.K <= 0.0:
-            raise ParameterError("K", op.K, "> 0 (the free ring, K = 0, moves rigidly)")
-        t = np.mod(as_float_array("theta", theta), 2.0 * np.pi)
-        residues = op._residues
-        if residues is None:
-            # a double root (e.g. a tension group S = 2 sqrt(K)): the mean of two neighbouring
-            # operators is within the square of the perturbation
-            return 0.5 * (
-                _perturbed(op, 1.0 + 1e-6).green_function(t, order)
-                + _perturbed(op, 1.0 - 1e-6).green_function(t, order)
-            )
-        roots, slope = residues
-        return periodic_green_function(roots, slope, op.derivative_coefficients[-1], t, order)
-
-    @cached_property
-    def _residues(self) -> tuple[ComplexArray, ComplexArray] | None:
-        """The characteristic roots and ``P'`` there; None when two roots coincide."""
-        roots = self.characteristic_roots()
-        if confluent(roots):
-            return None
-        slope = sum(
-            k * c * roots ** (k - 1) for k, c in enumerate(self.derivative_coefficients) if k
-        )
-        return roots, np.asarray(slope, dtype=complex)
-
-    def _single(self) -> BandOperator:
         if np.ndim(self.K) != 0:
             raise ParameterError("K", self.K, "a single number for a grid or closed form")
         return self
-
-
-def _perturbed(op: BandOperator, factor: float) -> BandOperator:
-    return replace(op, K=op.K * factor)
