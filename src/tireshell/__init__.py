@@ -44,7 +44,8 @@ from .contact.calibration import (
     fit_load_scale,
 )
 from .contact.loaddeflection import LoadDeflectionCurve, load_deflection
-from .contact.solution import ContactProblem, ContactSolution, ContactSolverError, LineLoad
+from .contact.problem import ContactProblem
+from .contact.solution import ContactSolution, ContactSolverError, LineLoad
 from .contact.solve import solve_contact
 from .contact.surfaces import Cleat, Drum, FlatRoad, Profile, Surface
 from .io.profiles import read_profile

@@ -29,7 +29,8 @@ from scipy.optimize import brentq
 
 from .grid import grid, runs
 from .intersection import intersection_half_angle
-from .solution import ContactProblem, ContactSolution, LineLoad, resultants
+from .problem import ContactProblem
+from .solution import ContactSolution, LineLoad, resultants
 
 __all__ = ["holding_pressure", "report_half_angle", "solve_report"]
 

@@ -19,7 +19,8 @@ from numpy.typing import NDArray
 
 from .grid import grid, runs
 from .lcp import LcpResult, pressure_noise, solve_lcp
-from .solution import ContactProblem, ContactSolution, ContactSolverError, LineLoad, resultants
+from .problem import ContactProblem
+from .solution import ContactSolution, ContactSolverError, LineLoad, resultants
 from .zones import zone
 
 __all__ = ["solve_discrete", "solve_nested"]

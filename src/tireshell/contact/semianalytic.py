@@ -30,7 +30,8 @@ from scipy.optimize import brentq
 
 from .criterion import holding_pressure
 from .intersection import intersection_half_angle
-from .solution import ContactProblem, ContactSolution, ContactSolverError, LineLoad
+from .problem import ContactProblem
+from .solution import ContactSolution, ContactSolverError, LineLoad
 
 __all__ = ["OUTPUT_POINTS", "curvature_mismatch", "solve_semianalytic"]
 

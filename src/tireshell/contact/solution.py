@@ -1,7 +1,7 @@
-"""The contact problem and its solution, as every contact solver states and returns them.
+"""The solution of a contact problem, as every contact solver returns it.
 
-A :class:`ContactProblem` is the band (its operator and radius), the deflection and the surface;
-a :class:`ContactSolution` is what a solver found: the contact zones, the concentrated line
+A :class:`ContactSolution` is what a solver found for a
+:class:`~tireshell.contact.problem.ContactProblem`: the contact zones, the concentrated line
 loads, the distributed pressure, the band on the whole circumference and the resultants.  The
 solvers build solutions with :meth:`ContactSolution.build`, which derives the regime, orders the
 zones and loads and, unless given, computes the resultants.
@@ -25,14 +25,12 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from ..band.operator import BandOperator
 from ..common.errors import ParameterError
 from .intersection import intersection_length
-from .surfaces import Surface, surface_point
+from .problem import ContactProblem
 
 __all__ = [
     "REGIMES",
-    "ContactProblem",
     "ContactSolution",
     "ContactSolverError",
     "LineLoad",
@@ -55,67 +53,6 @@ class LineLoad:
 
     theta: float
     magnitude: float
-
-
-@dataclass(frozen=True, eq=False)
-class ContactProblem:
-    """The unilateral contact problem (12) of a band with a surface.
-
-    Attributes
-    ----------
-    surface : Surface
-        The rigid surface.
-    radius : float
-        Band radius ``a`` [m].
-    deflection : float
-        Deflection ``H`` against the level road [m].
-    operator : BandOperator
-        The band operator (Eq. 12 for the foundation ratio ``K``).
-    """
-
-    surface: Surface
-    radius: float
-    deflection: float
-    operator: BandOperator
-
-    @property
-    def K(self) -> float:
-        """Foundation ratio ``K`` (Eq. 17) [-]."""
-        return float(self.operator.K)
-
-    def gap(self, theta: FloatArray) -> FloatArray:
-        """Gap function ``g(theta)`` of the surface [-] (``-inf`` where it is out of reach).
-
-        Parameters
-        ----------
-        theta : ndarray
-            Ray angles from the downward vertical through the axle (the centre of the contact
-            patch on the level road), positive forward [rad].
-
-        Returns
-        -------
-        ndarray
-            ``g = 1 - s/a`` [-], shaped like ``theta``: the least ``zeta = w/a`` the band can
-            have there (:meth:`Surface.gap_values`, without checks).
-        """
-        return self.surface.gap_values(self.radius, self.deflection, theta)
-
-    def road_position(self, theta: FloatArray) -> FloatArray:
-        """Road position ``x`` [m] where the rays at ``theta`` meet the surface.
-
-        Parameters
-        ----------
-        theta : ndarray
-            Ray angles from the downward vertical through the axle (the centre of the contact
-            patch on the level road), positive forward [rad].
-
-        Returns
-        -------
-        ndarray
-            Position along the road from below the axle, positive forward [m], shaped like
-            ``theta``; not finite where a ray misses the surface.
-        """
-        return surface_point(self.surface, self.radius, self.deflection, theta)[0]
 
 
 @dataclass(frozen=True, eq=False)

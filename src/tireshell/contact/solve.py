@@ -36,8 +36,9 @@ from ..report.criterion import check_K
 from .criterion import solve_report
 from .discrete import solve_discrete
 from .grid import DEFAULT_NODES, check_nodes
+from .problem import ContactProblem
 from .semianalytic import solve_semianalytic
-from .solution import ContactProblem, ContactSolution, ContactSolverError
+from .solution import ContactSolution, ContactSolverError
 from .surfaces import FlatRoad, Surface, check_setting
 
 __all__ = ["METHODS", "Method", "contact_problem", "solve_contact"]
