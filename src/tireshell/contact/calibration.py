@@ -265,6 +265,7 @@ def fit_load_scale(
     radius: float,
     deflections: ArrayLike,
     loads: ArrayLike,
+    *,
     K: float | None = None,
     surface: Surface | None = None,
 ) -> LoadScaleFit:
