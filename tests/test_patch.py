@@ -24,6 +24,7 @@ from tireshell.report.criterion import (
     report_patch_length,
     taylor_at_one,
 )
+from tireshell.report.quintic import solve_quintic
 
 # --------------------------------------------------------------------------------------------
 # Independent reference: Eq. (16) exactly as printed, solved by bisection in 40 digits
@@ -580,3 +581,27 @@ def test_invalid_array_element_is_located() -> None:
     with pytest.raises(ParameterError) as info:
         report_patch_end(np.array([0.1, 1.0]), 336.0)
     assert (info.value.name, info.value.where) == ("deflection_ratio", "element 1")
+
+
+@pytest.mark.parametrize(
+    ("coefficients", "named"),
+    [
+        ([0.0, 1.0, -1.0], r"q\[2\]"),
+        ([0.0, 0.0, 1.0], r"q\[1\]"),
+        ([0.0, 1.0, math.nan], r"q\[2\]"),
+    ],
+)
+def test_quintic_solver_refuses_coefficients_its_descent_needs_positive(
+    coefficients: list[float], named: str
+) -> None:
+    # Newton from the right is monotone only for a convex increasing Q (every q[j] > 0)
+    with pytest.raises(ParameterError, match=named):
+        solve_quintic(np.array([3.0]), coefficients)
+
+
+def test_quintic_solver_root_against_numpy_roots() -> None:
+    # v + 2 v^2 + 0.5 v^5 = 7: the one positive real root of the polynomial, found independently
+    q = [0.0, 1.0, 2.0, 0.0001, 0.0001, 0.5]
+    roots = np.roots([0.5, 0.0001, 0.0001, 2.0, 1.0, -7.0])
+    positive = roots[(abs(roots.imag) < 1e-12) & (roots.real > 0)].real
+    assert solve_quintic(np.array([7.0]), q)[0] == pytest.approx(float(positive[0]), rel=1e-14)

@@ -250,7 +250,7 @@ def _check_positive_coefficients(rhs: FloatArray, q: list[Any]) -> None:
     if len(q) < 2:
         raise ParameterError("q", q, "coefficients q[0..d] with degree d >= 1")
     for name, value in [("rhs", rhs)] + [(f"q[{j}]", c) for j, c in enumerate(q) if j]:
-        bad = ~(np.asarray(value) > 0.0)  # also catches NaN
-        if np.any(bad):
-            shown = float(np.asarray(value)[bad].flat[0]) if np.ndim(value) else float(value)
+        if not np.min(value) > 0.0:  # one reduction; a NaN makes the minimum NaN
+            values = np.ravel(value)
+            shown = float(values[np.flatnonzero(~(values > 0.0))[0]])
             raise ParameterError(name, shown, "> 0")
