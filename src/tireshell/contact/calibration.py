@@ -327,14 +327,15 @@ def fit_load_scale(
 
     log_k, _, _ = _scalar_least_squares(residual, w, start=np.log(300.0), dof_extra=1)
     k = float(np.exp(log_k))
-    if all(x == "point" for x in load_deflection(a, unique, k, surface).regime):
+    curve = load_deflection(a, unique, k, surface)
+    if all(x == "point" for x in curve.regime):
         # F = (H/a)/G(0; K) is then linear in H: only S/G(0) can be found, not S and K
         raise ParameterError(
             "loads",
             "all in the point-contact regime",
             "reaching patch contact for K to be identified (or give K)",
         )
-    f = shape(k)
+    f = curve.load_parameter[back]
     s, _, rms = _linear_scale(f, w)
     # S and K are correlated: standard errors from the covariance of both parameters
     step = 1e-4
