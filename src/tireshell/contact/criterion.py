@@ -32,7 +32,7 @@ from .intersection import intersection_half_angle
 from .problem import ContactProblem
 from .solution import ContactSolution, LineLoad, resultants
 
-__all__ = ["holding_pressure", "report_half_angle", "solve_report"]
+__all__ = ["holding_pressure", "patch_pressure", "report_half_angle", "solve_report"]
 
 FloatArray = NDArray[np.float64]
 
@@ -59,6 +59,38 @@ def holding_pressure(problem: ContactProblem, theta: FloatArray) -> FloatArray:
         problem.radius, problem.deflection, np.asarray(theta, dtype=float), problem.operator.order
     )
     return problem.operator.apply_to_jet(jet)
+
+
+def patch_pressure(problem: ContactProblem, beta: float) -> tuple[FloatArray, FloatArray, float]:
+    """The holding pressure on the patch ``|theta| <= beta`` and the vertical load it carries.
+
+    Parameters
+    ----------
+    problem : ContactProblem
+        On a :attr:`~tireshell.contact.surfaces.Surface.symmetric_smooth` surface.
+    beta : float
+        Half-angle of the patch [rad], > 0.
+
+    Returns
+    -------
+    theta : ndarray
+        401 equally spaced angles over the patch [rad].
+    q : ndarray
+        :func:`holding_pressure` there [-].
+    vertical : float
+        ``integral of q cos(theta)`` over the patch (64-point Gauss-Legendre) [-].
+
+    Examples
+    --------
+    >>> from tireshell.contact.solve import contact_problem
+    >>> theta, q, vertical = patch_pressure(contact_problem(0.35, 0.02, 336.0), 0.2)
+    >>> bool(abs(vertical - np.trapezoid(q * np.cos(theta), theta)) < 1e-4 * vertical)
+    True
+    """
+    x, w = _QUADRATURE
+    vertical = float(beta * np.sum(w * holding_pressure(problem, beta * x) * np.cos(beta * x)))
+    theta = np.linspace(-beta, beta, _PRESSURE_POINTS)
+    return theta, holding_pressure(problem, theta), vertical
 
 
 def report_half_angle(problem: ContactProblem) -> float:
@@ -141,9 +173,7 @@ def _smooth(problem: ContactProblem, theta: FloatArray) -> ContactSolution:
         return _point_contact(problem, theta)
     inside = np.abs(theta) < beta
     pressure = np.where(inside, holding_pressure(problem, np.where(inside, theta, 0.0)), 0.0)
-    x, w = _QUADRATURE
-    vertical = float(beta * np.sum(w * holding_pressure(problem, beta * x) * np.cos(beta * x)))
-    q_theta = np.linspace(-beta, beta, _PRESSURE_POINTS)
+    q_theta, q, vertical = patch_pressure(problem, beta)
     return ContactSolution.build(
         problem,
         "report",
@@ -151,7 +181,7 @@ def _smooth(problem: ContactProblem, theta: FloatArray) -> ContactSolution:
         zeta=problem.operator.fd_solve(pressure),
         zones=[(-beta, beta)],
         pressure_theta=q_theta,
-        pressure=holding_pressure(problem, q_theta),
+        pressure=q,
         loads=(vertical, 0.0),
         nodes=nodes,
     )

@@ -28,7 +28,7 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.optimize import brentq
 
-from .criterion import holding_pressure
+from .criterion import patch_pressure
 from .intersection import intersection_half_angle
 from .problem import ContactProblem
 from .solution import ContactSolution, ContactSolverError, LineLoad
@@ -39,8 +39,6 @@ FloatArray = NDArray[np.float64]
 
 #: Points on which a solution's contact conditions are checked and the band is returned.
 OUTPUT_POINTS = 2048
-_PRESSURE_POINTS = 401
-_QUADRATURE = np.polynomial.legendre.leggauss(64)
 
 
 def _matched_arc(
@@ -169,10 +167,7 @@ def _patch(problem: ContactProblem, theta: FloatArray, beta: float) -> ContactSo
     # the line load is the jump of the highest-order term: c4 times the jump of zeta'''
     lead = float(problem.operator.derivative_coefficients[-1])
     edge_load = lead * (float(_free_derivative(problem, c, length, 0.0, 3)) - float(g[3]))
-    q_theta = np.linspace(-beta, beta, _PRESSURE_POINTS)
-    q = holding_pressure(problem, q_theta)
-    x, w = _QUADRATURE
-    distributed = beta * float(np.sum(w * holding_pressure(problem, beta * x) * np.cos(beta * x)))
+    q_theta, q, distributed = patch_pressure(problem, beta)
     load = distributed + 2.0 * edge_load * np.cos(beta)
     gap = problem.gap(theta)
     zeta = _band(problem, gap, theta, beta, c, length)
