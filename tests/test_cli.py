@@ -260,3 +260,31 @@ def test_reproduce_json_exact_contact_rows(capsys, tmp_path):
         assert r["point_load_parameter"] is None
         assert 0.0 < r["edge_line_load_parameter"] < 0.5 * r["exact_load_parameter"]
         assert 0.0 < r["exact_patch_length_m"] < r["report_patch_length_m"]
+
+
+def _without_matplotlib(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Make every import of matplotlib fail (the modules plots.base.require_matplotlib loads)."""
+    for name in ("matplotlib", "matplotlib.backends.backend_agg", "matplotlib.figure"):
+        monkeypatch.setitem(sys.modules, name, None)
+
+
+def test_figures_without_matplotlib_says_so(capsys, tmp_path, monkeypatch):
+    _without_matplotlib(monkeypatch)
+    out = tmp_path / "figs"
+    code = main(["figures", "--out", str(out)])
+    err = capsys.readouterr().err.strip()
+    assert code == 2
+    assert len(err.splitlines()) == 1
+    assert err.startswith("tireshell figures: error: ") and "matplotlib" in err
+    assert "Traceback" not in err
+    assert not out.exists()
+
+
+def test_reproduce_without_matplotlib_skips_figures(capsys, tmp_path, monkeypatch):
+    _without_matplotlib(monkeypatch)
+    out = tmp_path / "figs"
+    code = main(["reproduce", "--out", str(out)])
+    text = capsys.readouterr().out
+    assert code == 0
+    assert "figures skipped: matplotlib is not installed" in text
+    assert not out.exists()

@@ -44,13 +44,15 @@ def write_figures(out: Path) -> list[Path]:
     ParameterError
         If matplotlib is missing or ``out`` is a file.
     """
+    from ...plots.base import require_matplotlib
+    from ...plots.report_figures import write_report_figures
+
     try:
-        from ...plots.report_figures import write_report_figures
-    except ImportError as exc:  # pragma: no cover - depends on the install
+        require_matplotlib()
+    except ImportError as exc:
         raise ParameterError("figures", "unavailable", f"matplotlib installed ({exc})") from None
     if out.exists() and not out.is_dir():
         raise ParameterError("--out", str(out), "a folder (this is a file)")
-    out.mkdir(parents=True, exist_ok=True)
     return write_report_figures(out)
 
 

@@ -46,9 +46,11 @@ def run(args: argparse.Namespace) -> Output:
     ParameterError
         If ``--out`` is a file.
     """
+    from ...plots.base import require_matplotlib
+
     results = reproduce_report()
     try:
-        import matplotlib  # noqa: F401
+        require_matplotlib()
     except ImportError:
         figures: list[str] = []
         notes = ['figures skipped: matplotlib is not installed (pip install "tireshell[plot]")']
