@@ -45,7 +45,7 @@ def solve_nested(problem: ContactProblem, nodes: int) -> tuple[LcpResult, FloatA
     problem : ContactProblem
         The problem.
     nodes : int
-        Grid size, ``m 2^k`` with ``m <= 256``.
+        Grid size, ``m 2^k`` with ``k >= 1`` and ``m <= 128``.
 
     Returns
     -------

@@ -7,7 +7,7 @@ from numpy.typing import NDArray
 
 from ..common.errors import ParameterError
 
-__all__ = ["DEFAULT_NODES", "MAX_NODES", "check_nodes", "grid", "runs"]
+__all__ = ["COARSEST", "DEFAULT_NODES", "MAX_NODES", "check_nodes", "grid", "runs"]
 
 FloatArray = NDArray[np.float64]
 
@@ -15,13 +15,16 @@ DEFAULT_NODES = 4096
 #: Largest grid: beyond it the rounding of the gap, amplified by the fourth difference,
 #: exceeds the distributed pressure inside a patch.
 MAX_NODES = 65536
+#: Coarsest grid of the coarse-to-fine solution (solved densely by NNLS).
+COARSEST = 256
 
 
 def check_nodes(nodes: object) -> int:
-    """Validate a grid size: ``m 2^k`` with ``m <= 256``, from 64 to :data:`MAX_NODES`.
+    """Validate a grid size: from 64 to :data:`MAX_NODES`, halving to an even ``m <= 256``.
 
-    The coarse-to-fine solution halves the grid down to 256 nodes or fewer, so the size must
-    have that form.
+    The coarse-to-fine solution halves the grid down to :data:`COARSEST` nodes or fewer, so
+    halving the size while it exceeds 256 must end on an even number: the sizes ``m 2^k`` with
+    ``k >= 1`` and ``m <= 128``.
 
     Parameters
     ----------
@@ -38,15 +41,15 @@ def check_nodes(nodes: object) -> int:
     >>> check_nodes(4096)
     4096
     """
-    valid = f"an integer m 2^k with m <= 256, from 64 to {MAX_NODES} (e.g. 4096)"
+    valid = f"an integer m 2^k with k >= 1 and m <= 128, from 64 to {MAX_NODES} (e.g. 4096)"
     if isinstance(nodes, bool) or not isinstance(nodes, int | np.integer):
         raise ParameterError("nodes", nodes, valid)
     if not 64 <= nodes <= MAX_NODES:
         raise ParameterError("nodes", nodes, valid)
     m = int(nodes)
-    while m > 256 and m % 2 == 0:
+    while m > COARSEST and m % 2 == 0:
         m //= 2
-    if m > 256 or m % 2:
+    if m > COARSEST or m % 2:
         raise ParameterError("nodes", nodes, valid)
     return int(nodes)
 

@@ -47,7 +47,7 @@ from .complementarity import (
     pressure_noise,
     solve_lcp_nnls,
 )
-from .grid import runs
+from .grid import COARSEST, runs
 from .pivoting import UnsettledError, pivot
 from .solution import ContactSolverError
 from .window import solve_window
@@ -70,8 +70,6 @@ FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.intp]
 BoolArray = NDArray[np.bool_]
 
-#: Coarsest grid of the coarse-to-fine solution (solved densely by NNLS).
-COARSEST = 256
 #: Pivoting steps a level gets before it is solved in a window.
 PIVOT_STEPS = 3
 

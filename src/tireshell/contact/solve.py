@@ -106,8 +106,8 @@ def solve_contact(
         See the module docstring.  ``"exact"`` on a surface without a semi-analytic solution
         uses the discretised one.
     nodes : int, optional
-        Grid size for the discretised methods, ``m 2^k`` with ``m <= 256``, 64 to 65536;
-        default 4096.
+        Grid size for the discretised methods, ``m 2^k`` with ``k >= 1`` and ``m <= 128``,
+        64 to 65536; default 4096.
 
     Returns
     -------
