@@ -40,6 +40,7 @@ __all__ = [
     "check_contact_set",
     "compliance_column",
     "empty_result",
+    "first_touch",
     "nnls_forces",
     "pressure_noise",
     "result_of",
@@ -178,6 +179,29 @@ def empty_result(g: FloatArray) -> LcpResult | None:
         return None
     nodes = g.size
     return LcpResult(np.zeros(nodes), np.where(np.isfinite(g), -g, np.inf), np.zeros(nodes), 0)
+
+
+def first_touch(g: FloatArray) -> BoolArray:
+    """The nodes where the undeformed band first reaches the surface (the largest gap).
+
+    The start of a contact set that came out empty: a face solve needs one node held.
+
+    Parameters
+    ----------
+    g : ndarray
+        Gap function at the nodes [-].
+
+    Returns
+    -------
+    ndarray of bool
+        True at the finite nodes where ``g`` is largest.
+
+    Examples
+    --------
+    >>> first_touch(np.array([0.1, 0.3, -np.inf, 0.3])).tolist()
+    [False, True, False, True]
+    """
+    return np.isfinite(g) & (g >= np.max(g))
 
 
 def nnls_forces(compliance: FloatArray, gap: FloatArray) -> FloatArray:

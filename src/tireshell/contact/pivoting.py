@@ -12,7 +12,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..band.operator import BandOperator
-from .complementarity import LcpResult, check_contact_set, empty_result, result_of
+from .complementarity import LcpResult, check_contact_set, empty_result, first_touch, result_of
 from .solution import ContactSolverError
 
 __all__ = ["UnsettledError", "pivot"]
@@ -70,7 +70,7 @@ def pivot(g: FloatArray, operator: BandOperator, start: BoolArray, steps: int) -
     best_set, best_wrong = in_set.copy(), np.zeros_like(in_set)
     for iteration in range(1, steps + 1):
         if not in_set.any():
-            in_set = finite & (g >= np.max(g))  # an empty set: start from the first touch
+            in_set = first_touch(g)  # an empty set: start from the first touch
         check = check_contact_set(g, operator, in_set)
         wrong = check.leave | check.enter
         count = int(np.count_nonzero(wrong))

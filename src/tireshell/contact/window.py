@@ -18,6 +18,7 @@ from .complementarity import (
     LcpResult,
     check_contact_set,
     empty_result,
+    first_touch,
     nnls_forces,
     result_of,
 )
@@ -82,11 +83,10 @@ def solve_window(
     if empty is not None:
         return empty
     nodes = g.size
-    h = 2.0 * np.pi / nodes
     finite = np.isfinite(g)
     contact = start & finite
     if not contact.any():
-        contact = finite & (g >= np.max(g))
+        contact = first_touch(g)
     if focus is None:
         focus = np.zeros(nodes, dtype=bool)
         for run in runs(contact):
@@ -97,11 +97,11 @@ def solve_window(
         if candidates.size > MAX_WINDOW:
             break
         held = contact & ~window
-        loaded = _window_forces(g, operator, held, candidates, h)
+        loaded = _window_forces(g, operator, held, candidates)
         contact = held.copy()
         contact[candidates[loaded > 0.0]] = True
         if not contact.any():  # nothing loaded in the window: the first touch
-            contact = finite & (g >= np.max(g))
+            contact = first_touch(g)
         check = check_contact_set(g, operator, contact)
         if not (check.leave.any() or check.enter.any()):
             return result_of(check, round_)
@@ -114,7 +114,7 @@ def solve_window(
 
 
 def _window_forces(
-    g: FloatArray, operator: BandOperator, held: BoolArray, candidates: IntArray, h: float
+    g: FloatArray, operator: BandOperator, held: BoolArray, candidates: IntArray
 ) -> FloatArray:
     """Forces on the candidates solving the small LCP with ``held`` on the surface."""
     nodes = g.size
