@@ -50,8 +50,7 @@ def intersection_half_angle(surface: Surface, radius: float, deflection: float) 
         return known
 
     def g(t: float) -> float:
-        value = float(surface.gap_values(a, h, np.array(t)))
-        return value if np.isfinite(value) else -1.0
+        return _scalar_gap(surface, a, h, t)
 
     hi = 0.5 * np.pi * (1.0 - 1e-12)
     while g(hi) > 0.0:  # pragma: no cover - only for surfaces wrapping half the tire
@@ -94,8 +93,7 @@ def intersection_length(surface: Surface, radius: float, deflection: float) -> f
         return float(x[1] - x[0])
 
     def gap(t: float) -> float:
-        value = float(surface.gap_values(a, h, np.array(t)))
-        return value if math.isfinite(value) else -1.0
+        return _scalar_gap(surface, a, h, t)
 
     theta = np.linspace(-0.5 * np.pi, 0.5 * np.pi, 4097)[1:-1]
     inside = surface.gap_values(a, h, theta) > 0.0
@@ -110,3 +108,9 @@ def intersection_length(surface: Surface, radius: float, deflection: float) -> f
         return 0.0
     x, _ = surface_point(surface, a, h, np.array(crossings))
     return float(np.sum(x[1::2] - x[0::2]))
+
+
+def _scalar_gap(surface: Surface, a: float, h: float, t: float) -> float:
+    """``g`` at one angle for the root finders, ``-1`` where the ray misses the surface."""
+    value = float(surface.gap_values(a, h, np.array(t)))
+    return value if math.isfinite(value) else -1.0
