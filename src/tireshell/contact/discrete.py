@@ -17,7 +17,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from .grid import grid, runs
+from .grid import grid, runs, wrapped
 from .lcp import LcpResult, pressure_noise, solve_lcp
 from .problem import ContactProblem
 from .solution import ContactSolution, ContactSolverError, LineLoad, resultants
@@ -162,8 +162,8 @@ def _rms_difference(
     if theta.size < _SAMPLED or ref_theta.size < _SAMPLED:
         return 0.0
     centre = float(np.angle(np.mean(np.exp(1j * theta))))
-    t = np.angle(np.exp(1j * (theta - centre)))
-    rt = np.angle(np.exp(1j * (ref_theta - centre)))
+    t = wrapped(theta - centre)
+    rt = wrapped(ref_theta - centre)
     order = np.argsort(rt)
     rt, rq = rt[order], ref_q[order]
     inside = (t > rt[3]) & (t < rt[-4])  # clear of the edges, where the line loads sit

@@ -7,7 +7,7 @@ from numpy.typing import NDArray
 
 from ..common.errors import ParameterError
 
-__all__ = ["COARSEST", "DEFAULT_NODES", "MAX_NODES", "check_nodes", "grid", "runs"]
+__all__ = ["COARSEST", "DEFAULT_NODES", "MAX_NODES", "check_nodes", "grid", "runs", "wrapped"]
 
 FloatArray = NDArray[np.float64]
 
@@ -104,3 +104,24 @@ def runs(mask: NDArray[np.bool_]) -> list[NDArray[np.intp]]:
     m = mask[order]
     edges = np.flatnonzero(np.diff(np.concatenate(([0], m.astype(np.int8), [0]))))
     return [order[s:e] for s, e in zip(edges[::2], edges[1::2], strict=True)]
+
+
+def wrapped(angle: FloatArray | float) -> FloatArray:
+    """Angles mapped to ``(-pi, pi]`` [rad].
+
+    Parameters
+    ----------
+    angle : array_like
+        Angles [rad].
+
+    Returns
+    -------
+    ndarray
+        The same directions in ``(-pi, pi]`` [rad].
+
+    Examples
+    --------
+    >>> round(float(wrapped(1.5 * np.pi)), 12)
+    -1.570796326795
+    """
+    return np.angle(np.exp(1j * np.asarray(angle, dtype=float)))

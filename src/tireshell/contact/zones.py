@@ -14,6 +14,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
+from .grid import wrapped
 from .solution import LineLoad
 
 __all__ = ["POINT_NODES", "zone"]
@@ -24,11 +25,6 @@ IntArray = NDArray[np.intp]
 #: A zone of at most this many nodes is a point contact (one line load) at this resolution.
 POINT_NODES = 5
 _GAUSS = np.polynomial.legendre.leggauss(32)
-
-
-def _wrapped(angle: FloatArray | float) -> FloatArray:
-    """Angles mapped to ``(-pi, pi]``."""
-    return np.angle(np.exp(1j * np.asarray(angle, dtype=float)))
 
 
 def _unwrap(theta: FloatArray, run: IntArray) -> FloatArray:
@@ -64,7 +60,7 @@ def zone(
     t = _unwrap(theta, run)
     f = force[run]
     if run.size <= POINT_NODES:  # too few nodes to tell a distributed part: one line load
-        centre = float(_wrapped(np.sum(f * t) / np.sum(f)))
+        centre = float(wrapped(np.sum(f * t) / np.sum(f)))
         return (centre, centre), [LineLoad(centre, float(f.sum()))], np.zeros(0), np.zeros(0)
     q = f / dtheta
     ends = []
@@ -91,7 +87,7 @@ def zone(
     q[:2] = np.polyval(coef, t[:2] - centre)
     q[-2:] = np.polyval(coef, t[-2:] - centre)
     loads = [
-        LineLoad(float(_wrapped(left)), 0.5 * (total - difference)),
-        LineLoad(float(_wrapped(right)), 0.5 * (total + difference)),
+        LineLoad(float(wrapped(left)), 0.5 * (total - difference)),
+        LineLoad(float(wrapped(right)), 0.5 * (total + difference)),
     ]
-    return (loads[0].theta, loads[1].theta), loads, _wrapped(t), q
+    return (loads[0].theta, loads[1].theta), loads, wrapped(t), q
