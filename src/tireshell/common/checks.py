@@ -8,6 +8,7 @@ forms), so that a function checks and converts its inputs in one line.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
@@ -24,15 +25,41 @@ __all__ = [
     "check_range",
     "check_scalar_nonnegative",
     "check_scalar_positive",
+    "reject_first",
     "scalar_or_array",
 ]
 
 
-def _bad_element(name: str, arr: NDArray[np.float64], bad: NDArray[np.bool_], valid: str) -> None:
+def reject_first(
+    name: str,
+    arr: NDArray[np.float64],
+    bad: NDArray[np.bool_],
+    valid: str | Callable[[int], str],
+) -> None:
+    """Raise for the first element of ``arr`` flagged ``bad``, naming its value and index.
+
+    Parameters
+    ----------
+    name : str
+        Parameter name, used in the error message.
+    arr : ndarray
+        The checked values, any unit.
+    bad : ndarray of bool
+        Which elements are invalid, the shape of ``arr``.
+    valid : str or callable
+        What the value must be; a callable is given the flat index of the first bad element
+        (for a bound that differs from element to element) and called only on failure.
+
+    Raises
+    ------
+    ParameterError
+        If any element is flagged ``bad``: the first, with ``"element i"`` for an array.
+    """
     if np.any(bad):
-        value = arr if arr.ndim == 0 else arr[bad].ravel()[0]
-        where = "" if arr.ndim == 0 else f"element {int(np.flatnonzero(bad.ravel())[0])}"
-        raise ParameterError(name, float(value), valid, where)
+        i = int(np.flatnonzero(bad.ravel())[0])
+        where = "" if arr.ndim == 0 else f"element {i}"
+        text = valid if isinstance(valid, str) else valid(i)
+        raise ParameterError(name, float(arr.ravel()[i]), text, where)
 
 
 def scalar_or_array(x: NDArray[Any]) -> Any:
@@ -75,7 +102,7 @@ def as_float_array(name: str, value: ArrayLike) -> NDArray[np.float64]:
         arr = np.asarray(value, dtype=float)
     except (TypeError, ValueError):
         raise ParameterError(name, value, "a real number or an array of real numbers") from None
-    _bad_element(name, arr, ~np.isfinite(arr), "finite (not NaN or infinite)")
+    reject_first(name, arr, ~np.isfinite(arr), "finite (not NaN or infinite)")
     return arr
 
 
@@ -100,7 +127,7 @@ def check_positive(name: str, value: ArrayLike) -> NDArray[np.float64]:
         If ``value`` is not numeric or has a NaN or infinite element, or an element <= 0.
     """
     arr = as_float_array(name, value)
-    _bad_element(name, arr, arr <= 0, "> 0")
+    reject_first(name, arr, arr <= 0, "> 0")
     return arr
 
 
@@ -125,7 +152,7 @@ def check_nonnegative(name: str, value: ArrayLike) -> NDArray[np.float64]:
         If ``value`` is not numeric or has a NaN or infinite element, or an element < 0.
     """
     arr = as_float_array(name, value)
-    _bad_element(name, arr, arr < 0, ">= 0")
+    reject_first(name, arr, arr < 0, ">= 0")
     return arr
 
 
@@ -168,7 +195,7 @@ def check_range(
     above = arr >= high if high_open else arr > high
     left = "(" if low_open else "["
     right = ")" if high_open else "]"
-    _bad_element(name, arr, below | above, f"in {left}{low:g}, {high:g}{right}")
+    reject_first(name, arr, below | above, f"in {left}{low:g}, {high:g}{right}")
     return arr
 
 
@@ -250,8 +277,6 @@ def check_deflection(name: str, deflection: ArrayLike, radius: ArrayLike) -> NDA
     a = np.broadcast_to(
         np.asarray(radius, dtype=float), np.broadcast_shapes(h.shape, np.shape(radius))
     )
-    bad = np.broadcast_to(h, a.shape) >= a
-    if np.any(bad):
-        bound = float(a.ravel()[np.flatnonzero(bad.ravel())[0]])
-        _bad_element(name, np.broadcast_to(h, a.shape), bad, f"in [0, radius) = [0, {bound:g})")
+    wide = np.broadcast_to(h, a.shape)
+    reject_first(name, wide, wide >= a, lambda i: f"in [0, radius) = [0, {float(a.ravel()[i]):g})")
     return h

@@ -22,7 +22,6 @@ References
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -37,6 +36,7 @@ from ..common.checks import (
     check_nonnegative,
     check_positive,
     check_range,
+    reject_first,
     scalar_or_array,
 )
 from ..common.errors import ParameterError
@@ -52,16 +52,6 @@ __all__ = [
 ]
 
 FloatArray = NDArray[np.float64]
-
-
-def _reject_first(
-    bad: NDArray[np.bool_], name: str, values: FloatArray, valid: Callable[[int], str]
-) -> None:
-    """Raise for the first element flagged ``bad``, naming its value and index."""
-    if np.any(bad):
-        i = int(np.flatnonzero(bad.ravel())[0])
-        where = f"element {i}" if values.ndim else ""
-        raise ParameterError(name, float(values.ravel()[i]), valid(i), where)
 
 
 def _sec_minus_one(tan_theta: FloatArray) -> FloatArray:
@@ -130,12 +120,12 @@ def calibrate_K(
     h0 = check_deflection("deflection", deflection, a0)
     l0 = check_nonnegative("patch_length", patch_length)
     h, length, a = (np.array(x, dtype=float) for x in np.broadcast_arrays(h0, l0, a0))
-    _reject_first(h == 0, "deflection", h, lambda i: "> 0 for a calibration")
+    reject_first("deflection", h, h == 0, "> 0 for a calibration")
     chord = np.asarray(geometric_length(a, h))
-    _reject_first(
-        length >= chord,
+    reject_first(
         "patch_length",
         length,
+        length >= chord,
         lambda i: f"< the geometric chord 2*sqrt(H*(2a-H)) = {chord.ravel()[i]:g}",
     )
     r = h / a
@@ -146,18 +136,15 @@ def calibrate_K(
     numerator = c0 * _polynomial(m, v) - constant
     # dE(-1)/dK - c0 dM(s)/dK (= r - c0 v for Eq. 12), formed without cancellation
     denominator = (dconstant - dm[0]) + r * dm[0] - c0 * v * _polynomial(dm[1:], v)
-    _reject_first(
-        numerator <= 0.0,
-        "patch_length",
-        length,
-        lambda i: "such that a positive K reproduces it (Eq. 16)",
+    reject_first(
+        "patch_length", length, numerator <= 0.0, "such that a positive K reproduces it (Eq. 16)"
     )
     # K <= K_MAX  <=>  numerator <= K_MAX * denominator; no division when the patch is
     # within rounding of the chord
-    _reject_first(
-        ~(numerator <= K_MAX * denominator),
+    reject_first(
         "patch_length",
         length,
+        ~(numerator <= K_MAX * denominator),
         lambda i: (
             f"shorter than the chord by enough that K <= {K_MAX:g} (chord {chord.ravel()[i]:g})"
         ),
