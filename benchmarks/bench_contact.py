@@ -33,8 +33,9 @@ import numpy as np
 from scipy.linalg import cholesky, solve_triangular
 from scipy.optimize import nnls
 
+from tireshell.contact.face import compliance_column
 from tireshell.contact.grid import grid
-from tireshell.contact.lcp import compliance_column, solve_lcp
+from tireshell.contact.lcp import solve_lcp
 from tireshell.contact.solve import contact_problem, solve_contact
 from tireshell.contact.surfaces import Cleat, FlatRoad
 

@@ -40,11 +40,12 @@ from scipy.optimize import brentq
 
 from tireshell.band.operator import BandOperator
 from tireshell.common.errors import ParameterError
+from tireshell.contact.complementarity import LcpResult, solve_lcp_nnls
 from tireshell.contact.discrete import solve_nested
 from tireshell.contact.face import band_on_contact_set
 from tireshell.contact.grid import grid
 from tireshell.contact.intersection import intersection_half_angle, intersection_length
-from tireshell.contact.lcp import LcpResult, solve_lcp, solve_lcp_nnls
+from tireshell.contact.lcp import solve_lcp
 from tireshell.contact.solution import ContactSolution, ContactSolverError
 from tireshell.contact.solve import contact_problem, solve_contact
 from tireshell.contact.surfaces import Cleat, Drum, FlatRoad, Profile, Surface, surface_point

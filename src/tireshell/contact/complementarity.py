@@ -38,7 +38,6 @@ __all__ = [
     "Check",
     "LcpResult",
     "check_contact_set",
-    "compliance_column",
     "empty_result",
     "first_touch",
     "nnls_forces",

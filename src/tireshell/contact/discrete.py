@@ -17,8 +17,9 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
+from .complementarity import LcpResult, pressure_noise
 from .grid import grid, runs, wrapped
-from .lcp import LcpResult, pressure_noise, solve_lcp
+from .lcp import solve_lcp
 from .problem import ContactProblem
 from .solution import ContactSolution, ContactSolverError, LineLoad, resultants
 from .zones import zone

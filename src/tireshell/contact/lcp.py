@@ -40,31 +40,13 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..band.operator import BandOperator
-from .complementarity import (
-    GAP_TOLERANCE,
-    LcpResult,
-    compliance_column,
-    pressure_noise,
-    solve_lcp_nnls,
-)
+from .complementarity import LcpResult, solve_lcp_nnls
 from .grid import COARSEST, runs
 from .pivoting import UnsettledError, pivot
 from .solution import ContactSolverError
 from .window import solve_window
 
-__all__ = [
-    "COARSEST",
-    "GAP_TOLERANCE",
-    "PIVOT_STEPS",
-    "LcpResult",
-    "UnsettledError",
-    "compliance_column",
-    "pivot",
-    "pressure_noise",
-    "solve_lcp",
-    "solve_lcp_nnls",
-    "solve_window",
-]
+__all__ = ["PIVOT_STEPS", "solve_lcp"]
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.intp]
