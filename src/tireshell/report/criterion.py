@@ -44,7 +44,13 @@ from numpy.typing import ArrayLike, NDArray
 
 from ..band.geometry import check_theta, check_theta0, shape_derivatives
 from ..band.operator import BandOperator
-from ..common.checks import check_deflection, check_positive, check_range, scalar_or_array
+from ..common.checks import (
+    check_deflection,
+    check_positive,
+    check_range,
+    reject_first,
+    scalar_or_array,
+)
 from .quintic import flat_road_polynomial, solve_quintic, taylor_at_one, threshold_excess
 
 __all__ = [
@@ -88,7 +94,8 @@ def check_K(K: ArrayLike) -> FloatArray:
     336.0
     """
     k = check_positive("K", K)
-    return check_range("K", k, 0.0, K_MAX, low_open=True)
+    reject_first("K", k, k > K_MAX, f"in (0, {K_MAX:g}]")
+    return k
 
 
 def check_deflection_ratio(ratio: ArrayLike) -> FloatArray:
