@@ -172,7 +172,8 @@ def _smooth(problem: ContactProblem, theta: FloatArray) -> ContactSolution:
     if beta == 0.0:
         return _point_contact(problem, theta)
     inside = np.abs(theta) < beta
-    pressure = np.where(inside, holding_pressure(problem, np.where(inside, theta, 0.0)), 0.0)
+    pressure = np.zeros_like(theta)
+    pressure[inside] = holding_pressure(problem, theta[inside])  # the jet inside the patch only
     q_theta, q, vertical = patch_pressure(problem, beta)
     return ContactSolution.build(
         problem,
