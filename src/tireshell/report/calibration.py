@@ -31,6 +31,7 @@ from scipy import optimize
 
 from ..band.geometry import geometric_length
 from ..band.operator import BandOperator
+from ..band.polynomials import horner
 from ..common.checks import (
     check_deflection,
     check_nonnegative,
@@ -57,14 +58,6 @@ FloatArray = NDArray[np.float64]
 def _sec_minus_one(tan_theta: FloatArray) -> FloatArray:
     # sec - 1 = tan^2 / (sec + 1), exact at small angles
     return tan_theta**2 / (np.sqrt(1.0 + tan_theta**2) + 1.0)
-
-
-def _polynomial(coefficients: list[Any], x: FloatArray) -> FloatArray:
-    """``sum_j c_j x^j`` by Horner's rule (coefficients lowest first)."""
-    out = np.zeros_like(x)
-    for c in reversed(coefficients):
-        out = out * x + c
-    return out
 
 
 def _derivative(coefficients: list[Any]) -> list[Any]:
@@ -133,9 +126,9 @@ def calibrate_K(
     v = _sec_minus_one(length / (2.0 * a * c0))
     constant, m = _in_v(0.0)
     dconstant, dm = _K_part()
-    numerator = c0 * _polynomial(m, v) - constant
+    numerator = c0 * horner(m, v) - constant
     # dE(-1)/dK - c0 dM(s)/dK (= r - c0 v for Eq. 12), formed without cancellation
-    denominator = (dconstant - dm[0]) + r * dm[0] - c0 * v * _polynomial(dm[1:], v)
+    denominator = (dconstant - dm[0]) + r * dm[0] - c0 * v * horner(dm[1:], v)
     reject_first(
         "patch_length", length, numerator <= 0.0, "such that a positive K reproduces it (Eq. 16)"
     )
@@ -201,7 +194,7 @@ def _length_and_slope(h: FloatArray, a: float, K: float) -> tuple[FloatArray, Fl
     dconstant, dm = _K_part()
     # implicit differentiation of Q(v) = (r M(1) - (M(1) - E(-1)))/c0 with respect to K
     drhs = (r * dm[0] - (dm[0] - dconstant)) / c0
-    dv_dK = (drhs - v * _polynomial(dm[1:], v)) / _polynomial(_derivative(q), v)
+    dv_dK = (drhs - v * horner(dm[1:], v)) / horner(_derivative(q), v)
     with np.errstate(divide="ignore", invalid="ignore"):
         dL_dv = np.where(v > 0, 2.0 * a * c0 * (1.0 + v) / np.sqrt(v * (2.0 + v)), 0.0)
     return length, np.where(np.asarray(end.has_patch), dL_dv * dv_dK, 0.0)
