@@ -21,7 +21,7 @@ from numpy.typing import ArrayLike, NDArray
 from ...common.checks import as_float_array, check_positive
 from ...common.errors import ParameterError
 from .base import Surface
-from .rays import ray_polyline_distance
+from .rays import ray_polyline_hits
 from .smooth import FlatRoad
 
 __all__ = ["Cleat", "Profile"]
@@ -110,12 +110,7 @@ class Cleat(Surface):
         return np.where(inside, np.sqrt(np.maximum(rho**2 - u**2, 0.0)) - (rho - self.height), 0.0)
 
     def distance(self, radius: float, deflection: float, theta: FloatArray) -> FloatArray:
-        road = FlatRoad().distance(radius, deflection, theta)
-        base = -(radius - deflection)
-        if self.shape == "rect":
-            bump = ray_polyline_distance(theta, *self._outline(base))
-        else:
-            bump = self._arc_distance(theta, base)
+        road, bump, _ = self._road_and_bump(radius, deflection, theta)
         return np.minimum(road, bump)
 
     def pieces(self, radius: float, deflection: float, theta: FloatArray) -> NDArray[np.intp]:
@@ -139,16 +134,19 @@ class Cleat(Surface):
             at ``position - width/2``, 2 its top, 3 its wall at ``position + width/2``; 1 a
             round cleat; -1 where the ray misses the surface.
         """
+        road, bump, part = self._road_and_bump(radius, deflection, theta)
+        return np.where(bump < road, part, np.where(np.isfinite(road), 0, -1))
+
+    def _road_and_bump(
+        self, radius: float, deflection: float, theta: FloatArray
+    ) -> tuple[FloatArray, FloatArray, NDArray[np.intp]]:
+        """Distances to the level road and to the cleat, and the cleat's piece (1-3) hit."""
         road = FlatRoad().distance(radius, deflection, theta)
         base = -(radius - deflection)
         if self.shape == "rect":
-            px, py = self._outline(base)
-            bump = ray_polyline_distance(theta, px, py)
-            part = ray_polyline_distance(theta, px, py, segments=True).astype(np.intp) + 1
-        else:
-            bump = self._arc_distance(theta, base)
-            part = np.ones(np.shape(theta), dtype=np.intp)
-        return np.where(bump < road, part, np.where(np.isfinite(road), 0, -1))
+            bump, segment = ray_polyline_hits(theta, *self._outline(base))
+            return road, bump, segment + 1
+        return road, self._arc_distance(theta, base), np.ones(np.shape(theta), dtype=np.intp)
 
     def _outline(self, base: float) -> tuple[FloatArray, FloatArray]:
         half = 0.5 * self.width
@@ -263,7 +261,7 @@ class Profile(Surface):
 
     def distance(self, radius: float, deflection: float, theta: FloatArray) -> FloatArray:
         base = -(radius - deflection)
-        return ray_polyline_distance(theta, self.x, base + self.elevation_m)
+        return ray_polyline_hits(theta, self.x, base + self.elevation_m)[0]
 
     def pieces(self, radius: float, deflection: float, theta: FloatArray) -> NDArray[np.intp]:
         """Index of the straight stretch of the profile each ray meets.
@@ -288,9 +286,8 @@ class Profile(Surface):
             ``theta``; -1 where the ray misses the profile.
         """
         base = -(radius - deflection)
-        segment = ray_polyline_distance(theta, self.x, base + self.elevation_m, segments=True)
+        _, segment = ray_polyline_hits(theta, self.x, base + self.elevation_m)
         slope = np.diff(self.elevation_m) / np.diff(self.x)
         kink = np.abs(np.diff(slope)) > 1e-12 * (1.0 + np.abs(slope[1:]))
         stretch = np.concatenate(([0], np.cumsum(kink)))
-        index = np.maximum(segment, 0).astype(np.intp)
-        return np.where(segment >= 0, stretch[index], -1).astype(np.intp)
+        return np.where(segment >= 0, stretch[np.maximum(segment, 0)], -1).astype(np.intp)
