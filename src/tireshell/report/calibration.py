@@ -23,6 +23,7 @@ References
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cache
 from typing import Any
 
 import numpy as np
@@ -71,11 +72,22 @@ def _in_v(K: object) -> tuple[Any, list[Any]]:
     return constant, taylor_at_one(m)
 
 
-def _K_part() -> tuple[float, list[float]]:
-    """How ``K`` enters: ``d E(-1)/dK`` and ``d M(1 + v)/dK`` (the criterion is linear in K)."""
+@cache
+def _at_zero() -> tuple[float, tuple[float, ...]]:
+    """:func:`_in_v` at ``K = 0``, computed once (a tuple: callers cannot change it)."""
+    constant, m = _in_v(0.0)
+    return float(constant), tuple(float(c) for c in m)
+
+
+@cache
+def _K_part() -> tuple[float, tuple[float, ...]]:
+    """How ``K`` enters: ``d E(-1)/dK`` and ``d M(1 + v)/dK`` (the criterion is linear in K).
+
+    Computed once; a tuple, so callers cannot change it.
+    """
     c1, m1 = _in_v(1.0)
-    c0, m0 = _in_v(0.0)
-    return float(c1) - float(c0), [float(a) - float(b) for a, b in zip(m1, m0, strict=True)]
+    c0, m0 = _at_zero()
+    return float(c1) - c0, tuple(float(a) - b for a, b in zip(m1, m0, strict=True))
 
 
 def calibrate_K(
@@ -124,7 +136,7 @@ def calibrate_K(
     r = h / a
     c0 = 1.0 - r
     v = _sec_minus_one(length / (2.0 * a * c0))
-    constant, m = _in_v(0.0)
+    constant, m = _at_zero()
     dconstant, dm = _K_part()
     numerator = c0 * horner(m, v) - constant
     # dE(-1)/dK - c0 dM(s)/dK (= r - c0 v for Eq. 12), formed without cancellation
@@ -350,9 +362,10 @@ def radius_for_K(deflection: float, K: float, patch_length: float) -> float:
         options={"xatol": 1e-12},
     )
     a_min = float(np.exp(found.x))
-    if k_of(a_min) > target:
+    least = float(found.fun)  # k_of(a_min)
+    if least > target:
         raise ParameterError(
-            "K", target, f">= {k_of(a_min):.6g}, the least K any radius gives for this pair"
+            "K", target, f">= {least:.6g}, the least K any radius gives for this pair"
         )
     gap = 1e-3 * (a_min - a_chord)
     while k_of(a_chord + gap) < target:
