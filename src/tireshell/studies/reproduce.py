@@ -19,7 +19,7 @@ from ..contact.calibration import calibrate_K_exact
 from ..contact.solve import solve_contact
 from ..report import reference as ref
 from ..report.calibration import calibrate_K, footprint_length_parameter
-from ..report.criterion import min_deflection, report_patch_end, report_patch_length
+from ..report.criterion import min_deflection, report_patch_end
 from ..report.stresses import (
     critical_pressure,
     deflection_ratio_for_parameter,
@@ -66,16 +66,18 @@ def auto_calibration() -> dict[str, Any]:
         "radius_for_report_K_m": a,
         "diameter_for_report_K_m": 2.0 * a,
         "published_diameter_range_m": list(ref.AUTO_DIAMETER_RANGE),
-        "K_at_published_diameters": [
-            float(calibrate_K(d / 2.0, ref.AUTO_DEFLECTION, ref.AUTO_PATCH_LENGTH))
-            for d in ref.AUTO_DIAMETER_RANGE
-        ],
+        "K_at_published_diameters": np.atleast_1d(
+            calibrate_K(
+                np.array(ref.AUTO_DIAMETER_RANGE) / 2.0, ref.AUTO_DEFLECTION, ref.AUTO_PATCH_LENGTH
+            )
+        ).tolist(),
         "radius_table": [
-            {
-                "radius_m": float(r),
-                "K": float(calibrate_K(r, ref.AUTO_DEFLECTION, ref.AUTO_PATCH_LENGTH)),
-            }
-            for r in radii
+            {"radius_m": float(r), "K": float(k)}
+            for r, k in zip(
+                radii,
+                np.atleast_1d(calibrate_K(radii, ref.AUTO_DEFLECTION, ref.AUTO_PATCH_LENGTH)),
+                strict=True,
+            )
         ],
     }
 
@@ -94,7 +96,7 @@ def aircraft_calibration() -> dict[str, Any]:
         "K_report": ref.AIRCRAFT_K,
         "deflection_parameter": d,
         "footprint_length_parameter": float(footprint_length_parameter(d, ref.AIRCRAFT_K)),
-        "geometric_length_parameter": float(2.0 * np.sqrt(d * (1.0 - d))),
+        "geometric_length_parameter": float(geometric_length(0.5, d)),  # L/D: D = 1
     }
 
 
@@ -127,7 +129,7 @@ def auto_patch_table() -> dict[str, Any]:
                 h,
                 np.atleast_1d(end.has_patch),
                 np.atleast_1d(end.half_angle),
-                np.atleast_1d(report_patch_length(a, h, ref.AUTO_K)),
+                np.atleast_1d(end.patch_length(a)),
                 np.atleast_1d(geometric_length(a, h)),
                 strict=True,
             )
@@ -188,7 +190,8 @@ def critical_pressure_table() -> dict[str, Any]:
     """
     ratios = np.array(DEFLECTION_RATIOS)
     theta0 = np.asarray(theta0_from_deflection(1.0, ratios))
-    example_theta0 = float(np.arccos(np.sqrt(2.0 / (2.0 * ref.STRESS_EXAMPLE_PARAMETER + 1.0))))
+    example_ratio = deflection_ratio_for_parameter(ref.STRESS_EXAMPLE_PARAMETER)
+    example_theta0 = float(np.arccos(1.0 - example_ratio))  # H/a = 1 - cos(theta0)
     a, e = ref.STRESS_EXAMPLE_RADIUS_IN, ref.STRESS_EXAMPLE_MODULUS_PSI
     return {
         "rows": [
