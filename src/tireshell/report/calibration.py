@@ -201,7 +201,7 @@ def _length_and_slope(h: FloatArray, a: float, K: float) -> tuple[FloatArray, Fl
     r = h / a
     c0 = 1.0 - r
     v = 1.0 / np.cos(half) - 1.0
-    length = 2.0 * a * c0 * np.tan(half)
+    length = np.asarray(end.patch_length(a))
     _, q = _in_v(K)
     dconstant, dm = _K_part()
     # implicit differentiation of Q(v) = (r M(1) - (M(1) - E(-1)))/c0 with respect to K
@@ -258,13 +258,22 @@ def fit_K(radius: float, deflections: ArrayLike, patch_lengths: ArrayLike) -> KF
             "at least 2 points for a fit with a standard error (use calibrate_K for one pair)",
         )
     start = _starting_K(a, h, length)
+    last: dict[float, tuple[FloatArray, FloatArray]] = {}
+
+    def at(log_K: float) -> tuple[FloatArray, FloatArray]:
+        """:func:`_length_and_slope` at ``K = exp(log_K)``, the last point kept (the solver
+        asks for the Jacobian where it has just asked for the residuals)."""
+        if log_K not in last:
+            last.clear()
+            last[log_K] = _length_and_slope(h, a, float(np.exp(log_K)))
+        return last[log_K]
 
     def residuals(x: FloatArray) -> FloatArray:
-        return _length_and_slope(h, a, float(np.exp(x[0])))[0] - length
+        return at(float(x[0]))[0] - length
 
     def jacobian(x: FloatArray) -> FloatArray:
         K = float(np.exp(x[0]))
-        return (_length_and_slope(h, a, K)[1] * K)[:, None]
+        return (at(float(x[0]))[1] * K)[:, None]
 
     # Fit log K: keeps K positive and the problem well scaled over decades of K.
     # below K = 7a/H_max - 8 no pair has a patch (Eq. 16 threshold): a flat, useless region in
@@ -280,7 +289,7 @@ def fit_K(radius: float, deflections: ArrayLike, patch_lengths: ArrayLike) -> KF
         ftol=1e-14,
     )
     K = float(np.exp(sol.x[0]))
-    res, slope = _length_and_slope(h, a, K)
+    res, slope = at(float(sol.x[0]))
     res = res - length
     information = float(np.sum(slope**2))
     if information == 0.0:
