@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import subprocess
 import sys
+import textwrap
 
 import numpy as np
 import pytest
@@ -288,3 +289,23 @@ def test_reproduce_without_matplotlib_skips_figures(capsys, tmp_path, monkeypatc
     assert code == 0
     assert "figures skipped: matplotlib is not installed" in text
     assert not out.exists()
+
+
+def test_json_with_si_numbers_does_not_load_pint():
+    # the text titles format lengths (pint); --json with bare SI numbers never builds them
+    code = """
+        import sys
+        from tireshell.cli import main
+        for argv in (
+            ["patch", "--radius", "0.3665", "--deflection", "0.0254", "--K", "336"],
+            ["stress", "--radius", "0.254", "--thickness", "0.008", "--modulus", "7e8",
+             "--deflection", "0.0254"],
+            ["calibrate", "--radius", "0.3665", "--deflection", "0.0254",
+             "--patch-length", "0.2"],
+        ):
+            assert main([*argv, "--json"]) == 0
+        assert "pint" not in sys.modules, "pint loaded for --json"
+        main(["patch", "--radius", "0.3665", "--deflection", "0.0254", "--K", "336"])
+        assert "pint" in sys.modules
+        """
+    subprocess.run([sys.executable, "-c", textwrap.dedent(code)], check=True, capture_output=True)

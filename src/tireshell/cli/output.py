@@ -4,12 +4,14 @@ A command returns an :class:`Output`: the payload (SI numbers, each key suffixed
 the results' ``to_dict`` give them), a title and the rows to show as text.  The formatter picks
 the display from the key's suffix: lengths in inches and millimetres, pressures in pascals and
 psi, forces in newtons and pounds-force, so that no command writes a unit conversion of its own.
+A title that shows a formatted value is given as a function, called only when the text is shown,
+so that ``--json`` does not format it (formatting loads pint).
 """
 
 from __future__ import annotations
 
 import json
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -38,10 +40,14 @@ class Text:
 
 @dataclass
 class Output:
-    """A command's result: SI payload, title, rows of the text and free lines after them."""
+    """A command's result: SI payload, title, rows of the text and free lines after them.
+
+    The title is text, or a function of no arguments that gives it, called only by
+    :meth:`text`.
+    """
 
     payload: dict[str, Any]
-    title: str
+    title: str | Callable[[], str]
     rows: Sequence[Row | Text | str] = ()
     notes: list[str] = field(default_factory=list)
 
@@ -51,13 +57,14 @@ class Output:
         Returns
         -------
         str
-            The title, then one line per row (a :class:`Row` whose key is missing from the
-            payload or None is skipped) with values in engineering units
-            (:func:`format_value`), then the notes; lines joined by newlines.
+            The title (called first if it is a function), then one line per row (a
+            :class:`Row` whose key is missing from the payload or None is skipped) with values
+            in engineering units (:func:`format_value`), then the notes; lines joined by
+            newlines.
         """
         labelled = [r for r in self.rows if not isinstance(r, str)]
         width = max((len(r.label) for r in labelled), default=0)
-        lines = [self.title]
+        lines = [self.title() if callable(self.title) else self.title]
         for row in self.rows:
             if isinstance(row, Row):
                 value = self.payload.get(row.key)

@@ -70,8 +70,10 @@ def run(args: argparse.Namespace) -> Output:
         payload = {"method": args.method, "radius_m": args.radius, **fit.to_dict()}
         return Output(
             payload,
-            f"Least-squares K from {fit.n_points} footprints ({label}), "
-            f"radius {format_value('radius_m', args.radius)}",
+            lambda: (
+                f"Least-squares K from {fit.n_points} footprints ({label}), "
+                f"radius {format_value('radius_m', args.radius)}"
+            ),
             [
                 Row("K", "K"),
                 Row("standard error of K", "K_stderr"),
@@ -93,6 +95,8 @@ def run(args: argparse.Namespace) -> Output:
     }
     return Output(
         payload,
-        f"K reproducing one footprint ({label}), radius {format_value('radius_m', args.radius)}",
+        lambda: (
+            f"K reproducing one footprint ({label}), radius {format_value('radius_m', args.radius)}"
+        ),
         [Row("deflection", "deflection_m"), Row("patch length", "patch_length_m"), Row("K", "K")],
     )

@@ -75,7 +75,9 @@ def run(args: argparse.Namespace) -> Output:
         rows += [Row("E h^3 [N m]", "E_h3_Nm"), Row("k (Eq. 17)", "foundation_modulus_Pa")]
     return Output(
         payload,
-        f"Load scale from {payload['n_points']} loads (exact contact), "
-        f"radius {format_value('radius_m', args.radius)}",
+        lambda: (
+            f"Load scale from {payload['n_points']} loads (exact contact), "
+            f"radius {format_value('radius_m', args.radius)}"
+        ),
         rows,
     )

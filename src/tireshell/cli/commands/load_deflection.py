@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -197,12 +198,15 @@ def _table(
     surface: Any,
     out: Path,
     plots: list[Path],
-) -> tuple[str, list[str]]:
+) -> tuple[Callable[[], str], list[str]]:
     h = curve.deflection
-    title = (
-        f"Load against deflection on a {describe_surface(surface)} ({args.method}), "
-        f"K = {args.K:g}, radius {format_value('radius_m', curve.radius)}"
-    )
+
+    def title() -> str:
+        return (
+            f"Load against deflection on a {describe_surface(surface)} ({args.method}), "
+            f"K = {args.K:g}, radius {format_value('radius_m', curve.radius)}"
+        )
+
     load_head = "load [N]" if scale is not None else "F [-]"
     rows = [
         f"{h.size} deflections from {format_value('h_m', float(h[0]))} "

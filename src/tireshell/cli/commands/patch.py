@@ -53,7 +53,7 @@ def run(args: argparse.Namespace) -> Output:
     payload["deflection_m"] = h  # as given, not recomputed from the ratio
     out = Output(
         payload,
-        f"Eq. (16) patch end, K = {args.K:g}, radius {format_value('radius_m', a)}",
+        lambda: f"Eq. (16) patch end, K = {args.K:g}, radius {format_value('radius_m', a)}",
         [
             Row("deflection", "deflection_m"),
             Row("theta0 (Eq. 14)", "theta0_rad"),

@@ -96,7 +96,9 @@ def run(args: argparse.Namespace) -> Output:
         ]
     return Output(
         payload,
-        "Running-band stresses (Eqs. 18-25) at deflection "
-        + format_value("deflection_m", args.deflection),
+        lambda: (
+            "Running-band stresses (Eqs. 18-25) at deflection "
+            + format_value("deflection_m", args.deflection)
+        ),
         rows,
     )
