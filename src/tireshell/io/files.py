@@ -35,7 +35,7 @@ def write_atomic_with(target: Path, write: Callable[[BinaryIO], object]) -> None
     >>> (folder / "a.txt").read_bytes()
     b'hello'
     """
-    folder = target.parent if str(target.parent) else Path(".")
+    folder = target.parent  # "." for a bare file name
     if not folder.is_dir():
         raise ParameterError("output", str(target), "in an existing folder")
     while True:

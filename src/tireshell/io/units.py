@@ -179,9 +179,10 @@ def si_factor(unit: str, kind: str | None, name: str) -> float:
     text = unit.strip()
     if text in ("", "-", "1"):
         text = "dimensionless"
+    dimensionality = _check_kind(kind) if kind is not None else None
     example = KINDS[kind][1] if kind else "in, mm, psi or kPa"
     valid = f"a known unit, such as {example}"
     quantity = _quantity(lambda: ureg.Quantity(1.0, ureg.Unit(text)), name, unit, valid)
-    if kind is not None and not _has_dimensionality(quantity, _check_kind(kind)):
+    if dimensionality is not None and not _has_dimensionality(quantity, dimensionality):
         raise ParameterError(name, unit, f"a unit of {kind}, such as {example}")
     return float(quantity.to_base_units().magnitude)

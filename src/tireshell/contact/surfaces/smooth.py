@@ -68,8 +68,7 @@ class FlatRoad(Surface):
 
     def distance(self, radius: float, deflection: float, theta: FloatArray) -> FloatArray:
         c = np.cos(theta)
-        with np.errstate(divide="ignore"):
-            return np.where(c > 0.0, (radius - deflection) / np.where(c > 0, c, 1.0), np.inf)
+        return np.where(c > 0.0, (radius - deflection) / np.where(c > 0, c, 1.0), np.inf)
 
     def jet(self, radius: float, deflection: float, theta: FloatArray, order: int) -> FloatArray:
         """``g`` of Eq. (13) and its ``theta``-derivatives up to ``order`` (<= 4), Eq. (15).
