@@ -105,7 +105,7 @@ class Cleat(Surface):
         half = 0.5 * self.width
         if self.shape == "rect":
             return np.where(np.abs(u) <= half, self.height, 0.0)
-        rho = (half**2 + self.height**2) / (2.0 * self.height)
+        rho = self._arc_radius
         inside = np.abs(u) <= half
         return np.where(inside, np.sqrt(np.maximum(rho**2 - u**2, 0.0)) - (rho - self.height), 0.0)
 
@@ -154,9 +154,14 @@ class Cleat(Surface):
         py = base + np.array([0.0, self.height, self.height, 0.0])
         return px, py
 
-    def _arc_distance(self, theta: FloatArray, base: float) -> FloatArray:
+    @property
+    def _arc_radius(self) -> float:
+        """Radius of the round cleat's arc through its chord ends and top [m]."""
         half = 0.5 * self.width
-        rho = (half**2 + self.height**2) / (2.0 * self.height)
+        return (half**2 + self.height**2) / (2.0 * self.height)
+
+    def _arc_distance(self, theta: FloatArray, base: float) -> FloatArray:
+        rho = self._arc_radius
         top = base + self.height
         cx, cy = self.position, top - rho
         dx, dy = np.sin(theta), -np.cos(theta)
