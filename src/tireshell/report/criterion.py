@@ -331,7 +331,7 @@ def report_patch_end(deflection_ratio: ArrayLike, K: ArrayLike) -> PatchEnd:
     r0 = check_deflection_ratio(deflection_ratio)
     k0 = check_K(K)
     r, k = (np.array(x, dtype=float) for x in np.broadcast_arrays(r0, k0))
-    op = BandOperator(k)
+    op = BandOperator(k0)  # K as given (a scalar stays one): the kernels below broadcast
     excess = threshold_excess(r, op)
     has_patch = excess > 0.0
     v = np.zeros(r.shape)
