@@ -21,7 +21,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..band.geometry import check_theta, check_theta0, contact_shape
+from ..band.geometry import check_theta, check_theta0, shape_derivatives
 from ..common.checks import check_nonnegative, check_positive, check_range, scalar_or_array
 from ..common.errors import ParameterError
 
@@ -114,7 +114,8 @@ def bending_moment(
     a = check_positive("radius", radius)
     h = check_positive("thickness", thickness)
     e = check_positive("modulus", modulus)
-    curvature = np.asarray(contact_shape(t0, t)) + np.asarray(contact_shape(t0, t, 2))
+    jet = shape_derivatives(2.0 * np.sin(0.5 * t0) ** 2, t, 2)  # 1 - cos(theta0) = H/a
+    curvature = jet[0] + jet[2]
     return scalar_or_array(e * h**3 / (12.0 * a) * curvature)
 
 
