@@ -117,10 +117,8 @@ def taylor_at_one(m: list[Any]) -> list[Any]:
     [344.0, 408.0, 192.0, 224.0, 120.0, 24.0]
     """
     degree = len(m)
-    return [
-        _sum(comb(i, j) * m[i] for i in range(j, degree) if np.any(np.asarray(m[i]) != 0))
-        for j in range(degree)
-    ]
+    nonzero = [i for i in range(degree) if np.any(np.asarray(m[i]) != 0)]
+    return [_sum(comb(i, j) * m[i] for i in nonzero if i >= j) for j in range(degree)]
 
 
 def _two_sum(a: FloatArray, b: FloatArray) -> tuple[FloatArray, FloatArray]:
