@@ -23,7 +23,6 @@ __all__ = [
     "check_nonnegative",
     "check_positive",
     "check_range",
-    "check_scalar_nonnegative",
     "check_scalar_positive",
     "reject_first",
     "scalar_or_array",
@@ -220,32 +219,6 @@ def check_scalar_positive(name: str, value: float) -> float:
         If ``value`` is not a single finite number, or is <= 0.
     """
     arr = check_positive(name, value)
-    if arr.ndim != 0:
-        raise ParameterError(name, value, "a single number, not an array")
-    return float(arr)
-
-
-def check_scalar_nonnegative(name: str, value: float) -> float:
-    """Scalar version of :func:`check_nonnegative` returning a Python float.
-
-    Parameters
-    ----------
-    name : str
-        Parameter name, used in the error message.
-    value : float
-        The value to check, any unit.
-
-    Returns
-    -------
-    float
-        ``value`` as a Python float (same unit as ``value``).
-
-    Raises
-    ------
-    ParameterError
-        If ``value`` is not a single finite number, or is < 0.
-    """
-    arr = check_nonnegative(name, value)
     if arr.ndim != 0:
         raise ParameterError(name, value, "a single number, not an array")
     return float(arr)
