@@ -177,21 +177,18 @@ class ClosedForms:
         """
         op = self.scalar()
         if op.is_symmetric:
-            kappa = op._decay_rates()
+            kappa = op._rates
             return np.concatenate([kappa, -kappa])
         coefficients = np.array(op.derivative_coefficients, dtype=float)
         return np.roots(coefficients[::-1]).astype(complex)
 
     @cached_property
     def _rates(self) -> ComplexArray:
-        """:meth:`_decay_rates`, computed once (the roots of ``E``)."""
+        """The decay rates: one root ``kappa`` (``Re >= 0``) of each ``+-`` pair, the one with
+        ``Im <= 0`` first; computed once (from the roots of ``E``)."""
         u = np.roots(np.array(self.even, dtype=float)[::-1]).astype(complex)
         kappa = np.sqrt(-(1.0 + u))
         return kappa[np.argsort(kappa.imag, kind="stable")]
-
-    def _decay_rates(self) -> ComplexArray:
-        """One root ``kappa`` (``Re >= 0``) of each ``+-`` pair, the one with ``Im <= 0`` first."""
-        return self._rates
 
     @cached_property
     def _arc_rates(self) -> ComplexArray:
