@@ -37,7 +37,8 @@ HALF_PI = 0.5 * np.pi
 #: Even derivatives of ``sec(theta)`` as polynomials in ``s = sec(theta)``, lowest power first:
 #: ``sec^(2) = 2 s^3 - s`` and ``sec^(4) = 24 s^5 - 20 s^3 + s``.  With
 #: ``zeta = 1 - cos(theta0) sec(theta)`` (Eq. 13) they are Eq. (15) written in ``s``, the form in
-#: which Eq. (16) becomes a quintic (:mod:`tireshell.report.criterion`).
+#: which Eq. (16) becomes a quintic.  A reference table, used only by the tests: the criterion
+#: (:mod:`tireshell.report.quintic`) derives the powers of ``sec`` from the band operator itself.
 SECANT_DERIVATIVES: dict[int, tuple[float, ...]] = {
     0: (0.0, 1.0),
     2: (0.0, -1.0, 0.0, 2.0),
