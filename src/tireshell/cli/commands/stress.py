@@ -5,9 +5,10 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
+import numpy as np
+
 from ...band.geometry import theta0_from_deflection
-from ...common.checks import check_deflection, check_positive
-from ...common.errors import ParameterError
+from ...band.groups import check_thin
 from ...report.stresses import (
     critical_pressure,
     inflation_stress,
@@ -59,11 +60,9 @@ def run(args: argparse.Namespace) -> Output:
     ParameterError
         If an input is out of range.
     """
-    a = float(check_positive("radius", args.radius))
-    check_deflection("deflection", args.deflection, a)
-    if args.thickness >= a:
-        raise ParameterError("thickness", args.thickness, f"< radius = {a:g}")
-    t0 = float(theta0_from_deflection(a, args.deflection))
+    t0 = float(theta0_from_deflection(args.radius, args.deflection))  # checks both
+    a = float(args.radius)
+    check_thin(np.asarray(a), np.asarray(args.thickness))
     dims = (a, args.thickness, args.modulus)
     payload: dict[str, Any] = {
         "radius_m": a,
