@@ -94,7 +94,7 @@ def deflection_from_theta0(radius: ArrayLike, theta0: ArrayLike) -> float | Floa
     0.0254
     """
     a = check_positive("radius", radius)
-    t0 = check_range("theta0", theta0, 0.0, HALF_PI, high_open=True)
+    t0 = check_theta0(theta0)
     return scalar_or_array(2.0 * a * np.sin(0.5 * t0) ** 2)
 
 
