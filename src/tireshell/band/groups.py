@@ -58,9 +58,7 @@ def alpha_squared(radius: ArrayLike, thickness: ArrayLike) -> float | FloatArray
     >>> round(alpha_squared(0.35, 0.01), 15)
     6.8027210884e-05
     """
-    a = check_positive("radius", radius)
-    h = check_positive("thickness", thickness)
-    check_thin(a, h)
+    a, h = _band(radius=radius, thickness=thickness)
     return scalar_or_array(h**2 / (12.0 * a**2))
 
 
@@ -91,14 +89,7 @@ def kbar(
     0.035
     """
     a, h, e, k = _band(
-        "radius",
-        radius,
-        "thickness",
-        thickness,
-        "modulus",
-        modulus,
-        "foundation_modulus",
-        foundation_modulus,
+        radius=radius, thickness=thickness, modulus=modulus, foundation_modulus=foundation_modulus
     )
     return scalar_or_array(k * a / (e * h))
 
@@ -129,7 +120,7 @@ def pbar(
     >>> pbar(0.35, 0.01, 1.0e8, 2.0e5)
     0.07
     """
-    a, h, e = _band("radius", radius, "thickness", thickness, "modulus", modulus)
+    a, h, e = _band(radius=radius, thickness=thickness, modulus=modulus)
     p = as_float_array("pressure", pressure)
     return scalar_or_array(p * a / (e * h))
 
@@ -161,14 +152,7 @@ def foundation_ratio(
     514.5
     """
     a, h, e, k = _band(
-        "radius",
-        radius,
-        "thickness",
-        thickness,
-        "modulus",
-        modulus,
-        "foundation_modulus",
-        foundation_modulus,
+        radius=radius, thickness=thickness, modulus=modulus, foundation_modulus=foundation_modulus
     )
     return scalar_or_array(12.0 * (k / e) * (a / h) ** 3)
 
@@ -260,11 +244,12 @@ def load_scale(
     a = float(check_positive("radius", radius))
     b = float(check_positive("width", width))
     if by_band:
-        for name, value in (("thickness", thickness), ("modulus", modulus)):
-            if value is None:
-                other = "modulus" if name == "thickness" else "thickness"
-                raise ParameterError(name, None, f"given with {other} (or foundation_modulus)")
-        _, h, e = _band("radius", a, "thickness", thickness, "modulus", modulus)
+        if thickness is None:
+            raise ParameterError("thickness", None, "given with modulus (or foundation_modulus)")
+        if modulus is None:
+            raise ParameterError("modulus", None, "given with thickness (or foundation_modulus)")
+        h, e = _band(thickness=thickness, modulus=modulus)  # the radius is checked above
+        check_thin(np.asarray(a), h)
         return b * float(e) * float(h) ** 3 / (12.0 * a**2)
     if foundation_modulus is None:
         raise ParameterError(
@@ -276,12 +261,9 @@ def load_scale(
     return b * k * a / float(check_positive("K", K))
 
 
-def _band(*named: object) -> tuple[FloatArray, ...]:
-    """Check (name, value) pairs as positive, the radius and thickness also as thin."""
-    values = {
-        str(named[i]): check_positive(str(named[i]), named[i + 1])  # type: ignore[arg-type]
-        for i in range(0, len(named), 2)
-    }
+def _band(**named: ArrayLike) -> tuple[FloatArray, ...]:
+    """Check each ``name=value`` as positive, in order, the radius and thickness also as thin."""
+    values = {name: check_positive(name, value) for name, value in named.items()}
     if "radius" in values and "thickness" in values:
         check_thin(values["radius"], values["thickness"])
     return tuple(values.values())
