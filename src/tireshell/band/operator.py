@@ -228,13 +228,31 @@ class BandOperator(ClosedForms):
         Returns
         -------
         ndarray
-            The eigenvalues for ``m = 0..N/2`` [-] (real for a symmetric operator).
+            The eigenvalues for ``m = 0..N/2`` [-] (real for a symmetric operator); computed
+            once per grid size and returned read-only.
         """
         op = self.scalar()
+        known = isinstance(nodes, int | np.integer)  # anything else fails below, as it did
+        if known and nodes in self._fd_symbols:
+            return self._fd_symbols[nodes]
         h = 2.0 * np.pi / nodes
         m = np.fft.rfftfreq(nodes, d=1.0 / nodes)
         u = (4.0 / h**2) * np.sin(0.5 * m * h) ** 2 - 1.0
-        return op._evaluate(u, np.sin(m * h) / h)
+        symbol = _read_only(op._evaluate(u, np.sin(m * h) / h))
+        if known:
+            self._fd_symbols[nodes] = symbol
+        return symbol
+
+    # the difference forms already built, per grid size and per step: the contact solver asks
+    # for the same ones many times per solve (the operator is frozen, so they never go stale)
+
+    @cached_property
+    def _fd_symbols(self) -> dict[int, Any]:
+        return {}
+
+    @cached_property
+    def _stencils(self) -> dict[float, FloatArray]:
+        return {}
 
     @staticmethod
     def difference_kernels(spacing: float) -> tuple[FloatArray, FloatArray]:
@@ -278,7 +296,7 @@ class BandOperator(ClosedForms):
         Returns
         -------
         ndarray
-            The ``2 q + 1`` weights.
+            The ``2 q + 1`` weights; computed once per step and returned read-only.
 
         Examples
         --------
@@ -286,10 +304,16 @@ class BandOperator(ClosedForms):
         array([ 1., -2.,  3., -2.,  1.])
         """
         op = self.scalar()
-        u, d = self.difference_kernels(spacing)
+        h = float(spacing)
+        if h in self._stencils:
+            return self._stencils[h]
+        u, d = self.difference_kernels(h)
         weights = kernel_polynomial(u, op.even, np.array([1.0]))
         if not op.is_symmetric:
             weights = centred_sum(weights, kernel_polynomial(u, op.odd, d))
+        weights = _read_only(weights)
+        if h == h and h != 0.0:  # NaN never matches itself; 0.0 and -0.0 would share a key
+            self._stencils[h] = weights
         return weights
 
     def apply_stencil(self, values: ArrayLike, spacing: float) -> FloatArray:
@@ -415,3 +439,9 @@ class BandOperator(ClosedForms):
         if np.ndim(self.K) != 0:
             raise ParameterError("K", self.K, "a single number for a grid or closed form")
         return self
+
+
+def _read_only(array: NDArray[Any]) -> NDArray[Any]:
+    """``array``, made read-only (it is cached and shared by every caller)."""
+    array.flags.writeable = False
+    return array
