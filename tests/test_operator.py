@@ -511,6 +511,25 @@ def test_fd_symbol_converges_to_the_symbol_at_second_order(K: float) -> None:
     assert errors[-1] < 1e-3
 
 
+def test_difference_forms_are_kept_read_only_and_per_grid() -> None:
+    """``fd_symbol`` and ``stencil`` are built once per grid and shared: read-only, and the
+    same as a fresh operator's for each grid."""
+    op = BandOperator(336.0)
+    for nodes in (64, 96):
+        symbol = op.fd_symbol(nodes)
+        assert op.fd_symbol(nodes) is symbol
+        assert not symbol.flags.writeable
+        np.testing.assert_array_equal(symbol, BandOperator(336.0).fd_symbol(nodes))
+        h = 2.0 * np.pi / nodes
+        weights = op.stencil(h)
+        assert op.stencil(h) is weights
+        assert not weights.flags.writeable
+        np.testing.assert_array_equal(weights, BandOperator(336.0).stencil(h))
+    assert op.fd_symbol(64).shape == (33,) and op.fd_symbol(96).shape == (49,)
+    with pytest.raises(ValueError, match="read-only"):
+        op.fd_symbol(64)[0] = 0.0
+
+
 @pytest.mark.parametrize("K", [0.0, 3.0, 336.0])
 def test_apply_stencil_is_the_dense_product(K: float) -> None:
     op = BandOperator(K)
