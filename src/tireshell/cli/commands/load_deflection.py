@@ -14,7 +14,6 @@ from ...contact.intersection import intersection_length
 from ...contact.loaddeflection import load_deflection
 from ...contact.solution import REGIMES, ContactSolverError
 from ...io.tables import write_table
-from ...io.units import to_si
 from ...plots.contact import describe_surface
 from ..contact_options import (
     add_contact_options,
@@ -33,10 +32,8 @@ REGIME_CODES = {name: code for code, name in enumerate(REGIMES)}
 
 
 def _length_list(text: str) -> list[float]:
-    try:
-        return [to_si(item, "length", "--deflections") for item in text.split(",") if item.strip()]
-    except ParameterError as exc:
-        raise argparse.ArgumentTypeError(str(exc)) from None
+    item_length = length("--deflections")
+    return [item_length(item) for item in text.split(",") if item.strip()]
 
 
 def configure(p: Parser) -> None:
