@@ -27,6 +27,7 @@ from tireshell.band.parameters import (
     pbar,
     time_scale,
 )
+from tireshell.common.checks import check_deflection, reject_first
 from tireshell.common.errors import ParameterError
 
 RNG_SEED = 20240517
@@ -426,3 +427,21 @@ def test_missing_dimension_for_property_is_named() -> None:
     with pytest.raises(ParameterError, match="width") as info:
         BandParameters.from_K(300.0, radius=0.3, thickness=0.01, modulus=1e8).load_scale  # noqa: B018
     assert info.value.name == "width"
+
+
+def test_reject_first_names_the_first_bad_element() -> None:
+    """The shared check: first bad element (flat index), its value, a per-element message."""
+    arr = np.array([[1.0, -2.0], [-3.0, 4.0]])
+    with pytest.raises(ParameterError) as info:
+        reject_first("x", arr, arr < 0, lambda i: f"> bound[{i}]")
+    assert str(info.value) == "x (element 1) = -2.0 is invalid: must be > bound[1]"
+    with pytest.raises(ParameterError) as info:
+        reject_first("x", np.array(-1.0), np.array(True), "> 0")
+    assert str(info.value) == "x = -1.0 is invalid: must be > 0"
+    reject_first("x", arr, arr > 10.0, lambda i: pytest.fail("called without a bad element"))
+    # the per-element bound of check_deflection
+    with pytest.raises(ParameterError) as info:
+        check_deflection("deflection", [[0.1], [0.5]], [0.6, 0.4])
+    assert str(info.value) == (
+        "deflection (element 3) = 0.5 is invalid: must be in [0, radius) = [0, 0.4)"
+    )
