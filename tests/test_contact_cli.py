@@ -458,6 +458,24 @@ def test_solver_failure_exits_1(capsys, monkeypatch, tmp_path):
     assert "did not settle" in capsys.readouterr().err
 
 
+def test_patch_plot_solver_failure_exits_1(capsys, monkeypatch, tmp_path):
+    pytest.importorskip("matplotlib")
+    import tireshell.contact.solve
+
+    def fail(*args, **kwargs):
+        raise ContactSolverError("active-set iteration did not settle\nin 100 steps")
+
+    # the report curve solves; the exact one the patch plot needs fails
+    monkeypatch.setattr(tireshell.contact.solve, "solve_semianalytic", fail)
+    monkeypatch.setattr(tireshell.contact.solve, "solve_discrete", fail)
+    out_csv, plot = tmp_path / "x.csv", tmp_path / "p.svg"
+    argv = [*LD, "--method", "report", "--max-deflection", "1in", "--points", "5"]
+    assert status([*argv, "--out", str(out_csv), "--patch-plot", str(plot)]) == 1
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "did not settle in 100 steps" in err
+    assert out_csv.exists() and not plot.exists()  # the data are written before the plot
+
+
 # ----------------------------------------------------------------------------- load-deflection
 
 LD = ["load-deflection", "--radius", "14.43in", "--K", "336"]

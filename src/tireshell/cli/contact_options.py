@@ -3,17 +3,28 @@
 from __future__ import annotations
 
 import argparse
+from collections.abc import Iterator
+from contextlib import contextmanager
 
 from ..band.parameters import load_scale
 from ..common.errors import ParameterError
 from ..contact.solution import ContactSolverError
-from .options import Parser, add_band_options, add_K, add_radius, add_surface_options, length
+from .options import (
+    Parser,
+    add_band_options,
+    add_K,
+    add_radius,
+    add_surface_options,
+    length,
+    profile_errors,
+)
 
 __all__ = [
     "CommandError",
     "add_contact_options",
     "check_plot_targets",
     "load_scale_from",
+    "solver_errors",
     "solver_failed",
 ]
 
@@ -36,6 +47,34 @@ def solver_failed(exc: ContactSolverError) -> CommandError:
         The error to raise (exit status 1).
     """
     return CommandError(f"contact solver failed: {' '.join(str(exc).split())}")
+
+
+@contextmanager
+def solver_errors(profile: str | None = None) -> Iterator[None]:
+    """Turn a contact solver's failure inside the block into the one-line :class:`CommandError`.
+
+    Parameters
+    ----------
+    profile : str, optional
+        The ``--profile`` file, named in errors about the profile raised inside the block
+        (:func:`~tireshell.cli.options.profile_errors`); default None leaves them unchanged.
+
+    Yields
+    ------
+    None
+        The block runs inside.
+
+    Raises
+    ------
+    CommandError
+        If the block raises :class:`~tireshell.contact.solution.ContactSolverError`
+        (:func:`solver_failed`).
+    """
+    try:
+        with profile_errors(profile):
+            yield
+    except ContactSolverError as exc:
+        raise solver_failed(exc) from None
 
 
 def add_contact_options(p: Parser, with_deflection: bool) -> None:

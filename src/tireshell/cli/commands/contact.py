@@ -5,16 +5,15 @@ from __future__ import annotations
 import argparse
 
 from ...common.checks import check_positive
-from ...contact.solution import ContactSolverError
 from ...contact.solve import solve_contact
 from ...plots.contact import describe_surface, solver_name
 from ..contact_options import (
     add_contact_options,
     check_plot_targets,
     load_scale_from,
-    solver_failed,
+    solver_errors,
 )
-from ..options import Parser, number, profile_errors, surface_from
+from ..options import Parser, number, surface_from
 from ..output import Output, Row, Text
 
 __all__ = ["HELP", "configure", "run"]
@@ -69,13 +68,10 @@ def run(args: argparse.Namespace) -> Output:
     check_positive("exaggeration", args.exaggeration)
     surface, info = surface_from(args)
     scale = load_scale_from(args)
-    try:
-        with profile_errors(args.profile):
-            sol = solve_contact(
-                args.radius, args.deflection, args.K, surface, method=args.method, nodes=args.nodes
-            )
-    except ContactSolverError as exc:
-        raise solver_failed(exc) from None
+    with solver_errors(args.profile):
+        sol = solve_contact(
+            args.radius, args.deflection, args.K, surface, method=args.method, nodes=args.nodes
+        )
     payload = sol.to_dict(scale)
     payload.update(method=args.method, solver=_solver(sol.method), surface=info, plot=args.plot)
     rows: list[Row | Text | str] = [

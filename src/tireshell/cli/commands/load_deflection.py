@@ -12,16 +12,16 @@ import numpy as np
 from ...common.errors import ParameterError
 from ...contact.intersection import intersection_length
 from ...contact.loaddeflection import load_deflection
-from ...contact.solution import REGIMES, ContactSolverError
+from ...contact.solution import REGIMES
 from ...io.tables import write_table
 from ...plots.contact import describe_surface
 from ..contact_options import (
     add_contact_options,
     check_plot_targets,
     load_scale_from,
-    solver_failed,
+    solver_errors,
 )
-from ..options import Parser, length, profile_errors, surface_from
+from ..options import Parser, length, surface_from
 from ..output import Output, format_value
 
 __all__ = ["HELP", "REGIME_CODES", "configure", "run"]
@@ -120,13 +120,10 @@ def run(args: argparse.Namespace) -> Output:
     surface, info = surface_from(args)
     scale = load_scale_from(args)
     h = _deflections(args)
-    try:
-        with profile_errors(args.profile):
-            curve = load_deflection(
-                args.radius, h, args.K, surface, method=args.method, nodes=args.nodes
-            )
-    except ContactSolverError as exc:
-        raise solver_failed(exc) from None
+    with solver_errors(args.profile):
+        curve = load_deflection(
+            args.radius, h, args.K, surface, method=args.method, nodes=args.nodes
+        )
     chord = np.array([intersection_length(surface, args.radius, float(x)) for x in h])
     out = write_table(args.out, _columns(curve, scale, chord))  # data first: a failing plot
     plots = _plots(args, curve, scale, surface, h)  # leaves it intact
@@ -173,7 +170,7 @@ def _plots(
     if args.patch_plot is not None:
         from ...plots.curves import patch_length_figure
 
-        try:
+        with solver_errors():
             fig = patch_length_figure(
                 args.radius,
                 h,
@@ -182,8 +179,6 @@ def _plots(
                 nodes=args.nodes,
                 exact=curve if args.method == "exact" else None,
             )
-        except ContactSolverError as exc:
-            raise solver_failed(exc) from None
         plots.append(save_figure(fig, args.patch_plot, "--patch-plot"))
     return plots
 
