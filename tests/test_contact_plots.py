@@ -236,6 +236,22 @@ def test_patch_length_figure(curve):
         patch_length_figure(A, h[:3], K, exact=curve)
 
 
+def test_patch_length_figure_reuses_curves(curve):
+    h = curve.deflection
+    report = load_deflection(A, h, K, method="report")
+    chord = 2 * np.sqrt(h * (2 * A - h))
+    fig = patch_length_figure(A, h, K, exact=curve, report=report, chord=chord)
+    drawn = lines(fig.axes[0])
+    ((_, drawn_report),) = drawn["report"]
+    ((_, drawn_chord),) = drawn["geometric"]
+    np.testing.assert_array_equal(drawn_report, report.patch_length * 1000)
+    np.testing.assert_array_equal(drawn_chord, chord * 1000)
+    with pytest.raises(ParameterError, match="report"):
+        patch_length_figure(A, h[:3], K, exact=load_deflection(A, h[:3], K), report=report)
+    with pytest.raises(ParameterError, match="chord"):
+        patch_length_figure(A, h, K, exact=curve, report=report, chord=chord[:3])
+
+
 def test_intersection_length():
     a, h = 0.35, 0.02
     chord = 2 * np.sqrt(h * (2 * a - h))

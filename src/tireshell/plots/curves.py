@@ -6,7 +6,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 import numpy as np
-from numpy.typing import ArrayLike
+from numpy.typing import ArrayLike, NDArray
 
 from ..common.checks import check_positive
 from ..common.errors import ParameterError
@@ -153,6 +153,12 @@ def _shade_regimes(ax: Axes, curve: LoadDeflectionCurve, label: bool = True) -> 
     return bool(seen)
 
 
+def _check_deflections(name: str, curve: LoadDeflectionCurve, h: NDArray[np.float64]) -> None:
+    """Check that ``curve`` (the argument ``name``) was computed at the deflections ``h``."""
+    if curve.deflection.shape != h.shape or not np.allclose(curve.deflection, h):
+        raise ParameterError(name, "another set of deflections", "computed at deflections")
+
+
 def patch_length_figure(
     radius: float,
     deflections: ArrayLike,
@@ -161,13 +167,15 @@ def patch_length_figure(
     *,
     nodes: int | None = None,
     exact: LoadDeflectionCurve | None = None,
+    report: LoadDeflectionCurve | None = None,
+    chord: ArrayLike | None = None,
 ) -> Figure:
     """Patch length against deflection: exact contact, report criterion, geometric intersection.
 
     The exact curve is the semi-analytic solution on the flat road and the drum, the discretised
-    one elsewhere (``nodes``); pass ``exact`` to reuse a curve already computed at the same
-    deflections.  The report criterion is Eq. (16) on the flat road, its generalisation
-    (conformity where the holding pressure is positive) elsewhere.
+    one elsewhere (``nodes``).  The report criterion is Eq. (16) on the flat road, its
+    generalisation (conformity where the holding pressure is positive) elsewhere.  Pass
+    ``exact``, ``report`` or ``chord`` to reuse curves already computed at the same deflections.
 
     Parameters
     ----------
@@ -184,6 +192,12 @@ def patch_length_figure(
         :func:`tireshell.contact.solve.solve_contact`.
     exact : LoadDeflectionCurve, optional
         Exact curve already computed at ``deflections`` (default: computed here).
+    report : LoadDeflectionCurve, optional
+        Report-criterion curve (``method="report"``) already computed at ``deflections`` on
+        ``surface`` (default: computed here).
+    chord : array_like, optional
+        Geometric intersection lengths [m] already computed at ``deflections`` on ``surface``
+        (:func:`~tireshell.contact.intersection.intersection_length`; default: computed here).
 
     Returns
     -------
@@ -193,7 +207,8 @@ def patch_length_figure(
     Raises
     ------
     ParameterError
-        If ``exact`` was computed at other deflections, or an input is out of range.
+        If ``exact`` or ``report`` was computed at other deflections, ``chord`` has not one
+        length per deflection, or an input is out of range.
     ImportError
         If matplotlib is not installed.
 
@@ -207,10 +222,18 @@ def patch_length_figure(
     h = np.atleast_1d(np.asarray(deflections, dtype=float))
     if exact is None:
         exact = load_deflection(radius, h, K, road, method="exact", nodes=nodes)
-    elif exact.deflection.shape != h.shape or not np.allclose(exact.deflection, h):
-        raise ParameterError("exact", "another set of deflections", "computed at deflections")
-    report = load_deflection(radius, h, K, road, method="report", nodes=nodes)
-    chord = np.array([intersection_length(road, radius, float(x)) for x in h])
+    else:
+        _check_deflections("exact", exact, h)
+    if report is None:
+        report = load_deflection(radius, h, K, road, method="report", nodes=nodes)
+    else:
+        _check_deflections("report", report, h)
+    if chord is None:
+        chord = np.array([intersection_length(road, radius, float(x)) for x in h])
+    else:
+        chord = np.asarray(chord, dtype=float)
+        if chord.shape != h.shape:
+            raise ParameterError("chord", chord, f"of shape {h.shape} (one length a deflection)")
 
     fig, ax = new_figure(
         f"Patch length, {describe_surface(road)} ($a$ = {float(radius) * MM:.4g} mm, "

@@ -126,7 +126,7 @@ def run(args: argparse.Namespace) -> Output:
         )
     chord = np.array([intersection_length(surface, args.radius, float(x)) for x in h])
     out = write_table(args.out, _columns(curve, scale, chord))  # data first: a failing plot
-    plots = _plots(args, curve, scale, surface, h)  # leaves it intact
+    plots = _plots(args, curve, scale, surface, h, chord)  # leaves it intact
     payload: dict[str, Any] = {
         "method": args.method,
         "surface": info,
@@ -157,7 +157,7 @@ def _columns(curve: Any, scale: float | None, chord: Any) -> dict[str, tuple[str
 
 
 def _plots(
-    args: argparse.Namespace, curve: Any, scale: float | None, surface: Any, h: Any
+    args: argparse.Namespace, curve: Any, scale: float | None, surface: Any, h: Any, chord: Any
 ) -> list[Path]:
     from ...plots.base import save_figure
 
@@ -178,6 +178,8 @@ def _plots(
                 surface,
                 nodes=args.nodes,
                 exact=curve if args.method == "exact" else None,
+                report=curve if args.method == "report" else None,
+                chord=chord,
             )
         plots.append(save_figure(fig, args.patch_plot, "--patch-plot"))
     return plots
