@@ -126,7 +126,7 @@ def run(args: argparse.Namespace) -> Output:
         )
     chord = np.array([intersection_length(surface, args.radius, float(x)) for x in h])
     out = write_table(args.out, _columns(curve, scale, chord))  # data first: a failing plot
-    plots = _plots(args, curve, scale, surface, h, chord)  # leaves it intact
+    plots = _plots(args, curve, scale, surface, chord)  # leaves it intact
     payload: dict[str, Any] = {
         "method": args.method,
         "surface": info,
@@ -142,14 +142,13 @@ def run(args: argparse.Namespace) -> Output:
 def _columns(curve: Any, scale: float | None, chord: Any) -> dict[str, tuple[str, Any]]:
     columns: dict[str, tuple[str, Any]] = {"deflection": ("mm", curve.deflection)}
     columns["load_parameter"] = ("-", curve.load_parameter)
+    if scale is not None:
+        columns["load"] = ("N", curve.load(scale))
     if curve.deflection.size > 1:  # no slope from one point: no column rather than NaN
         if scale is not None:
-            columns["load"] = ("N", curve.load(scale))
             columns["stiffness"] = ("N/m", curve.stiffness(scale))
         else:
             columns["stiffness_parameter"] = ("1/m", curve.stiffness_parameter)
-    elif scale is not None:
-        columns["load"] = ("N", curve.load(scale))
     columns["patch_length"] = ("mm", curve.patch_length)
     columns["geometric_length"] = ("mm", chord)
     columns["regime_code"] = ("-", [REGIME_CODES[r] for r in curve.regime])
@@ -157,7 +156,7 @@ def _columns(curve: Any, scale: float | None, chord: Any) -> dict[str, tuple[str
 
 
 def _plots(
-    args: argparse.Namespace, curve: Any, scale: float | None, surface: Any, h: Any, chord: Any
+    args: argparse.Namespace, curve: Any, scale: float | None, surface: Any, chord: Any
 ) -> list[Path]:
     from ...plots.base import save_figure
 
@@ -173,7 +172,7 @@ def _plots(
         with solver_errors():
             fig = patch_length_figure(
                 args.radius,
-                h,
+                curve.deflection,
                 args.K,
                 surface,
                 nodes=args.nodes,
@@ -207,11 +206,11 @@ def _table(
         f"to {format_value('h_m', float(h[-1]))}",
         f"{'H [mm]':>9} {load_head:>12} {'patch [mm]':>11}  regime",
     ]
+    loads = curve.load(scale) if scale is not None else curve.load_parameter
     shown = range(h.size) if h.size <= 12 else np.unique(np.linspace(0, h.size - 1, 11).round())
     for i in (int(j) for j in shown):
-        value = curve.load(scale)[i] if scale is not None else curve.load_parameter[i]
         rows.append(
-            f"{h[i] * 1000:9.3f} {value:12.6g} {curve.patch_length[i] * 1000:11.3f}  "
+            f"{h[i] * 1000:9.3f} {loads[i]:12.6g} {curve.patch_length[i] * 1000:11.3f}  "
             f"{curve.regime[i]}"
         )
     if h.size > 12:
