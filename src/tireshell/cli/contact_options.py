@@ -16,6 +16,7 @@ from .options import (
     add_radius,
     add_surface_options,
     length,
+    option_name,
     profile_errors,
 )
 
@@ -149,7 +150,7 @@ def load_scale_from(args: argparse.Namespace) -> float | None:
             ) from None
         if exc.value is None:  # a missing option: say which ones go together
             raise ParameterError(
-                "--" + exc.name.replace("_", "-"),
+                option_name(exc.name),
                 None,
                 "given: forces need --width with --thickness and --modulus, or --width with "
                 "--foundation-modulus",

@@ -26,6 +26,7 @@ __all__ = [
     "as_option",
     "length",
     "number",
+    "option_name",
     "pressure",
     "profile_errors",
     "surface_from",
@@ -205,7 +206,24 @@ def add_surface_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--profile", help="CSV with columns 'x [unit]' and 'elevation [unit]'")
 
 
-def _option(dest: str) -> str:
+def option_name(dest: str) -> str:
+    """The option spelt from a destination or library parameter name.
+
+    Parameters
+    ----------
+    dest : str
+        The destination (``"cleat_height"``).
+
+    Returns
+    -------
+    str
+        The option (``"--cleat-height"``).
+
+    Examples
+    --------
+    >>> option_name("foundation_modulus")
+    '--foundation-modulus'
+    """
     return "--" + dest.replace("_", "-")
 
 
@@ -220,16 +238,16 @@ def _surface_kind(args: argparse.Namespace) -> str:
         if len(kinds) > 1:
             dest = given[kinds[1]][0]
             raise ParameterError(
-                _option(dest),
+                option_name(dest),
                 getattr(args, dest),
-                f"not mixed with {_option(given[kinds[0]][0])} (options of another surface)",
+                f"not mixed with {option_name(given[kinds[0]][0])} (options of another surface)",
             )
         return kinds[0] if kinds else "flat"
     for kind in kinds:
         if kind != args.surface:
             dest = given[kind][0]
             raise ParameterError(
-                _option(dest),
+                option_name(dest),
                 getattr(args, dest),
                 f"used only with --surface {kind}, not --surface {args.surface}",
             )
@@ -271,7 +289,7 @@ def surface_from(args: argparse.Namespace) -> tuple[Surface, dict[str, Any]]:
     if kind == "cleat":
         for dest in ("cleat_height", "cleat_width"):
             if getattr(args, dest) is None:
-                raise ParameterError(_option(dest), None, "given with --surface cleat")
+                raise ParameterError(option_name(dest), None, "given with --surface cleat")
         position = 0.0 if args.cleat_position is None else args.cleat_position
         shape = "rect" if args.cleat_shape is None else args.cleat_shape
         info.update(
@@ -345,6 +363,4 @@ def as_option(
         return exc.renamed(aliases[name] + exc.name[len(name) :])
     if exc.name.replace(" ", "_") in options:
         return exc.renamed(options[exc.name.replace(" ", "_")])
-    if name.startswith("cleat_") or name == "drum_radius":
-        return exc.renamed(_option(name))
     return exc
