@@ -11,7 +11,7 @@ from numpy.typing import NDArray
 from ..common.checks import check_positive
 from ..contact.solution import ContactSolution
 from ..contact.surfaces import Cleat, FlatRoad, Profile, Surface, surface_point
-from .base import BLUE, GREY, MM, VERMILLION, style_axes
+from .base import BLUE, GREY, MM, VERMILLION, legend, style_axes
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
@@ -204,9 +204,7 @@ def plot_band(
         )
     ax.set_xlabel("Road position $x$ [mm]")
     ax.set_ylabel("Height above level road $y$ [mm]")
-    ax.legend(
-        loc="upper center", fontsize=8, frameon=True, framealpha=0.95, edgecolor="0.8", ncols=3
-    )
+    legend(ax, loc="upper center", fontsize=8, ncols=3)
 
 
 def _band_window(solution: ContactSolution, surface: Surface) -> tuple[float, float]:
@@ -221,6 +219,3 @@ def _band_window(solution: ContactSolution, surface: Surface) -> tuple[float, fl
     lo, hi = min(xs), max(xs)
     centre, half = 0.5 * (lo + hi), max(0.5 * (hi - lo), 0.1 * a)
     return centre - 1.4 * half, centre + 1.4 * half
-
-
-# ----------------------------------------------------------------------------- figures

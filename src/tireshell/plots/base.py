@@ -152,8 +152,19 @@ def style_axes(ax: Axes, title: str) -> None:
         ax.spines[side].set_color("0.4")
 
 
+#: The house legend's settings (:func:`legend`).
+_LEGEND_STYLE: dict[str, Any] = {
+    "fontsize": 8.5,
+    "frameon": True,
+    "framealpha": 0.95,
+    "edgecolor": "0.8",
+}
+
+
 def legend(
-    ax: Axes, loc: Literal["upper left", "upper center", "lower right"] = "upper left"
+    ax: Axes,
+    loc: Literal["upper left", "upper center", "lower right"] = "upper left",
+    **overrides: Any,
 ) -> None:
     """The house legend.
 
@@ -163,8 +174,11 @@ def legend(
         The Axes whose labelled artists the legend shows.
     loc : {"upper left", "upper center", "lower right"}
         Legend position.
+    **overrides
+        Keyword arguments of :meth:`matplotlib.axes.Axes.legend` that replace or add to the
+        house settings (``fontsize``, ``ncols``, ``title``, ``handles`` and ``labels``, ...).
     """
-    ax.legend(loc=loc, fontsize=8.5, frameon=True, framealpha=0.95, edgecolor="0.8")
+    ax.legend(loc=loc, **{**_LEGEND_STYLE, **overrides})
 
 
 POINT_STYLE: dict[str, Any] = {

@@ -15,7 +15,7 @@ from numpy.typing import NDArray
 
 from ..contact.solution import ContactSolution
 from ..contact.surfaces import Surface, surface_point
-from .base import BLUE, GREY, MM, SKY, VERMILLION, style_axes
+from .base import BLUE, GREY, MM, SKY, VERMILLION, legend, style_axes
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
@@ -153,14 +153,12 @@ def plot_pressure(ax: Axes, solution: ContactSolution, surface: Surface) -> Axes
         labels.append("Line loads $P$" + (" (right axis)" if target is not ax else ""))
     summary = _load_summary(solution)
     if handles:
-        ax.legend(
-            handles,
-            labels,
+        legend(
+            ax,
             loc="upper center",
+            handles=handles,
+            labels=labels,
             fontsize=8,
-            frameon=True,
-            framealpha=0.95,
-            edgecolor="0.8",
             title=summary,
             title_fontsize=8,
             ncols=2 if len(handles) > 1 else 1,
@@ -192,6 +190,3 @@ def _load_summary(solution: ContactSolution) -> str:
 
 def _vertical(solution: ContactSolution) -> float:
     return float(sum(p.magnitude * math.cos(p.theta) for p in solution.line_loads))
-
-
-# ----------------------------------------------------------------------------- panel (b)
