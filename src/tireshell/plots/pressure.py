@@ -8,13 +8,14 @@ axis of its own (``q`` is per radian, ``P`` is not), not a spike of the distribu
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import NDArray
 
 from ..contact.solution import ContactSolution
-from ..contact.surfaces import Surface, surface_point
+from ..contact.surfaces import Surface
 from .base import BLUE, GREY, MM, SKY, VERMILLION, legend, style_axes
 
 if TYPE_CHECKING:
@@ -66,13 +67,16 @@ def plot_pressure(ax: Axes, solution: ContactSolution, surface: Surface) -> Axes
         The right-hand axis of the line loads when there are both a distributed pressure and
         line loads, else None.
     """
-    a, h = solution.radius, solution.deflection
+    a = solution.radius
+    problem = solution.problem
+    if surface != problem.surface:  # drawn against another surface than the one solved on
+        problem = replace(problem, surface=surface)
     style_axes(ax, "(a) Contact pressure")
     segments = _zone_segments(solution.pressure_theta, solution.pressure)
     loads = solution.line_loads
     q_max = 0.0
     for i, (t, q) in enumerate(segments):
-        x, _ = surface_point(surface, a, h, t)
+        x = problem.road_position(t)
         xs = np.concatenate(([x[0]], x, [x[-1]])) * MM
         qs = np.concatenate(([0.0], q, [0.0]))
         ax.fill_between(xs, 0.0, qs, color=SKY, alpha=0.35, linewidth=0, gid="pressure_fill")
@@ -87,11 +91,7 @@ def plot_pressure(ax: Axes, solution: ContactSolution, surface: Surface) -> Axes
             gid="pressure",
         )
         q_max = max(q_max, float(np.max(q)))
-    xl = (
-        surface_point(surface, a, h, np.array([p.theta for p in loads]))[0] * MM
-        if loads
-        else np.zeros(0)
-    )
+    xl = problem.road_position(np.array([p.theta for p in loads])) * MM if loads else np.zeros(0)
     span = [v * MM for zone in solution.zones_road for v in zone] + xl.tolist()
     if span:
         lo, hi = min(span), max(span)
