@@ -263,7 +263,7 @@ def _unit_factor(unit: str, name: str, shown: str, valid: str) -> tuple[float, d
         return 1.0, {}
     if _UNIT_TEXT.fullmatch(unit) is None:
         raise ParameterError(name, shown, valid)
-    factor, dims = 1.0, {}
+    factor, dims = 1.0, dict[str, float]()
     for match in _FACTOR.finditer(unit):
         power = (-1 if match.group("op") == "/" else 1) * int(match.group("power") or 1)
         if not 0 < abs(power) <= MAX_POWER:
