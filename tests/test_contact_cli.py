@@ -429,7 +429,7 @@ def test_contact_deflection_beyond_radius(capsys):
     assert "--deflection" in capsys.readouterr().err
 
 
-def test_solver_failure_exits_1(capsys, monkeypatch, tmp_path):
+def test_solver_failure_exits_2_naming_the_options_to_change(capsys, monkeypatch, tmp_path):
     import tireshell.contact.solve
 
     def fail(*args, **kwargs):
@@ -438,9 +438,10 @@ def test_solver_failure_exits_1(capsys, monkeypatch, tmp_path):
     # both solvers fail (the semi-analytic one falls back to the discretised one)
     monkeypatch.setattr(tireshell.contact.solve, "solve_semianalytic", fail)
     monkeypatch.setattr(tireshell.contact.solve, "solve_discrete", fail)
-    assert status(["contact", *BASE]) == 1
+    assert status(["contact", *BASE]) == 2
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and "did not settle in 100 steps" in err
+    assert "--nodes" in err
     assert (
         status(
             [
@@ -453,12 +454,12 @@ def test_solver_failure_exits_1(capsys, monkeypatch, tmp_path):
                 str(tmp_path / "x.csv"),
             ]
         )
-        == 1
+        == 2
     )
     assert "did not settle" in capsys.readouterr().err
 
 
-def test_patch_plot_solver_failure_exits_1(capsys, monkeypatch, tmp_path):
+def test_patch_plot_solver_failure_writes_nothing(capsys, monkeypatch, tmp_path):
     pytest.importorskip("matplotlib")
     import tireshell.contact.solve
 
@@ -470,10 +471,11 @@ def test_patch_plot_solver_failure_exits_1(capsys, monkeypatch, tmp_path):
     monkeypatch.setattr(tireshell.contact.solve, "solve_discrete", fail)
     out_csv, plot = tmp_path / "x.csv", tmp_path / "p.svg"
     argv = [*LD, "--method", "report", "--max-deflection", "1in", "--points", "5"]
-    assert status([*argv, "--out", str(out_csv), "--patch-plot", str(plot)]) == 1
+    assert status([*argv, "--out", str(out_csv), "--patch-plot", str(plot)]) == 2
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and "did not settle in 100 steps" in err
-    assert out_csv.exists() and not plot.exists()  # the data are written before the plot
+    # a command that fails writes none of its outputs, nor a temporary file
+    assert sorted(tmp_path.iterdir()) == []
 
 
 # ----------------------------------------------------------------------------- load-deflection

@@ -320,7 +320,7 @@ def test_unwritable_target_leaves_no_partial_file(tmp_path: Path) -> None:
     # A directory where fig7's PNG should go makes the final rename fail.
     blocker = tmp_path / "fig7_footprint_length.png"
     blocker.mkdir()
-    with pytest.raises(OSError):
+    with pytest.raises(ParameterError, match=r"fig7_footprint_length\.png"):
         figures.write_report_figures(tmp_path)
     assert _leftovers(tmp_path) == []
     assert blocker.is_dir() and not any(blocker.iterdir())
@@ -328,6 +328,26 @@ def test_unwritable_target_leaves_no_partial_file(tmp_path: Path) -> None:
     assert [p.name for p in done] == ["fig5_patch_length.png", "fig5_patch_length.svg"]
     for path in done:  # the files written before the failure are complete
         _check_file(path)
+
+
+def test_all_or_nothing_leaves_no_figure_and_no_new_folder(tmp_path: Path) -> None:
+    # as the command line runs them: a failure on the third figure leaves none of the others,
+    # and the folder made for them is removed again
+    from tireshell.io.files import all_or_nothing
+
+    out = tmp_path / "new" / "figs"
+    out.mkdir(parents=True)
+    (out / "fig7_footprint_length.png").mkdir()
+    with pytest.raises(ParameterError), all_or_nothing():
+        figures.write_report_figures(out)
+    assert sorted(p.name for p in out.iterdir()) == ["fig7_footprint_length.png"]
+    (out / "fig7_footprint_length.png").rmdir()
+    out.rmdir()
+    target = tmp_path / "new" / "figs"
+    with pytest.raises(KeyboardInterrupt), all_or_nothing():
+        figures.write_report_figures(target)
+        raise KeyboardInterrupt
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["new"]  # "figs" made, then removed
 
 
 def test_failed_render_keeps_previous_file(tmp_path: Path, monkeypatch) -> None:
@@ -348,7 +368,7 @@ def test_failed_render_keeps_previous_file(tmp_path: Path, monkeypatch) -> None:
 def test_out_dir_that_is_a_file(tmp_path: Path) -> None:
     not_a_dir = tmp_path / "file"
     not_a_dir.write_text("x")
-    with pytest.raises(OSError):
+    with pytest.raises(ParameterError, match="a folder"):
         figures.write_report_figures(not_a_dir)
     assert sorted(tmp_path.iterdir()) == [not_a_dir]
 

@@ -31,7 +31,7 @@ __all__ = [
 
 
 class CommandError(Exception):
-    """A command failed for a reason other than bad input (exit status 1)."""
+    """A command cannot answer at the settings given (exit status 2, as for bad input)."""
 
 
 def solver_failed(exc: ContactSolverError) -> CommandError:
@@ -45,9 +45,10 @@ def solver_failed(exc: ContactSolverError) -> CommandError:
     Returns
     -------
     CommandError
-        The error to raise (exit status 1).
+        The error to raise (exit status 2), saying which options to change.
     """
-    return CommandError(f"contact solver failed: {' '.join(str(exc).split())}")
+    why = " ".join(str(exc).split())
+    return CommandError(f"contact solver failed ({why}); try another --nodes or --method")
 
 
 @contextmanager
@@ -95,7 +96,10 @@ def add_contact_options(p: Parser, with_deflection: bool) -> None:
     add_radius(p)
     if with_deflection:
         p.add_argument(
-            "--deflection", required=True, type=length("--deflection"), help="deflection H"
+            "--deflection",
+            required=True,
+            type=length("--deflection"),
+            help="deflection H of the tire at the axle, from the unloaded band",
         )
     add_K(p)
     add_surface_options(p)

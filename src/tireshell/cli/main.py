@@ -1,22 +1,33 @@
 """Entry point of the ``tireshell`` console script.
 
-Exit status 0 on success, 2 for bad input (one line naming the option or file), 1 when a
-solver fails or a file cannot be written.
+Exit status 0 on success; 2 when the input is refused (one line naming the option or file: a bad
+value, a file that cannot be read or written, a problem the solver cannot answer at the settings
+given); 130 when interrupted (Ctrl-C).  A command's output files are written all together at its
+end, or not at all (:func:`tireshell.io.files.all_or_nothing`).
 """
 
 from __future__ import annotations
 
+import os
 import sys
 import warnings
 from collections.abc import Sequence
 
 from ..common.errors import ParameterError
+from ..io.files import all_or_nothing
 from .contact_options import CommandError
-from .options import as_option
-from .output import emit
+from .options import as_option, in_user_units
+from .output import render
 from .parser import COMMANDS, build_parser
 
-__all__ = ["main"]
+__all__ = ["EXIT_INTERRUPTED", "EXIT_OK", "EXIT_REFUSED", "main"]
+
+#: Exit status of a command that ran.
+EXIT_OK = 0
+#: Exit status of refused input (a bad value or file, an unanswerable problem).
+EXIT_REFUSED = 2
+#: Exit status after Ctrl-C (128 + SIGINT, as shells report it).
+EXIT_INTERRUPTED = 130
 
 
 def _join_negative_values(argv: Sequence[str]) -> list[str]:
@@ -50,25 +61,52 @@ def main(argv: Sequence[str] | None = None) -> int:
     Returns
     -------
     int
-        Exit status: 0 on success, 2 for bad input, 1 when a solver fails or a file cannot be
-        written.  (A usage error found by the parser exits with status 2 via ``SystemExit``.)
+        Exit status: 0 on success (or when the reader of the output closed it early, as
+        ``| head`` does), 2 for refused input, 130 when interrupted.  (A usage error found by
+        the parser exits with status 2 via ``SystemExit``.)
     """
+    tokens = _join_negative_values(sys.argv[1:] if argv is None else argv)
     parser, subparsers = build_parser()
-    args = parser.parse_args(_join_negative_values(sys.argv[1:] if argv is None else argv))
+    if not tokens:
+        return _print(parser.format_help())
+    args = parser.parse_args(tokens)
     module = COMMANDS[args.command]
+    prefix = f"tireshell {args.command}: error:"
     try:
-        with warnings.catch_warnings():
-            # overflow in extreme inputs shows as a non-finite result, which emit() reports
+        with warnings.catch_warnings(), all_or_nothing():
+            # overflow in extreme inputs shows as a non-finite result, which render() refuses
             warnings.simplefilter("ignore", RuntimeWarning)
-            emit(module.run(args), args.json)
+            text = render(module.run(args), args.json)
     except ParameterError as exc:
         named = as_option(exc, subparsers[args.command].options, getattr(module, "ALIASES", {}))
-        print(f"tireshell {args.command}: error: {named}", file=sys.stderr)
-        return 2
-    except (OSError, CommandError) as exc:
-        print(f"tireshell {args.command}: error: {exc}", file=sys.stderr)
-        return 1
-    return 0
+        return _fail(f"{prefix} {in_user_units(named, args, tokens)}")
+    except CommandError as exc:
+        return _fail(f"{prefix} {exc}")
+    except MemoryError:
+        return _fail(f"{prefix} out of memory: ask for fewer --nodes or --points")
+    except KeyboardInterrupt:
+        print(f"\ntireshell {args.command}: interrupted; nothing was written", file=sys.stderr)
+        return EXIT_INTERRUPTED
+    return _print(text)
+
+
+def _fail(message: str) -> int:
+    print(" ".join(message.split()), file=sys.stderr)
+    return EXIT_REFUSED
+
+
+def _print(text: str) -> int:
+    try:
+        print(text, flush=True)
+    except BrokenPipeError:
+        # the reader has gone (| head): not an error; stop writing to the closed pipe quietly
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        try:
+            os.dup2(devnull, sys.stdout.fileno())
+        except (OSError, ValueError):
+            pass  # a stdout without a file descriptor
+        os.close(devnull)
+    return EXIT_OK
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -8,7 +8,7 @@ that set it (``--deflection``), found from the parser's own actions, so the two 
 from __future__ import annotations
 
 import argparse
-from collections.abc import Callable, Iterator, Mapping
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from contextlib import contextmanager
 from typing import Any, NoReturn
 
@@ -24,6 +24,8 @@ __all__ = [
     "add_radius",
     "add_surface_options",
     "as_option",
+    "given_options",
+    "in_user_units",
     "length",
     "number",
     "option_name",
@@ -52,14 +54,14 @@ class Parser(argparse.ArgumentParser):
         super().__init__(*args, **kwargs)
 
     def add_argument(self, *args: Any, **kwargs: Any) -> argparse.Action:  # type: ignore[override]
-        return self._recorded(super().add_argument(*args, **kwargs))
+        return self._recorded(super().add_argument(*args, **_with_unit_hint(kwargs)))
 
     def add_mutually_exclusive_group(self, **kwargs: Any) -> Any:
         group = super().add_mutually_exclusive_group(**kwargs)
         add = group.add_argument
 
         def recorded(*args: Any, **kw: Any) -> argparse.Action:
-            return self._recorded(add(*args, **kw))
+            return self._recorded(add(*args, **_with_unit_hint(kw)))
 
         group.add_argument = recorded  # type: ignore[method-assign]
         return group
@@ -73,7 +75,26 @@ class Parser(argparse.ArgumentParser):
         self.exit(2, f"{self.prog}: error: {message}\n")
 
 
+def _with_unit_hint(kwargs: dict[str, Any]) -> dict[str, Any]:
+    """The help of a quantity option ends with the units it takes, e.g. ``[14.4in, 366mm; m]``."""
+    kind = _KINDS_OF_CONVERTERS.get(kwargs.get("type"))  # type: ignore[arg-type]
+    if kind is None or kwargs.get("help") in (None, argparse.SUPPRESS):
+        return kwargs
+    from ..io.units import KINDS
+
+    unit = _SI_UNITS.get(kind)
+    tail = f"; a bare number is in {unit}" if unit else ""
+    example = KINDS[kind][1].replace("%", "%%")  # argparse formats help with %
+    return {**kwargs, "help": f"{kwargs['help']} [{example}{tail}]"}
+
+
+#: Converter made by :func:`_quantity` -> the kind of quantity it reads.
+_KINDS_OF_CONVERTERS: dict[Callable[[str], float], str] = {}
+
+
 def _quantity(kind: str, name: str) -> Callable[[str], float]:
+    _KINDS[name] = kind
+
     def convert(text: str) -> float:
         from ..io.units import to_si
 
@@ -83,6 +104,7 @@ def _quantity(kind: str, name: str) -> Callable[[str], float]:
             raise argparse.ArgumentTypeError(str(exc)) from None
 
     convert.__name__ = kind  # argparse names the type in some messages
+    _KINDS_OF_CONVERTERS[convert] = kind
     return convert
 
 
@@ -145,7 +167,9 @@ def add_radius(p: argparse.ArgumentParser) -> None:
     p : argparse.ArgumentParser
         The command's parser.
     """
-    p.add_argument("--radius", required=True, type=length("--radius"), help="band radius a")
+    p.add_argument(
+        "--radius", required=True, type=length("--radius"), help="running-band radius a (unloaded)"
+    )
 
 
 def add_K(p: argparse.ArgumentParser, required: bool = True, help: str | None = None) -> None:
@@ -364,3 +388,98 @@ def as_option(
     if exc.name.replace(" ", "_") in options:
         return exc.renamed(options[exc.name.replace(" ", "_")])
     return exc
+
+
+class _Shown(str):
+    """Text shown as it is in an error message (not quoted as a string would be)."""
+
+    def __repr__(self) -> str:
+        return str(self)
+
+
+#: SI unit of the values of each option type, named in error messages.
+_SI_UNITS = {"length": "m", "pressure": "Pa", "force": "N", "stiffness": "N/m"}
+
+
+def given_options(tokens: Sequence[str]) -> dict[str, str]:
+    """The options in a command line and the text given for each (``""`` for a flag).
+
+    Parameters
+    ----------
+    tokens : sequence of str
+        The arguments after the program name (``["contact", "--radius=14in", "--K", "3"]``).
+
+    Returns
+    -------
+    dict of str to str
+        Option -> the text of its (last) value.
+
+    Examples
+    --------
+    >>> given_options(["contact", "--radius=14in", "--K", "336", "--json"])
+    {'--radius': '14in', '--K': '336', '--json': ''}
+    """
+    given: dict[str, str] = {}
+    for i, token in enumerate(tokens):
+        if not token.startswith("--"):
+            continue
+        option, eq, value = token.partition("=")
+        if not eq:
+            following = tokens[i + 1] if i + 1 < len(tokens) else ""
+            value = "" if following.startswith("--") else following
+        given[option] = value
+    return given
+
+
+def in_user_units(
+    exc: ParameterError, args: argparse.Namespace, tokens: Sequence[str]
+) -> ParameterError:
+    """The error as the user should read it: the option, the text typed and its SI value.
+
+    An error about an option's value shows the text given (``30in``) with the SI value the
+    library checked (``0.762 m``), and names the SI unit of the valid range; an error about a
+    file (``data file``, ``output``) names the option that gave it; a result that is not
+    finite names the options given.
+
+    Parameters
+    ----------
+    exc : ParameterError
+        The error, already naming the option where one set the parameter (:func:`as_option`).
+    args : argparse.Namespace
+        The parsed options.
+    tokens : sequence of str
+        The command line, for the text the user typed.
+
+    Returns
+    -------
+    ParameterError
+        The error to print.
+    """
+    given = given_options(tokens)
+    if exc.name in ("data file", "output"):
+        for option, text in given.items():
+            if text and text == str(exc.value):
+                return exc.renamed(option)
+    if exc.name == "input":
+        numbers = [o for o, t in given.items() if t and o not in ("--out", "--plot", "--data")]
+        return exc.renamed("/".join(numbers) or "input")
+    text = given.get(exc.name, "")
+    dest = exc.name.lstrip("-").replace("-", "_")
+    parsed = getattr(args, dest, None)
+    if not text or not isinstance(parsed, float) or parsed != exc.value:
+        return exc
+    unit = _SI_UNITS.get(_option_kind(exc.name))
+    if unit is None:  # a number: show it as typed
+        return ParameterError(exc.name, _Shown(text), exc.valid, exc.where)
+    bare = text.strip() == repr(parsed) or text.strip() == f"{parsed:g}"
+    shown = _Shown(text if bare else f"{text} ({parsed:.6g} {unit})")
+    valid = f"{exc.valid} [{unit}]" if any(c.isdigit() for c in exc.valid) else exc.valid
+    return ParameterError(exc.name, shown, valid, exc.where)
+
+
+#: Option -> the kind of quantity its converter reads, filled as the converters are made.
+_KINDS: dict[str, str] = {}
+
+
+def _option_kind(option: str) -> str:
+    return _KINDS.get(option, "")

@@ -19,7 +19,7 @@ from ..common.errors import ParameterError
 from ..common.records import first_non_finite, plain
 from ..io.units import from_si
 
-__all__ = ["Output", "Row", "Text", "emit", "format_value"]
+__all__ = ["Output", "Row", "Text", "format_value", "render"]
 
 
 @dataclass(frozen=True)
@@ -119,15 +119,20 @@ def format_value(key: str, value: Any) -> str:
     return f"{number:.6g}"
 
 
-def emit(output: Output, as_json: bool) -> None:
-    """Print ``output`` as JSON or text; a non-finite number is bad input, never printed.
+def render(output: Output, as_json: bool) -> str:
+    """The text to print for ``output``: JSON or text; a non-finite number is refused.
 
     Parameters
     ----------
     output : Output
         The command's result (SI payload and its text rows).
     as_json : bool
-        If True, print the payload as one JSON object (SI units); else print the text.
+        If True, the payload as one JSON object (SI units); else the text.
+
+    Returns
+    -------
+    str
+        What the command prints.
 
     Raises
     ------
@@ -140,4 +145,4 @@ def emit(output: Output, as_json: bool) -> None:
         raise ParameterError(
             "input", "out of range", f"values giving a finite result (the result '{bad}' is not)"
         )
-    print(json.dumps(payload, indent=2) if as_json else output.text())
+    return json.dumps(payload, indent=2) if as_json else output.text()

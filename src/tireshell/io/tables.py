@@ -13,6 +13,7 @@ import io
 import math
 import os
 import re
+import stat
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 
@@ -23,7 +24,7 @@ from ..common.errors import ParameterError
 from .files import write_atomic
 from .units import si_factor
 
-__all__ = ["parse_header", "read_table", "write_table"]
+__all__ = ["MAX_FILE_BYTES", "parse_header", "read_table", "read_text_file", "write_table"]
 
 FloatArray = NDArray[np.float64]
 
@@ -88,10 +89,7 @@ def read_table(path: str | os.PathLike[str], kinds: Mapping[str, str]) -> dict[s
         ragged rows or an empty table; the message names the file, line and column.
     """
     name = str(path)
-    try:
-        text = Path(path).read_text(encoding="utf-8-sig")
-    except OSError as exc:
-        raise ParameterError("data file", name, f"a readable file ({exc.strerror})") from None
+    text = read_text_file(path)
     rows = [row for row in csv.reader(io.StringIO(text)) if any(c.strip() for c in row)]
     if len(rows) < 2:
         raise ParameterError(name, f"{len(rows)} row(s)", "a header row and at least one data row")
@@ -114,6 +112,70 @@ def read_table(path: str | os.PathLike[str], kinds: Mapping[str, str]) -> dict[s
         factor = si_factor(unit, kind, f"{name}: unit of column '{col}'")
         out[col] = factor * _column(rows, index, col, name)
     return out
+
+
+#: Largest data file read [bytes]: 64 MiB, some two million rows of two columns.
+MAX_FILE_BYTES = 64 * 1024**2
+
+
+def read_text_file(path: str | os.PathLike[str]) -> str:
+    """The text of a UTF-8 file (with or without a byte-order mark), refusing anything else.
+
+    Only a regular file is read (not a folder, a device or a pipe, which could be endless), of
+    at most :data:`MAX_FILE_BYTES`, holding text (no NUL byte) in UTF-8.
+
+    Parameters
+    ----------
+    path : path-like
+        The file.
+
+    Returns
+    -------
+    str
+        Its text.
+
+    Raises
+    ------
+    ParameterError
+        Naming the file, if it is missing, unreadable, not a regular file, too large, binary or
+        not UTF-8.
+
+    Examples
+    --------
+    >>> import codecs, tempfile, pathlib
+    >>> p = pathlib.Path(tempfile.mkdtemp()) / "a.csv"
+    >>> _ = p.write_bytes(codecs.BOM_UTF8 + b"x [mm],1")
+    >>> read_text_file(p)
+    'x [mm],1'
+    >>> _ = p.write_bytes("x [mm],1".encode("utf-16"))
+    >>> read_text_file(p)
+    Traceback (most recent call last):
+    ...
+    tireshell.common.errors.ParameterError: data file = '...' is invalid: must be a text file ...
+    """
+    name = str(path)
+    try:
+        with open(path, "rb") as handle:
+            kind = os.fstat(handle.fileno()).st_mode
+            if not stat.S_ISREG(kind):
+                what = "a folder" if stat.S_ISDIR(kind) else "a device or pipe"
+                raise ParameterError("data file", name, f"a regular file (this is {what})")
+            data = handle.read(MAX_FILE_BYTES + 1)
+    except IsADirectoryError:
+        raise ParameterError("data file", name, "a regular file (this is a folder)") from None
+    except OSError as exc:
+        raise ParameterError("data file", name, f"a readable file ({exc.strerror})") from None
+    if len(data) > MAX_FILE_BYTES:
+        raise ParameterError("data file", name, f"at most {MAX_FILE_BYTES // 1024**2} MiB")
+    if b"\0" in data:
+        raise ParameterError("data file", name, "a text file (it holds binary data: a NUL byte)")
+    try:
+        return data.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        line = data[: exc.start].count(b"\n") + 1
+        raise ParameterError(
+            "data file", name, f"UTF-8 text (line {line} holds a byte that is not UTF-8)"
+        ) from None
 
 
 def _column(rows: Sequence[Sequence[str]], index: int, col: str, name: str) -> FloatArray:
@@ -143,6 +205,7 @@ def write_table(
     columns: Mapping[str, tuple[str, ArrayLike]],
     *,
     precision: int = 10,
+    name: str = "output",
 ) -> Path:
     """Write SI columns to a CSV in the units named, atomically.
 
@@ -154,6 +217,8 @@ def write_table(
         Column name -> (unit, SI values).  Use ``""`` or ``"-"`` for dimensionless.
     precision : int
         Significant digits written.
+    name : str
+        The parameter (or option) named in errors.
 
     Returns
     -------
@@ -163,7 +228,7 @@ def write_table(
     Raises
     ------
     ParameterError
-        If the columns differ in length or a unit is unknown.
+        If the columns differ in length, a unit is unknown or the file cannot be written.
 
     Examples
     --------
@@ -187,5 +252,5 @@ def write_table(
     writer.writerow([f"{n} [{columns[n][0] or '-'}]" for n in names])
     for row in zip(*scaled, strict=True):
         writer.writerow([f"{v:.{precision}g}" for v in row])
-    write_atomic(target, buffer.getvalue().encode())
+    write_atomic(target, buffer.getvalue().encode(), name)
     return target

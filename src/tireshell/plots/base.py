@@ -17,7 +17,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..common.errors import ParameterError
-from ..io.files import write_atomic_with
+from ..io.files import check_target, write_atomic_with
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
@@ -274,10 +274,7 @@ def check_plot_path(path: str | os.PathLike[str], name: str = "plot") -> tuple[P
         raise ParameterError(
             name, str(path), "a file name ending in " + ", ".join(f".{f}" for f in PLOT_FORMATS)
         )
-    folder = target.parent if str(target.parent) else Path(".")
-    if not folder.is_dir():
-        raise ParameterError(name, str(path), "in an existing folder")
-    return target, fmt
+    return check_target(target, name), fmt
 
 
 def save_figure(fig: Figure, path: str | os.PathLike[str], name: str = "plot") -> Path:
@@ -301,11 +298,11 @@ def save_figure(fig: Figure, path: str | os.PathLike[str], name: str = "plot") -
         The file written.
     """
     target, fmt = check_plot_path(path, name)
-    save_as(fig, target, fmt)
+    save_as(fig, target, fmt, name)
     return target
 
 
-def save_as(fig: Figure, path: Path, fmt: str) -> None:
+def save_as(fig: Figure, path: Path, fmt: str, name: str = "plot") -> None:
     """Render ``fig`` to ``path`` in the matplotlib format ``fmt``, atomically and repeatably."""
     from matplotlib import rc_context
 
@@ -314,4 +311,4 @@ def save_as(fig: Figure, path: Path, fmt: str) -> None:
         with rc_context({"svg.hashsalt": "tireshell"}):
             fig.savefig(handle, format=fmt, metadata=_REPRODUCIBLE_METADATA.get(fmt))
 
-    write_atomic_with(path, render)
+    write_atomic_with(path, render, name)

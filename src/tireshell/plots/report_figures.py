@@ -26,6 +26,7 @@ import numpy as np
 
 from ..band import geometry
 from ..common.errors import ParameterError
+from ..io.files import make_folder
 from ..report import calibration, criterion, reference
 from .base import (
     BLUE,
@@ -282,7 +283,7 @@ def _normalise_formats(formats: Sequence[str]) -> list[str]:
 
 
 def write_report_figures(
-    out_dir: str | os.PathLike[str], formats: Sequence[str] = ("png", "svg")
+    out_dir: str | os.PathLike[str], formats: Sequence[str] = ("png", "svg"), name: str = "out_dir"
 ) -> list[Path]:
     """Write Figs. 5, 7 and 8 of the report in each format.
 
@@ -298,6 +299,8 @@ def write_report_figures(
         Output directory.
     formats : sequence of str
         matplotlib file formats (extensions), e.g. ``("png", "svg", "pdf")``.
+    name : str
+        The parameter (or option) named in errors.
 
     Returns
     -------
@@ -309,9 +312,8 @@ def write_report_figures(
     ImportError
         If matplotlib is not installed.
     tireshell.ParameterError
-        If ``formats`` is empty or names a format matplotlib cannot write (nothing is written).
-    OSError
-        If the directory or a file cannot be written.
+        If ``formats`` is empty or names a format matplotlib cannot write (nothing is written),
+        or the folder or a file cannot be written.
 
     References
     ----------
@@ -327,8 +329,7 @@ def write_report_figures(
     """
     require_matplotlib()
     fmts = _normalise_formats(formats)
-    out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
+    out = make_folder(Path(out_dir), name)
     makers: dict[str, Callable[[], Figure]] = {
         "figure5": figure5,
         "figure7": figure7,
@@ -339,6 +340,6 @@ def write_report_figures(
         fig = makers[key]()
         for fmt in fmts:
             path = out / f"{stem}.{fmt}"
-            save_as(fig, path, fmt)
+            save_as(fig, path, fmt, name)
             written.append(path)
     return written

@@ -53,7 +53,7 @@ def write_figures(out: Path) -> list[Path]:
         raise ParameterError("figures", "unavailable", f"matplotlib installed ({exc})") from None
     if out.exists() and not out.is_dir():
         raise ParameterError("--out", str(out), "a folder (this is a file)")
-    return write_report_figures(out)
+    return write_report_figures(out, name="--out")
 
 
 def run(args: argparse.Namespace) -> Output:

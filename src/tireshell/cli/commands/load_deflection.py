@@ -13,6 +13,7 @@ from ...common.errors import ParameterError
 from ...contact.intersection import intersection_length
 from ...contact.loaddeflection import load_deflection
 from ...contact.solution import REGIMES
+from ...io.files import check_target
 from ...io.tables import write_table
 from ...plots.contact import describe_surface
 from ..contact_options import (
@@ -24,9 +25,11 @@ from ..contact_options import (
 from ..options import Parser, length, surface_from
 from ..output import Output, format_value
 
-__all__ = ["HELP", "REGIME_CODES", "configure", "run"]
+__all__ = ["HELP", "MAX_POINTS", "REGIME_CODES", "configure", "run"]
 
 HELP = "Load, stiffness and patch length against deflection (exact contact)"
+#: Most deflections of one curve (``--points``, or the ``--deflections`` listed).
+MAX_POINTS = 1001
 #: Regime codes of the ``regime_code`` column of ``--out``.
 REGIME_CODES = {name: code for code, name in enumerate(REGIMES)}
 
@@ -78,10 +81,12 @@ def _deflections(args: argparse.Namespace) -> Any:
         values = [v for group in args.deflections for v in group]
         if not values:
             raise ParameterError("--deflections", "", "a comma-separated list such as 5mm,10mm")
+        if len(values) > MAX_POINTS:
+            raise ParameterError("--deflections", f"{len(values)} values", f"at most {MAX_POINTS}")
         return np.array(values)
     points = 51 if args.points is None else args.points
-    if points < 2:
-        raise ParameterError("--points", points, ">= 2")
+    if not 2 <= points <= MAX_POINTS:
+        raise ParameterError("--points", points, f"from 2 to {MAX_POINTS}")
     if not args.max_deflection > 0.0:
         raise ParameterError("--max-deflection", args.max_deflection, "> 0")
     return np.linspace(0.0, args.max_deflection, points)
@@ -115,8 +120,7 @@ def run(args: argparse.Namespace) -> Output:
     check_plot_targets(("--plot", args.plot), ("--patch-plot", args.patch_plot))
     if not str(args.out).lower().endswith(".csv"):
         raise ParameterError("--out", args.out, "a file name ending in .csv")
-    if not Path(args.out).resolve().parent.is_dir():
-        raise ParameterError("--out", args.out, "in an existing folder")
+    check_target(args.out, "--out")
     surface, info = surface_from(args)
     scale = load_scale_from(args)
     h = _deflections(args)
@@ -125,8 +129,8 @@ def run(args: argparse.Namespace) -> Output:
             args.radius, h, args.K, surface, method=args.method, nodes=args.nodes
         )
     chord = np.array([intersection_length(surface, args.radius, float(x)) for x in h])
-    out = write_table(args.out, _columns(curve, scale, chord))  # data first: a failing plot
-    plots = _plots(args, curve, scale, surface, chord)  # leaves it intact
+    out = write_table(args.out, _columns(curve, scale, chord), name="--out")
+    plots = _plots(args, curve, scale, surface, chord)
     payload: dict[str, Any] = {
         "method": args.method,
         "surface": info,

@@ -23,7 +23,12 @@ def configure(p: Parser) -> None:
         The command's subparser, modified in place.
     """
     add_radius(p)
-    p.add_argument("--deflection", required=True, type=length("--deflection"), help="H")
+    p.add_argument(
+        "--deflection",
+        required=True,
+        type=length("--deflection"),
+        help="deflection H of the tire at the axle",
+    )
     add_K(p)
 
 

@@ -33,9 +33,21 @@ def configure(p: Parser) -> None:
         The command's subparser, modified in place.
     """
     add_radius(p)
-    p.add_argument("--thickness", required=True, type=length("--thickness"), help="band h")
-    p.add_argument("--modulus", required=True, type=pressure("--modulus"), help="Young's E")
-    p.add_argument("--deflection", required=True, type=length("--deflection"), help="H")
+    p.add_argument(
+        "--thickness", required=True, type=length("--thickness"), help="running-band thickness h"
+    )
+    p.add_argument(
+        "--modulus",
+        required=True,
+        type=pressure("--modulus"),
+        help="Young's modulus E of the running band",
+    )
+    p.add_argument(
+        "--deflection",
+        required=True,
+        type=length("--deflection"),
+        help="deflection H of the tire at the axle",
+    )
     p.add_argument("--pressure", type=pressure("--pressure"), help="inflation pressure (gauge)")
 
 
