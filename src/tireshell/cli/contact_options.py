@@ -15,6 +15,7 @@ from .options import (
     add_K,
     add_radius,
     add_surface_options,
+    count,
     length,
     option_name,
     profile_errors,
@@ -109,7 +110,9 @@ def add_contact_options(p: Parser, with_deflection: bool) -> None:
         default="exact",
         help="exact: semi-analytic on flat road and drum, discretised otherwise (default)",
     )
-    p.add_argument("--nodes", type=int, help="grid of the discretised solution (default 4096)")
+    p.add_argument(
+        "--nodes", type=count("--nodes"), help="grid of the discretised solution (default 4096)"
+    )
     add_band_options(p)
 
 

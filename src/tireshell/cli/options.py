@@ -8,6 +8,7 @@ that set it (``--deflection``), found from the parser's own actions, so the two 
 from __future__ import annotations
 
 import argparse
+import re
 from collections.abc import Callable, Iterator, Mapping, Sequence
 from contextlib import contextmanager
 from typing import Any, NoReturn
@@ -24,6 +25,7 @@ __all__ = [
     "add_radius",
     "add_surface_options",
     "as_option",
+    "count",
     "given_options",
     "in_user_units",
     "length",
@@ -72,7 +74,9 @@ class Parser(argparse.ArgumentParser):
         return action
 
     def error(self, message: str) -> NoReturn:
-        self.exit(2, f"{self.prog}: error: {message}\n")
+        # "argument --nodes: --nodes = 'x' is invalid ..." names the option once
+        message = re.sub(r"^argument (\S+): (?=\1 = )", "", message)
+        self.exit(2, f"{self.prog}: error: {' '.join(message.split())}\n")
 
 
 def _with_unit_hint(kwargs: dict[str, Any]) -> dict[str, Any]:
@@ -157,6 +161,42 @@ def number(name: str) -> Callable[[str], float]:
         ``argparse.ArgumentTypeError`` for bad text.
     """
     return _quantity("dimensionless", name)
+
+
+def count(name: str) -> Callable[[str], int]:
+    """Option type: a whole number written in ASCII digits (``4096``), nothing else.
+
+    Python's ``int`` would also take ``４０９６``, ``4_096`` and `` 4096 ``; a count typed by a
+    user is plain digits with an optional sign, at most 9 of them.
+
+    Parameters
+    ----------
+    name : str
+        Option name (``"--nodes"``), used in the error message.
+
+    Returns
+    -------
+    callable
+        Converter from the option's text to the integer; raises
+        ``argparse.ArgumentTypeError`` for bad text.
+
+    Examples
+    --------
+    >>> count("--nodes")("4096")
+    4096
+    """
+
+    def convert(text: str) -> int:
+        if _COUNT.fullmatch(text) is None:
+            error = ParameterError(name, text, "a whole number in digits 0-9, such as 4096")
+            raise argparse.ArgumentTypeError(str(error))
+        return int(text)
+
+    convert.__name__ = "count"
+    return convert
+
+
+_COUNT = re.compile(r"[+-]?[0-9]{1,9}", re.ASCII)
 
 
 def add_radius(p: argparse.ArgumentParser) -> None:

@@ -22,7 +22,7 @@ from ..contact_options import (
     load_scale_from,
     solver_errors,
 )
-from ..options import Parser, length, surface_from
+from ..options import Parser, count, length, surface_from
 from ..output import Output, format_value
 
 __all__ = ["HELP", "MAX_POINTS", "REGIME_CODES", "configure", "run"]
@@ -61,7 +61,9 @@ def configure(p: Parser) -> None:
         nargs="+",
         help="deflections, comma- or space-separated, e.g. 5mm,10mm,0.75in",
     )
-    p.add_argument("--points", type=int, help="number of deflections with --max-deflection (51)")
+    p.add_argument(
+        "--points", type=count("--points"), help="number of deflections with --max-deflection (51)"
+    )
     p.add_argument(
         "--out",
         required=True,
