@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import pytest
 
+from tireshell.cli import main
 from tireshell.common.errors import ParameterError
 from tireshell.io.units import si_factor, to_si
 from tireshell.report.reference import INCH, PSI
@@ -94,3 +95,278 @@ def test_header_units_use_the_same_grammar(unit, expected):
 def test_header_units_refuse_expressions(unit):
     with pytest.raises(ParameterError, match="unit of column"):
         si_factor(unit, None, "unit of column 'x'")
+
+
+# ------------------------------------------------------------------------ the command line
+
+CONTACT = ["contact", "--radius", "14.43in", "--deflection", "1in", "--K", "336"]
+CURVE = ["load-deflection", "--radius", "14.43in", "--K", "336", "--max-deflection", "1in"]
+
+
+def refused(capsys, argv, *names):
+    """Run ``argv``; it must exit 2 with one line naming each of ``names``."""
+    try:
+        status = main(argv)
+    except SystemExit as exc:  # the parser's own errors
+        status = exc.code
+    out, err = capsys.readouterr()
+    assert status == 2, (out, err)
+    assert out == ""
+    assert len(err.strip().splitlines()) == 1, err
+    assert err.startswith("tireshell"), err
+    for name in names:
+        assert name in err, err
+    return err.strip()
+
+
+@pytest.mark.parametrize(
+    ("option", "text"),
+    [
+        ("--deflection", "'5in'"),
+        ("--deflection", "-"),
+        ("--radius", "("),
+        ("--radius", "14,43in"),  # read as 1443 in before
+        ("--K", "3 36"),  # read as 108 before
+        ("--K", "10**400"),
+        ("--radius", "∞"),
+        ("--radius", "５in"),
+        ("--deflection", "1/0in"),
+    ],
+)
+def test_quantity_options_refuse_what_is_not_one_number_and_a_unit(capsys, option, text):
+    argv = list(CONTACT)
+    if option in argv:
+        argv[argv.index(option) + 1] = text
+    err = refused(capsys, argv, option)
+    assert repr(text) in err or text in err
+
+
+@pytest.mark.parametrize(
+    "text", ["2**2**2**2**2in", "9" * 70 + "in", "1e99999999999in", "1" + "0" * 60]
+)
+def test_no_quantity_text_makes_the_parser_compute(capsys, text):
+    # a power tower was a CPU-bound hang from one argument; the grammar never evaluates
+    import time
+
+    start = time.perf_counter()
+    refused(capsys, [*CONTACT, "--cleat-height", text, "--cleat-width", "2mm"], "--cleat-height")
+    assert time.perf_counter() - start < 5.0  # generous: the refusal is immediate
+
+
+@pytest.mark.parametrize(("option", "text"), [("--nodes", "４０９６"), ("--nodes", "4_096")])
+def test_counts_are_ascii_digits(capsys, option, text):
+    refused(capsys, [*CONTACT, option, text], option)
+
+
+def test_error_shows_the_value_as_typed_with_its_si_value(capsys):
+    argv = ["contact", "--radius", "14in", "--deflection", "30in", "--K", "336"]
+    err = refused(capsys, argv, "--deflection", "30in", "0.762 m", "[m]")
+    assert "'" not in err.split("=")[1].split("is invalid")[0]  # the text, not a repr
+
+
+# ---------------------------------------------------------------------------- files in
+
+
+def _profile(tmp_path, payload: bytes):
+    path = tmp_path / "road.csv"
+    path.write_bytes(payload)
+    return str(path)
+
+
+GOOD_PROFILE = "x [mm],elevation [mm]\n-400,0\n400,2\n"
+
+
+@pytest.mark.parametrize(
+    ("payload", "says"),
+    [
+        (GOOD_PROFILE.replace("2\n", "2\xe9\n").encode("latin-1"), "UTF-8"),
+        (GOOD_PROFILE.encode("utf-16"), "binary"),
+        (b"\x00\x01\x02\xff" * 100, "binary"),
+        (b"", "row"),
+        (b"x [mm],elevation [mm]\n-400,0\n400\n", "line 3"),
+        (b"x [mm],elevation [mm]\n-400,0\n400,two\n", "line 3"),
+        (b"x,elevation [mm]\n-400,0\n400,2\n", "unit"),
+        (b"x [mm],elevation [1/0]\n-400,0\n400,2\n", "unit"),
+    ],
+)
+def test_bad_data_files_are_refused_naming_the_file(capsys, tmp_path, payload, says):
+    path = _profile(tmp_path, payload)
+    refused(capsys, [*CONTACT, "--profile", path], path, says)
+
+
+def test_a_bom_is_allowed(capsys, tmp_path):
+    path = _profile(tmp_path, b"\xef\xbb\xbf" + GOOD_PROFILE.encode())
+    assert main([*CONTACT, "--profile", path, "--nodes", "1024"]) == 0
+
+
+@pytest.mark.parametrize("path", ["/dev/zero", "/dev/null", "/nonexistent/road.csv", "/tmp"])
+def test_devices_folders_and_missing_files_are_refused(capsys, path):
+    # /dev/zero hung, then ran out of memory, before
+    refused(capsys, [*CONTACT, "--profile", path], "--profile", path)
+
+
+def test_a_file_over_the_size_limit_is_refused_unread(capsys, tmp_path):
+    from tireshell.io.tables import MAX_FILE_BYTES
+
+    path = tmp_path / "big.csv"
+    with open(path, "wb") as handle:  # sparse: no disk used
+        handle.truncate(MAX_FILE_BYTES + 1)
+    refused(capsys, [*CONTACT, "--profile", str(path)], str(path), "64 MiB")
+
+
+def test_the_calibration_data_file_is_named_as_its_option(capsys, tmp_path):
+    path = _profile(tmp_path, b"\xff\xfe\x00")
+    refused(capsys, ["calibrate", "--radius", "14in", "--data", path], "--data", path)
+
+
+# --------------------------------------------------------------------------- files out
+
+
+def _listing(folder):
+    return sorted(str(p.relative_to(folder)) for p in folder.rglob("*"))
+
+
+@pytest.mark.parametrize(
+    ("option", "target"),
+    [
+        ("--out", "/proc/x.csv"),
+        ("--out", "afile/sub.csv"),  # a file where a folder should be
+        ("--out", "nofolder/x.csv"),
+        ("--out", "a" * 300 + ".csv"),  # longer than the file system allows
+        ("--plot", "adir.png"),  # a folder
+        ("--plot", "/sys/p.svg"),
+        ("--plot", "x.bmp"),
+        ("--patch-plot", "/proc/p.png"),
+    ],
+)
+def test_output_targets_are_checked_before_the_work(capsys, tmp_path, monkeypatch, option, target):
+    pytest.importorskip("matplotlib")
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "afile").write_text("x")
+    (tmp_path / "adir.png").mkdir()
+    before = _listing(tmp_path)
+    argv = [*CURVE, "--out", "curve.csv", option, target]
+    if option == "--out":
+        argv = [*CURVE, option, target]
+    refused(capsys, argv, option)
+    assert _listing(tmp_path) == before  # nothing written, no temporary file left
+
+
+def test_a_failing_command_leaves_no_earlier_output(capsys, tmp_path, monkeypatch):
+    # the plot fails after the CSV is written: before, curve.csv was left (or overwritten)
+    pytest.importorskip("matplotlib")
+    import tireshell.plots.curves
+
+    def broken(*args, **kwargs):
+        raise ParameterError("plot", "x", "a figure matplotlib can draw")
+
+    monkeypatch.setattr(tireshell.plots.curves, "load_deflection_figure", broken)
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "curve.csv").write_text("the previous curve")
+    refused(capsys, [*CURVE, "--out", "curve.csv", "--plot", "p.svg"], "plot")
+    assert _listing(tmp_path) == ["curve.csv"]
+    assert (tmp_path / "curve.csv").read_text() == "the previous curve"
+
+
+def test_ctrl_c_exits_130_and_leaves_nothing(capsys, tmp_path, monkeypatch):
+    pytest.importorskip("matplotlib")
+    import tireshell.plots.curves
+
+    def interrupted(*args, **kwargs):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(tireshell.plots.curves, "load_deflection_figure", interrupted)
+    monkeypatch.chdir(tmp_path)
+    assert main([*CURVE, "--out", "curve.csv", "--plot", "p.svg"]) == 130
+    assert "interrupted" in capsys.readouterr().err
+    assert _listing(tmp_path) == []
+
+
+def test_figures_into_a_new_folder_leave_nothing_when_interrupted(capsys, tmp_path, monkeypatch):
+    pytest.importorskip("matplotlib")
+    import tireshell.plots.report_figures as figures
+
+    def interrupted():
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(figures, "figure8", interrupted)
+    monkeypatch.chdir(tmp_path)
+    assert main(["figures", "--out", "new/figs"]) == 130
+    assert _listing(tmp_path) == []  # figs 5 and 7, and the folders made for them, removed
+
+
+def test_written_files_get_the_usual_permissions(capsys, tmp_path, monkeypatch):
+    import os
+
+    monkeypatch.chdir(tmp_path)
+    old = os.umask(0o022)
+    try:
+        assert main([*CURVE, "--points", "3", "--out", "curve.csv"]) == 0
+    finally:
+        os.umask(old)
+    assert (tmp_path / "curve.csv").stat().st_mode & 0o777 == 0o644
+
+
+# ------------------------------------------------------------------- resources and statuses
+
+
+@pytest.mark.parametrize(
+    ("argv", "option"),
+    [
+        ([*CURVE, "--points", "100000", "--out", "c.csv"], "--points"),
+        ([*CURVE, "--points", "1", "--out", "c.csv"], "--points"),
+        ([*CONTACT, "--nodes", "131072"], "--nodes"),
+        ([*CONTACT, "--nodes", "1001"], "--nodes"),
+    ],
+)
+def test_resource_limits_are_checked_up_front(capsys, tmp_path, monkeypatch, argv, option):
+    monkeypatch.chdir(tmp_path)
+    err = refused(capsys, argv, option)
+    assert any(ch.isdigit() for ch in err.split("must be")[1])  # the limit is stated
+
+
+def test_bare_command_prints_the_command_list(capsys):
+    assert main([]) == 0
+    out = capsys.readouterr().out
+    for command in ("patch", "contact", "load-deflection", "calibrate", "stress", "reproduce"):
+        assert command in out
+
+
+def test_quantity_options_state_their_units_in_the_help(capsys):
+    with pytest.raises(SystemExit):
+        main(["contact", "--help"])
+    out = " ".join(capsys.readouterr().out.split())
+    for option in ("--radius", "--deflection", "--thickness", "--modulus"):
+        help_text = out.split(option, 2)[2].split("--", 1)[0]  # the option's own entry
+        assert "14.4in" in help_text or "24psi" in help_text, (option, help_text)
+
+
+def test_a_closed_pipe_is_not_an_error(tmp_path):
+    import subprocess
+    import sys
+
+    script = f"{sys.executable} -m tireshell.cli reproduce --out figs | head -1"
+    done = subprocess.run(
+        ["bash", "-o", "pipefail", "-c", script],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert done.returncode == 0, done.stderr
+    assert "Broken pipe" not in done.stderr and "Traceback" not in done.stderr
+
+
+def test_a_non_finite_result_names_the_options(capsys):
+    argv = [
+        "stress",
+        "--radius",
+        "10in",
+        "--thickness",
+        "0.3in",
+        "--modulus",
+        "1e308psi",
+        "--deflection",
+        "1in",
+    ]
+    refused(capsys, argv, "--modulus")
