@@ -283,7 +283,10 @@ def _normalise_formats(formats: Sequence[str]) -> list[str]:
 
 
 def write_report_figures(
-    out_dir: str | os.PathLike[str], formats: Sequence[str] = ("png", "svg"), name: str = "out_dir"
+    out_dir: str | os.PathLike[str],
+    formats: Sequence[str] = ("png", "svg"),
+    name: str = "out_dir",
+    progress: Callable[[float], None] | None = None,
 ) -> list[Path]:
     """Write Figs. 5, 7 and 8 of the report in each format.
 
@@ -301,6 +304,8 @@ def write_report_figures(
         matplotlib file formats (extensions), e.g. ``("png", "svg", "pdf")``.
     name : str
         The parameter (or option) named in errors.
+    progress : callable, optional
+        Called with the fraction of the figures done after each one.
 
     Returns
     -------
@@ -336,10 +341,12 @@ def write_report_figures(
         "figure8": figure8,
     }
     written: list[Path] = []
-    for key, stem in REPORT_FIGURES.items():
+    for done, (key, stem) in enumerate(REPORT_FIGURES.items(), start=1):
         fig = makers[key]()
         for fmt in fmts:
             path = out / f"{stem}.{fmt}"
             save_as(fig, path, fmt, name)
             written.append(path)
+        if progress is not None:
+            progress(done / len(REPORT_FIGURES))
     return written

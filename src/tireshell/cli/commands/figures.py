@@ -8,6 +8,7 @@ from pathlib import Path
 from ...common.errors import ParameterError
 from ..options import Parser
 from ..output import Output
+from ..progress import progress_bar
 
 __all__ = ["DEFAULT_OUT", "HELP", "configure", "run", "write_figures"]
 
@@ -53,7 +54,8 @@ def write_figures(out: Path) -> list[Path]:
         raise ParameterError("figures", "unavailable", f"matplotlib installed ({exc})") from None
     if out.exists() and not out.is_dir():
         raise ParameterError("--out", str(out), "a folder (this is a file)")
-    return write_report_figures(out, name="--out")
+    with progress_bar("figures") as update:
+        return write_report_figures(out, name="--out", progress=update)
 
 
 def run(args: argparse.Namespace) -> Output:
