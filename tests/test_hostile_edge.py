@@ -370,3 +370,19 @@ def test_a_non_finite_result_names_the_options(capsys):
         "1in",
     ]
     refused(capsys, argv, "--modulus")
+
+
+def test_a_bug_is_one_line_and_status_70(capsys, monkeypatch):
+    import tireshell.cli.commands.patch as patch
+
+    def bug(args):
+        raise TypeError("a bug")
+
+    monkeypatch.setattr(patch, "run", bug)
+    monkeypatch.delenv("TIRESHELL_TRACEBACK", raising=False)
+    assert main(["patch", "--radius", "14in", "--deflection", "1in", "--K", "336"]) == 70
+    err = capsys.readouterr().err
+    assert len(err.strip().splitlines()) == 1 and "internal error (TypeError: a bug)" in err
+    monkeypatch.setenv("TIRESHELL_TRACEBACK", "1")
+    with pytest.raises(TypeError):
+        main(["patch", "--radius", "14in", "--deflection", "1in", "--K", "336"])

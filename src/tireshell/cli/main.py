@@ -2,8 +2,9 @@
 
 Exit status 0 on success; 2 when the input is refused (one line naming the option or file: a bad
 value, a file that cannot be read or written, a problem the solver cannot answer at the settings
-given); 130 when interrupted (Ctrl-C).  A command's output files are written all together at its
-end, or not at all (:func:`tireshell.io.files.all_or_nothing`).
+given); 130 when interrupted (Ctrl-C); 70 for a bug in tireshell (one line asking for a report,
+never a traceback unless ``TIRESHELL_TRACEBACK`` is set).  A command's output files are
+written all together at its end, or not at all (:func:`tireshell.io.files.all_or_nothing`).
 """
 
 from __future__ import annotations
@@ -20,7 +21,7 @@ from .options import as_option, in_user_units
 from .output import render
 from .parser import COMMANDS, build_parser
 
-__all__ = ["EXIT_INTERRUPTED", "EXIT_OK", "EXIT_REFUSED", "main"]
+__all__ = ["EXIT_INTERNAL", "EXIT_INTERRUPTED", "EXIT_OK", "EXIT_REFUSED", "main"]
 
 #: Exit status of a command that ran.
 EXIT_OK = 0
@@ -28,6 +29,8 @@ EXIT_OK = 0
 EXIT_REFUSED = 2
 #: Exit status after Ctrl-C (128 + SIGINT, as shells report it).
 EXIT_INTERRUPTED = 130
+#: Exit status of a bug in tireshell (EX_SOFTWARE of sysexits.h); never meant to be seen.
+EXIT_INTERNAL = 70
 
 
 def _join_negative_values(argv: Sequence[str]) -> list[str]:
@@ -62,8 +65,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     -------
     int
         Exit status: 0 on success (or when the reader of the output closed it early, as
-        ``| head`` does), 2 for refused input, 130 when interrupted.  (A usage error found by
-        the parser exits with status 2 via ``SystemExit``.)
+        ``| head`` does), 2 for refused input, 130 when interrupted, 70 for a bug.  (A usage
+        error found by the parser exits with status 2 via ``SystemExit``.)
     """
     tokens = _join_negative_values(sys.argv[1:] if argv is None else argv)
     parser, subparsers = build_parser()
@@ -87,6 +90,16 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print(f"\ntireshell {args.command}: interrupted; nothing was written", file=sys.stderr)
         return EXIT_INTERRUPTED
+    except Exception as exc:  # a bug: one line, not a traceback, unless asked for
+        if os.environ.get("TIRESHELL_TRACEBACK"):
+            raise
+        print(
+            f"tireshell {args.command}: internal error ({type(exc).__name__}: {exc}); nothing "
+            "was written. Please report it with the command line (TIRESHELL_TRACEBACK=1 shows "
+            "the traceback)",
+            file=sys.stderr,
+        )
+        return EXIT_INTERNAL
     return _print(text)
 
 
