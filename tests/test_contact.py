@@ -1087,7 +1087,8 @@ def test_solve_contact_rejects_bad_arguments(kwargs: dict, name: str) -> None:
 
 
 def test_smallest_even_grid_is_accepted() -> None:
-    sol = solve_contact(0.35, 0.05, 336.0, method="discrete", nodes=64)
+    # a soft foundation: 64 nodes resolve its boundary layer (contact.limits.nodes_for)
+    sol = solve_contact(0.35, 0.05, 1.0, method="discrete", nodes=64)
     assert sol.nodes == 64 and sol.theta.size == 64
     assert sol.load_parameter > 0.0
 

@@ -98,6 +98,8 @@ def as_float_array(name: str, value: ArrayLike) -> NDArray[np.float64]:
         If ``value`` is not numeric or has a NaN or infinite element.
     """
     try:
+        if value is None:  # NumPy would read None as NaN
+            raise TypeError
         arr = np.asarray(value, dtype=float)
     except (TypeError, ValueError):
         raise ParameterError(name, value, "a real number or an array of real numbers") from None

@@ -14,6 +14,8 @@ References
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 from numpy.typing import NDArray
 
@@ -38,7 +40,9 @@ _SAMPLED = 12  # nodes a zone needs for its pressure to be compared
 CHECKED_FROM = 4096
 
 
-def solve_nested(problem: ContactProblem, nodes: int) -> tuple[LcpResult, FloatArray]:
+def solve_nested(
+    problem: ContactProblem, nodes: int, progress: Callable[[float], None] | None = None
+) -> tuple[LcpResult, FloatArray]:
     """Solve on ``nodes`` points from coarse to fine (:func:`tireshell.contact.lcp.solve_lcp`).
 
     Parameters
@@ -47,6 +51,8 @@ def solve_nested(problem: ContactProblem, nodes: int) -> tuple[LcpResult, FloatA
         The problem.
     nodes : int
         Grid size, ``m 2^k`` with ``k >= 1`` and ``m <= 128``.
+    progress : callable, optional
+        Called with the fraction of the work done after each grid of the cascade.
 
     Returns
     -------
@@ -56,10 +62,12 @@ def solve_nested(problem: ContactProblem, nodes: int) -> tuple[LcpResult, FloatA
         The gap function on the grid.
     """
     g = problem.gap(grid(nodes))
-    return solve_lcp(g, problem.operator), g
+    return solve_lcp(g, problem.operator, progress=progress), g
 
 
-def solve_discrete(problem: ContactProblem, nodes: int) -> ContactSolution:
+def solve_discrete(
+    problem: ContactProblem, nodes: int, progress: Callable[[float], None] | None = None
+) -> ContactSolution:
     """Discretised solution on ``nodes`` points (any surface).
 
     Parameters
@@ -68,13 +76,21 @@ def solve_discrete(problem: ContactProblem, nodes: int) -> ContactSolution:
         The problem.
     nodes : int
         Grid size (checked by :func:`tireshell.contact.grid.check_nodes`).
+    progress : callable, optional
+        Called with the fraction of the work done after each grid of the cascade.
 
     Returns
     -------
     ContactSolution
-        With ``method="discrete"``.
+        With ``method="discrete"``; pressures negative by less than their rounding
+        (``pressure_noise``) are set to zero.
+
+    Raises
+    ------
+    ContactSolverError
+        If the contact set does not settle, or the distributed pressure is decided by rounding.
     """
-    result, g = solve_nested(problem, nodes)
+    result, g = solve_nested(problem, nodes, progress)
     theta = grid(nodes)
     found = _zones(result, g, theta)
     zones, line_loads, q_theta, q_vals = found
@@ -91,7 +107,7 @@ def solve_discrete(problem: ContactProblem, nodes: int) -> ContactSolution:
         zones=zones,
         line_loads=line_loads,
         pressure_theta=np.concatenate(q_theta) if q_theta else np.zeros(0),
-        pressure=np.concatenate(q_vals) if q_vals else np.zeros(0),
+        pressure=_rounded_to_zero(q_vals, noise),
         loads=resultants(theta, result.force),
         nodes=nodes,
         diagnostics={
@@ -102,6 +118,17 @@ def solve_discrete(problem: ContactProblem, nodes: int) -> ContactSolution:
         },
     )
 
+
+def _rounded_to_zero(q_vals: list[FloatArray], noise: float) -> FloatArray:
+    """The zones' pressures in one array, those negative by less than the rounding set to 0."""
+    if not q_vals:
+        return np.zeros(0)
+    q = np.concatenate(q_vals)
+    return np.where((q < 0.0) & (q >= -_NOISE_LEVELS * noise), 0.0, q)
+
+
+#: Rounding levels (:func:`pressure_noise` per spacing) of a pressure read as zero.
+_NOISE_LEVELS = 4.0
 
 _Zones = tuple[list[tuple[float, float]], list[LineLoad], list[FloatArray], list[FloatArray]]
 
@@ -146,7 +173,7 @@ def _check_against_coarser(result: LcpResult, g: FloatArray, fine: _Zones) -> fl
             difference = max(difference, _rms_difference(theta, q, ref_theta, ref_q) / peak)
     if difference > PRESSURE_AGREEMENT:
         safe = coarse.force.size
-        while safe > CHECKED_FROM and difference * (safe / nodes) ** 4 > PRESSURE_AGREEMENT:
+        while safe > CHECKED_FROM and difference * (safe / nodes) ** 4 > 0.5 * PRESSURE_AGREEMENT:
             safe //= 2
         raise ContactSolverError(
             f"on {nodes} nodes the distributed pressure differs from that on "

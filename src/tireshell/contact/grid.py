@@ -72,8 +72,11 @@ def grid(nodes: int) -> FloatArray:
     >>> grid(4).tolist()
     [0.0, 1.5707963267948966, 3.141592653589793, -1.5707963267948966]
     """
-    theta = 2.0 * np.pi * np.arange(nodes) / nodes
-    return np.where(theta > np.pi, theta - 2.0 * np.pi, theta)
+    j = np.arange(nodes)
+    # signed node numbers, so that theta_(N-j) = -theta_j exactly: a problem symmetric about
+    # theta = 0 gives the solver exactly symmetric data
+    signed = np.where(2 * j > nodes, j - nodes, j)
+    return 2.0 * np.pi * signed / nodes
 
 
 def runs(mask: NDArray[np.bool_]) -> list[NDArray[np.intp]]:

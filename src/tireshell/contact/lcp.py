@@ -35,6 +35,7 @@ References
 from __future__ import annotations
 
 import itertools
+from collections.abc import Callable
 
 import numpy as np
 from numpy.typing import NDArray
@@ -56,7 +57,13 @@ BoolArray = NDArray[np.bool_]
 PIVOT_STEPS = 3
 
 
-def solve_lcp(g: FloatArray, operator: BandOperator, active: IntArray | None = None) -> LcpResult:
+def solve_lcp(
+    g: FloatArray,
+    operator: BandOperator,
+    active: IntArray | None = None,
+    *,
+    progress: Callable[[float], None] | None = None,
+) -> LcpResult:
     """Nodal forces ``f`` and gaps ``w = zeta - g`` of the LCP, in ``O(N)``.
 
     Coarse to fine (see the module docstring); with a starting set ``active`` the grid itself
@@ -70,6 +77,9 @@ def solve_lcp(g: FloatArray, operator: BandOperator, active: IntArray | None = N
         The band operator (symmetric).
     active : ndarray of int, optional
         Starting contact set.
+    progress : callable, optional
+        Called after each grid of the cascade with the fraction of the work done (the nodes
+        of the grids solved so far over those of all grids).
 
     Returns
     -------
@@ -101,6 +111,9 @@ def solve_lcp(g: FloatArray, operator: BandOperator, active: IntArray | None = N
         levels.append(levels[-1] // 2)
     result = solve_lcp_nnls(g[:: g.size // levels[-1]], operator)
     total = result.iterations
+    work, done = float(sum(levels)), float(levels[-1])
+    if progress is not None:
+        progress(done / work)
     for coarse, fine in itertools.pairwise(levels[::-1]):
         # the contact set of the coarser solution: loaded nodes and nodes at zero gap (a force
         # that rounds to zero must not open a hole in the start)
@@ -109,6 +122,9 @@ def solve_lcp(g: FloatArray, operator: BandOperator, active: IntArray | None = N
         result = _finish(g[:: g.size // fine], operator, _refine(touching, fine // coarse))
         result = result._replace(coarser=previous)
         total += result.iterations
+        done += fine
+        if progress is not None:
+            progress(done / work)
     return result._replace(iterations=total)
 
 

@@ -18,20 +18,25 @@ References
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..common.checks import check_deflection, check_positive
+from ..common.checks import check_deflection, check_positive, check_scalar_positive
 from ..common.errors import ParameterError
-from ..report.criterion import check_K
+from .limits import check_contact_deflection, check_contact_K
 from .solve import Method, solve_contact
 from .surfaces import Surface
 
-__all__ = ["LoadDeflectionCurve", "load_deflection"]
+__all__ = ["MAX_POINTS", "LoadDeflectionCurve", "load_deflection"]
 
 FloatArray = NDArray[np.float64]
+
+#: Most deflections on one curve: each is a contact solve (up to about a second on the finest
+#: grids), so that a curve ends in reasonable time.
+MAX_POINTS = 1001
 
 
 @dataclass(frozen=True)
@@ -137,6 +142,7 @@ def load_deflection(
     *,
     method: Method = "exact",
     nodes: int | None = None,
+    progress: Callable[[float], None] | None = None,
 ) -> LoadDeflectionCurve:
     """Load-deflection curve: the contact problem solved at each deflection.
 
@@ -145,17 +151,25 @@ def load_deflection(
     radius : float
         Band radius ``a`` [m].
     deflections : array_like
-        Deflections ``H`` [m], increasing, ``0 <= H < a``.
+        Deflections ``H`` [m]: 1 to :data:`MAX_POINTS` of them, increasing,
+        ``0 <= H <= 0.8 a`` (:data:`~tireshell.contact.limits.MAX_DEFLECTION_RATIO`).
     K : float
-        Foundation ratio (Eq. 17) [-].
+        Foundation ratio (Eq. 17) [-], in ``[1e-6, 1e12]``.
     surface : Surface, optional
         Default the flat road.
     method, nodes
         As in :func:`tireshell.contact.solve.solve_contact`.
+    progress : callable, optional
+        Called with the fraction of the deflections done (0 to 1) after each one.
 
     Returns
     -------
     LoadDeflectionCurve
+
+    Raises
+    ------
+    ParameterError
+        If a parameter is out of range, checked before any solve.
 
     Examples
     --------
@@ -163,11 +177,14 @@ def load_deflection(
     >>> bool(np.all(np.diff(curve.load_parameter) > 0))
     True
     """
-    a = float(check_positive("radius", radius))
-    h = np.atleast_1d(check_deflection("deflections", deflections, a))
-    if h.ndim != 1 or (h.size > 1 and np.any(np.diff(h) <= 0)):
-        raise ParameterError("deflections", "not increasing", "a 1-D increasing sequence")
-    solutions = [solve_contact(a, float(x), K, surface, method=method, nodes=nodes) for x in h]
+    a = check_scalar_positive("radius", radius)
+    k = check_contact_K(K)
+    h = _deflections(deflections, a)
+    solutions = []
+    for x in h:
+        solutions.append(solve_contact(a, float(x), k, surface, method=method, nodes=nodes))
+        if progress is not None:
+            progress(len(solutions) / h.size)
     loads = np.array([s.load_parameter for s in solutions])
     slope = np.gradient(loads, h) if h.size > 1 else np.full(1, np.nan)
     return LoadDeflectionCurve(
@@ -177,5 +194,19 @@ def load_deflection(
         patch_length=np.array([s.patch_length for s in solutions]),
         regime=[s.regime for s in solutions],
         radius=a,
-        K=float(check_K(K)),
+        K=k,
     )
+
+
+def _deflections(deflections: ArrayLike, radius: float) -> FloatArray:
+    """The deflections checked: a non-empty increasing 1-D sequence within the limits."""
+    h = np.atleast_1d(check_deflection("deflections", deflections, radius))
+    valid = f"a 1-D increasing sequence of 1 to {MAX_POINTS} deflections"
+    if h.ndim != 1 or not 1 <= h.size <= MAX_POINTS:
+        raise ParameterError("deflections", h, valid)
+    steps = np.flatnonzero(np.diff(h) <= 0.0)
+    if steps.size:
+        i = int(steps[0]) + 1
+        raise ParameterError("deflections", float(h[i]), valid, f"element {i}")
+    check_contact_deflection("deflections", float(h[-1]), radius)
+    return h

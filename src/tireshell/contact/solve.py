@@ -28,17 +28,20 @@ References
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from typing import Literal
+
+import numpy as np
 
 from ..band.operator import BandOperator
 from ..common.errors import ParameterError
-from ..report.criterion import check_K
 from .criterion import solve_report
 from .discrete import solve_discrete
 from .grid import DEFAULT_NODES, check_nodes
+from .limits import check_contact_deflection, check_contact_K, check_resolution
 from .problem import ContactProblem
 from .semianalytic import solve_semianalytic
-from .solution import ContactSolution, ContactSolverError
+from .solution import ContactSolution, ContactSolverError, LineLoad
 from .surfaces import FlatRoad, Surface, check_setting
 
 __all__ = ["METHODS", "Method", "contact_problem", "solve_contact"]
@@ -57,9 +60,11 @@ def contact_problem(
     radius : float
         Band radius ``a`` [m].
     deflection : float
-        Deflection ``H`` against the level road [m], ``0 <= H < a``.
+        Deflection ``H`` against the level road [m], ``0 <= H <= 0.8 a``
+        (:data:`~tireshell.contact.limits.MAX_DEFLECTION_RATIO`).
     K : float
-        Foundation ratio ``kbar/alpha^2`` (Eq. 17) [-].
+        Foundation ratio ``kbar/alpha^2`` (Eq. 17) [-], in ``[1e-6, 1e12]``
+        (:data:`~tireshell.contact.limits.K_MIN`, ``K_MAX``).
     surface : Surface, optional
         The rigid surface; default the flat road.
 
@@ -68,17 +73,25 @@ def contact_problem(
     ContactProblem
         Checked: the surface fits the tire.
 
+    Raises
+    ------
+    ParameterError
+        If a value is outside its range (:mod:`tireshell.contact.limits`) or the surface does
+        not fit the tire.
+
     Examples
     --------
     >>> contact_problem(0.3665, 0.0254, 336.0).K
     336.0
     """
     a, h = check_setting(radius, deflection)
+    check_contact_deflection("deflection", h, a)
+    k = check_contact_K(K)
     road = FlatRoad() if surface is None else surface
     if not isinstance(road, Surface):
         raise ParameterError("surface", road, "a Surface (FlatRoad, Drum, Cleat or Profile)")
     road.validate(a, h)
-    return ContactProblem(road, a, h, BandOperator(float(check_K(K))))
+    return ContactProblem(road, a, h, BandOperator(k))
 
 
 def solve_contact(
@@ -89,6 +102,7 @@ def solve_contact(
     *,
     method: Method = "exact",
     nodes: int | None = None,
+    progress: Callable[[float], None] | None = None,
 ) -> ContactSolution:
     """Solve the unilateral contact of the band with ``surface`` (Eq. 12).
 
@@ -97,9 +111,10 @@ def solve_contact(
     radius : float
         Band radius ``a`` [m].
     deflection : float
-        Deflection ``H`` against the level road [m], ``0 <= H < a``.
+        Deflection ``H`` against the level road [m], ``0 <= H <= 0.8 a``
+        (:data:`~tireshell.contact.limits.MAX_DEFLECTION_RATIO`).
     K : float
-        Foundation ratio ``kbar/alpha^2`` (Eq. 17) [-].
+        Foundation ratio ``kbar/alpha^2`` (Eq. 17) [-], in ``[1e-6, 1e12]``.
     surface : Surface, optional
         The rigid surface (:mod:`tireshell.contact.surfaces`); default the flat road.
     method : {"exact", "discrete", "report"}
@@ -107,12 +122,24 @@ def solve_contact(
         uses the discretised one.
     nodes : int, optional
         Grid size for the discretised methods, ``m 2^k`` with ``k >= 1`` and ``m <= 128``,
-        64 to 65536; default 4096.
+        64 to 65536; default 4096.  A discretised solution needs at least
+        ``2 pi 8 K^(1/4)`` (:func:`~tireshell.contact.limits.nodes_for`).
+    progress : callable, optional
+        Called with the fraction of the work done (0 to 1) as the solve proceeds (after each
+        grid of the coarse-to-fine cascade, and with 1.0 at the end).
 
     Returns
     -------
     ContactSolution
-        Zones, line loads, pressure, the band and the load carried.
+        Zones, line loads, pressure, the band and the load carried; no load, line load or
+        pressure is negative.
+
+    Raises
+    ------
+    ParameterError
+        If a value is outside its range (:mod:`tireshell.contact.limits`).
+    ContactSolverError
+        If no solution satisfying the contact conditions is found on this grid.
 
     Examples
     --------
@@ -134,9 +161,42 @@ def solve_contact(
         except ContactSolverError as exc:
             # a regime the closed form does not cover (e.g. two separate contacts on a soft
             # foundation): the discretised solution handles any contact set
-            sol = solve_discrete(problem, n).replaced(note=str(exc))
+            check_resolution(n, problem.K)
+            sol = solve_discrete(problem, n, progress).replaced(note=str(exc))
     elif method == "report":
         sol = solve_report(problem, n)
     else:
-        sol = solve_discrete(problem, n)
-    return sol.replaced(solve_seconds=time.perf_counter() - start)
+        check_resolution(n, problem.K)
+        sol = solve_discrete(problem, n, progress)
+    if progress is not None:
+        progress(1.0)
+    return _nonnegative(sol).replaced(solve_seconds=time.perf_counter() - start)
+
+
+#: Negative loads or pressures within this fraction of the largest are rounding, set to zero.
+NEGATIVE_ROUNDING = 1e-9
+
+
+def _nonnegative(sol: ContactSolution) -> ContactSolution:
+    """The solution with rounding-level negatives set to zero; refused if any is more.
+
+    Every load on the band is compressive in a solution of Eq. (12): a line load, a pressure
+    or a vertical load below zero beyond :data:`NEGATIVE_ROUNDING` of the largest is a failed
+    solve, never an answer.
+    """
+    magnitudes = np.array([p.magnitude for p in sol.line_loads] + [sol.load_parameter])
+    scale = max(float(np.max(np.abs(magnitudes))), sol.peak_pressure, 0.0)
+    least = min(float(np.min(magnitudes)), float(np.min(sol.pressure, initial=0.0)))
+    if least >= 0.0:
+        return sol
+    if least < -NEGATIVE_ROUNDING * scale:
+        raise ContactSolverError(
+            f"the {sol.method} solution has a negative load ({least:.3g} against {scale:.3g}); "
+            "refused (try a finer grid, or another method)"
+        )
+    line_loads = [LineLoad(p.theta, max(p.magnitude, 0.0)) for p in sol.line_loads]
+    return sol.replaced(
+        line_loads=line_loads,
+        pressure=np.maximum(sol.pressure, 0.0),
+        load_parameter=max(sol.load_parameter, 0.0),
+    )

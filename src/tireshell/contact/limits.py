@@ -1,0 +1,164 @@
+"""Documented limits of the contact solvers, checked before any work starts.
+
+Each limit is a module constant (the command line and the README quote them) with the reason
+it exists; each check raises :class:`~tireshell.common.errors.ParameterError` naming the
+parameter, its value and the limit.
+
+References
+----------
+.. [1] "An Analog for the Static Loading of a Pneumatic Tire", Eqs. (12), (17).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..common.checks import as_float_array
+from ..common.errors import ParameterError
+from ..report.criterion import K_MAX
+
+__all__ = [
+    "K_MAX",
+    "K_MIN",
+    "LAYER_NODES",
+    "MAX_DEFLECTION_RATIO",
+    "check_contact_K",
+    "check_contact_deflection",
+    "check_resolution",
+    "nodes_for",
+]
+
+#: Least foundation ratio ``K`` of a contact problem.  Below it the band's rigid translation
+#: (the ``n = 1`` mode, of stiffness ``K``) is so soft that the closed-form Green's function
+#: meets a double characteristic root and the difference form's own error at ``n = 1``
+#: (about ``h^4/144``) approaches ``K``; the load is then ``K`` times a limit (about 0.17 on
+#: the report's tire), reached to six digits well above this bound.
+K_MIN = 1.0e-6
+
+#: Largest deflection ratio ``H/a`` of a contact problem.  Beyond about 0.87 (for ``K`` near 1;
+#: later for other ``K``) the contact moves to rays more than 70 degrees from the vertical and
+#: the vertical resultant of the radial contact pressures falls as ``H`` grows: the radial
+#: model of Eq. (12) has left any physical range (its energy-conjugate load
+#: ``int q dg/dH`` still grows).  The limit keeps every load-deflection curve increasing.
+MAX_DEFLECTION_RATIO = 0.8
+
+#: Least number of grid intervals across the boundary layer ``K^(-1/4)`` [rad] of the band on
+#: its foundation.  With fewer, the edge line loads of a discretised solution are off by more
+#: than a few per cent (19 % at 3.7 intervals, 0.3 % at 20, against the semi-analytic ones on
+#: the flat road) and on rough profiles come out negative.
+LAYER_NODES = 8.0
+
+
+def check_contact_K(K: float) -> float:
+    """A single foundation ratio in the range of the contact solvers.
+
+    Parameters
+    ----------
+    K : float
+        Foundation ratio ``kbar/alpha^2`` (Eq. 17) [-].
+
+    Returns
+    -------
+    float
+        ``K``, in ``[K_MIN, K_MAX]``.
+
+    Raises
+    ------
+    ParameterError
+        If ``K`` is not one finite number in ``[K_MIN, K_MAX]``.
+
+    Examples
+    --------
+    >>> check_contact_K(336)
+    336.0
+    """
+    valid = f"a single number in [{K_MIN:g}, {K_MAX:g}]"
+    k = as_float_array("K", K)
+    if k.ndim != 0:
+        raise ParameterError("K", K, valid)
+    value = float(k)
+    if not K_MIN <= value <= K_MAX:
+        raise ParameterError("K", value, valid)
+    return value
+
+
+def check_contact_deflection(name: str, deflection: float, radius: float) -> None:
+    """Refuse a deflection beyond :data:`MAX_DEFLECTION_RATIO` of the radius.
+
+    Parameters
+    ----------
+    name : str
+        Parameter name for the message.
+    deflection : float
+        Deflection ``H`` [m], already checked ``0 <= H < a``.
+    radius : float
+        Band radius ``a`` [m].
+
+    Raises
+    ------
+    ParameterError
+        If ``H > MAX_DEFLECTION_RATIO a``.
+
+    Examples
+    --------
+    >>> check_contact_deflection("deflection", 0.02, 0.35)
+    """
+    if deflection > MAX_DEFLECTION_RATIO * radius:
+        raise ParameterError(
+            name,
+            deflection,
+            f"<= {MAX_DEFLECTION_RATIO:g} radius = {MAX_DEFLECTION_RATIO * radius:g} "
+            "(the limit of the contact solvers)",
+        )
+
+
+def nodes_for(K: float) -> float:
+    """Least grid size that resolves the boundary layer of ``K`` (:data:`LAYER_NODES`).
+
+    Parameters
+    ----------
+    K : float
+        Foundation ratio [-].
+
+    Returns
+    -------
+    float
+        ``2 pi LAYER_NODES K^(1/4)``: grids of at least this many nodes are accepted.
+
+    Examples
+    --------
+    >>> round(nodes_for(1e8))
+    5027
+    """
+    return 2.0 * np.pi * LAYER_NODES * K**0.25
+
+
+def check_resolution(nodes: int, K: float) -> None:
+    """Refuse a grid too coarse for the boundary layer of the band (:data:`LAYER_NODES`).
+
+    Parameters
+    ----------
+    nodes : int
+        Grid size (already a valid size).
+    K : float
+        Foundation ratio [-].
+
+    Raises
+    ------
+    ParameterError
+        Naming ``nodes`` and the least grid for this ``K``.
+
+    Examples
+    --------
+    >>> check_resolution(4096, 336.0)
+    """
+    need = nodes_for(K)
+    if nodes < need:
+        raise ParameterError(
+            "nodes",
+            nodes,
+            f">= {math.ceil(need)} for K = {K:g} (2 pi x {LAYER_NODES:g} K^(1/4): "
+            f"{LAYER_NODES:g} intervals across the boundary layer K^(-1/4))",
+        )
