@@ -22,6 +22,7 @@ from numpy.typing import NDArray
 from .complementarity import LcpResult, pressure_noise
 from .grid import grid, runs, wrapped
 from .lcp import solve_lcp
+from .limits import nodes_for
 from .problem import ContactProblem
 from .solution import ContactSolution, ContactSolverError, LineLoad, resultants
 from .zones import zone
@@ -97,7 +98,7 @@ def solve_discrete(
     noise = pressure_noise(g, problem.operator) / (2.0 * np.pi / nodes)
     agreement = 0.0
     if result.coarser is not None and nodes > CHECKED_FROM:
-        agreement = _check_against_coarser(result, g, found)
+        agreement = _check_against_coarser(result, g, found, problem.K)
     finite = np.isfinite(result.gap)
     return ContactSolution.build(
         problem,
@@ -151,7 +152,7 @@ def _zones(result: LcpResult, g: FloatArray, theta: FloatArray) -> _Zones:
     return zones, line_loads, q_theta, q_vals
 
 
-def _check_against_coarser(result: LcpResult, g: FloatArray, fine: _Zones) -> float:
+def _check_against_coarser(result: LcpResult, g: FloatArray, fine: _Zones, K: float) -> float:
     """Refuse a fine solution whose distributed pressure the rounding of the gap decides.
 
     Inside a zone the pressure is the fourth difference of the gap, whose rounding grows like
@@ -175,10 +176,13 @@ def _check_against_coarser(result: LcpResult, g: FloatArray, fine: _Zones) -> fl
         safe = coarse.force.size
         while safe > CHECKED_FROM and difference * (safe / nodes) ** 4 > 0.5 * PRESSURE_AGREEMENT:
             safe //= 2
+        advice = f"use {safe} nodes or fewer"
+        if safe < nodes_for(K):  # and a coarser grid misses the boundary layer of K
+            advice = f"no grid serves K = {K:g} here (a coarser one misses its boundary layer)"
         raise ContactSolverError(
             f"on {nodes} nodes the distributed pressure differs from that on "
             f"{coarse.force.size} nodes by {difference:.1e} of its peak (rms): the rounding of "
-            f"the gap, amplified by the fourth difference, decides it; use {safe} nodes or fewer"
+            f"the gap, amplified by the fourth difference, decides it; {advice}"
         )
     return difference
 
