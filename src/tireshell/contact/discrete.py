@@ -14,12 +14,15 @@ References
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 from numpy.typing import NDArray
 
 from .complementarity import LcpResult, pressure_noise
 from .grid import grid, runs, wrapped
 from .lcp import solve_lcp
+from .limits import nodes_for
 from .problem import ContactProblem
 from .solution import ContactSolution, ContactSolverError, LineLoad, resultants
 from .zones import zone
@@ -38,7 +41,9 @@ _SAMPLED = 12  # nodes a zone needs for its pressure to be compared
 CHECKED_FROM = 4096
 
 
-def solve_nested(problem: ContactProblem, nodes: int) -> tuple[LcpResult, FloatArray]:
+def solve_nested(
+    problem: ContactProblem, nodes: int, progress: Callable[[float], None] | None = None
+) -> tuple[LcpResult, FloatArray]:
     """Solve on ``nodes`` points from coarse to fine (:func:`tireshell.contact.lcp.solve_lcp`).
 
     Parameters
@@ -47,6 +52,8 @@ def solve_nested(problem: ContactProblem, nodes: int) -> tuple[LcpResult, FloatA
         The problem.
     nodes : int
         Grid size, ``m 2^k`` with ``k >= 1`` and ``m <= 128``.
+    progress : callable, optional
+        Called with the fraction of the work done after each grid of the cascade.
 
     Returns
     -------
@@ -56,10 +63,12 @@ def solve_nested(problem: ContactProblem, nodes: int) -> tuple[LcpResult, FloatA
         The gap function on the grid.
     """
     g = problem.gap(grid(nodes))
-    return solve_lcp(g, problem.operator), g
+    return solve_lcp(g, problem.operator, progress=progress), g
 
 
-def solve_discrete(problem: ContactProblem, nodes: int) -> ContactSolution:
+def solve_discrete(
+    problem: ContactProblem, nodes: int, progress: Callable[[float], None] | None = None
+) -> ContactSolution:
     """Discretised solution on ``nodes`` points (any surface).
 
     Parameters
@@ -68,20 +77,28 @@ def solve_discrete(problem: ContactProblem, nodes: int) -> ContactSolution:
         The problem.
     nodes : int
         Grid size (checked by :func:`tireshell.contact.grid.check_nodes`).
+    progress : callable, optional
+        Called with the fraction of the work done after each grid of the cascade.
 
     Returns
     -------
     ContactSolution
-        With ``method="discrete"``.
+        With ``method="discrete"``; pressures negative by less than their rounding
+        (``pressure_noise``) are set to zero.
+
+    Raises
+    ------
+    ContactSolverError
+        If the contact set does not settle, or the distributed pressure is decided by rounding.
     """
-    result, g = solve_nested(problem, nodes)
+    result, g = solve_nested(problem, nodes, progress)
     theta = grid(nodes)
     found = _zones(result, g, theta)
     zones, line_loads, q_theta, q_vals = found
     noise = pressure_noise(g, problem.operator) / (2.0 * np.pi / nodes)
     agreement = 0.0
     if result.coarser is not None and nodes > CHECKED_FROM:
-        agreement = _check_against_coarser(result, g, found)
+        agreement = _check_against_coarser(result, g, found, problem.K)
     finite = np.isfinite(result.gap)
     return ContactSolution.build(
         problem,
@@ -91,7 +108,7 @@ def solve_discrete(problem: ContactProblem, nodes: int) -> ContactSolution:
         zones=zones,
         line_loads=line_loads,
         pressure_theta=np.concatenate(q_theta) if q_theta else np.zeros(0),
-        pressure=np.concatenate(q_vals) if q_vals else np.zeros(0),
+        pressure=_rounded_to_zero(q_vals, noise),
         loads=resultants(theta, result.force),
         nodes=nodes,
         diagnostics={
@@ -102,6 +119,17 @@ def solve_discrete(problem: ContactProblem, nodes: int) -> ContactSolution:
         },
     )
 
+
+def _rounded_to_zero(q_vals: list[FloatArray], noise: float) -> FloatArray:
+    """The zones' pressures in one array, those negative by less than the rounding set to 0."""
+    if not q_vals:
+        return np.zeros(0)
+    q = np.concatenate(q_vals)
+    return np.where((q < 0.0) & (q >= -_NOISE_LEVELS * noise), 0.0, q)
+
+
+#: Rounding levels (:func:`pressure_noise` per spacing) of a pressure read as zero.
+_NOISE_LEVELS = 4.0
 
 _Zones = tuple[list[tuple[float, float]], list[LineLoad], list[FloatArray], list[FloatArray]]
 
@@ -124,7 +152,7 @@ def _zones(result: LcpResult, g: FloatArray, theta: FloatArray) -> _Zones:
     return zones, line_loads, q_theta, q_vals
 
 
-def _check_against_coarser(result: LcpResult, g: FloatArray, fine: _Zones) -> float:
+def _check_against_coarser(result: LcpResult, g: FloatArray, fine: _Zones, K: float) -> float:
     """Refuse a fine solution whose distributed pressure the rounding of the gap decides.
 
     Inside a zone the pressure is the fourth difference of the gap, whose rounding grows like
@@ -146,12 +174,15 @@ def _check_against_coarser(result: LcpResult, g: FloatArray, fine: _Zones) -> fl
             difference = max(difference, _rms_difference(theta, q, ref_theta, ref_q) / peak)
     if difference > PRESSURE_AGREEMENT:
         safe = coarse.force.size
-        while safe > CHECKED_FROM and difference * (safe / nodes) ** 4 > PRESSURE_AGREEMENT:
+        while safe > CHECKED_FROM and difference * (safe / nodes) ** 4 > 0.5 * PRESSURE_AGREEMENT:
             safe //= 2
+        advice = f"use {safe} nodes or fewer"
+        if safe < nodes_for(K):  # and a coarser grid misses the boundary layer of K
+            advice = f"no grid serves K = {K:g} here (a coarser one misses its boundary layer)"
         raise ContactSolverError(
             f"on {nodes} nodes the distributed pressure differs from that on "
             f"{coarse.force.size} nodes by {difference:.1e} of its peak (rms): the rounding of "
-            f"the gap, amplified by the fourth difference, decides it; use {safe} nodes or fewer"
+            f"the gap, amplified by the fourth difference, decides it; {advice}"
         )
     return difference
 
