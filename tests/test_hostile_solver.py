@@ -57,7 +57,7 @@ def test_load_never_decreases_with_deflection(log_k: float, kind: str, ratios: l
 
 def test_issue_curve_beyond_the_limit_is_refused_up_front() -> None:
     # load-deflection --K 3.47 --max-deflection 0.363 --radius 0.3665 fell at H/a = 0.97
-    with pytest.raises(ParameterError, match=r"deflections = 0\.363.*<= 0\.8 radius"):
+    with pytest.raises(ParameterError, match=r"deflections = 0\.363.*<= 0\.5 radius"):
         load_deflection(A, np.linspace(0.0, 0.363, 51), 3.47)
 
 
@@ -130,7 +130,7 @@ def _sorted(t: np.ndarray, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 @pytest.mark.parametrize(
     ("radius", "deflection", "K", "surface"),
-    [(0.254, 0.127, 8.64, FlatRoad()), (A, 0.05, 336.0, Drum(0.854)), (A, 0.2, 3.0, Drum(0.5))],
+    [(0.254, 0.127, 8.64, FlatRoad()), (A, 0.05, 336.0, Drum(0.854)), (A, 0.18, 3.0, Drum(0.5))],
 )
 def test_symmetric_problem_gives_symmetric_answer(radius, deflection, K, surface) -> None:  # type: ignore[no-untyped-def]
     sol = solve_contact(radius, deflection, K, surface, method="discrete", nodes=8192)

@@ -23,9 +23,11 @@ __all__ = [
     "K_MAX",
     "K_MIN",
     "LAYER_NODES",
+    "MAX_CURVE_WORK",
     "MAX_DEFLECTION_RATIO",
     "check_contact_K",
     "check_contact_deflection",
+    "check_curve_work",
     "check_resolution",
     "nodes_for",
 ]
@@ -37,12 +39,21 @@ __all__ = [
 #: the report's tire), reached to six digits well above this bound.
 K_MIN = 1.0e-6
 
-#: Largest deflection ratio ``H/a`` of a contact problem.  Beyond about 0.87 (for ``K`` near 1;
-#: later for other ``K``) the contact moves to rays more than 70 degrees from the vertical and
-#: the vertical resultant of the radial contact pressures falls as ``H`` grows: the radial
-#: model of Eq. (12) has left any physical range (its energy-conjugate load
-#: ``int q dg/dH`` still grows).  The limit keeps every load-deflection curve increasing.
-MAX_DEFLECTION_RATIO = 0.8
+#: Largest deflection ratio ``H/a`` of a contact problem.  Eq. (12) takes the contact pressure
+#: radial, which is right near the vertical: at a patch end at angle ``theta`` the radial
+#: pressure holding the band on a flat road is ``1/cos(theta)`` times the road's normal push per
+#: unit deflection, and its vertical part ``cos(theta)`` of it.  At ``H/a = 0.5`` the geometric
+#: contact reaches 60 degrees, where the two differ four-fold; beyond about 0.87 the vertical
+#: resultant even falls as ``H`` grows (its energy-conjugate load ``int q dg/dH`` still grows),
+#: and on rough profiles the solves slow down with the many contact zones.  The report's own
+#: tables stop at 0.4; tires in service stay below about 0.3.
+MAX_DEFLECTION_RATIO = 0.5
+
+#: Most grid-node solves ``points x nodes`` of one discretised load-deflection curve: 16 points
+#: on 65,536 nodes, 256 on 4,096 (the default 51 points on 4,096 nodes is within).  The slowest
+#: discretised solve measured within the limits (a rough profile, ``H/a = 0.5``, 65,536 nodes,
+#: 39 contact zones) takes about 3.6 s on one core, so a curve stays under a minute.
+MAX_CURVE_WORK = 2**20
 
 #: Least number of grid intervals across the boundary layer ``K^(-1/4)`` [rad] of the band on
 #: its foundation.  With fewer, the edge line loads of a discretised solution are off by more
@@ -111,6 +122,35 @@ def check_contact_deflection(name: str, deflection: float, radius: float) -> Non
             deflection,
             f"<= {MAX_DEFLECTION_RATIO:g} radius = {MAX_DEFLECTION_RATIO * radius:g} "
             "(the limit of the contact solvers)",
+        )
+
+
+def check_curve_work(points: int, nodes: int) -> None:
+    """Refuse a discretised curve of more than :data:`MAX_CURVE_WORK` grid-node solves.
+
+    Parameters
+    ----------
+    points : int
+        Number of deflections of the curve.
+    nodes : int
+        Grid size of each discretised solve.
+
+    Raises
+    ------
+    ParameterError
+        Naming ``nodes`` and the most points (or nodes) allowed.
+
+    Examples
+    --------
+    >>> check_curve_work(51, 4096)
+    """
+    if points * nodes > MAX_CURVE_WORK:
+        raise ParameterError(
+            "nodes",
+            nodes,
+            f"at most {MAX_CURVE_WORK:,} grid-node solves per curve, points x nodes: "
+            f"{points} points x {nodes} nodes is more; use at most "
+            f"{max(MAX_CURVE_WORK // nodes, 1)} points on {nodes} nodes, or fewer nodes",
         )
 
 

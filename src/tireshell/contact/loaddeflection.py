@@ -26,7 +26,8 @@ from numpy.typing import ArrayLike, NDArray
 
 from ..common.checks import check_deflection, check_positive, check_scalar_positive
 from ..common.errors import ParameterError
-from .limits import check_contact_deflection, check_contact_K
+from .grid import DEFAULT_NODES
+from .limits import check_contact_deflection, check_contact_K, check_curve_work
 from .solve import Method, solve_contact
 from .surfaces import Surface
 
@@ -152,13 +153,14 @@ def load_deflection(
         Band radius ``a`` [m].
     deflections : array_like
         Deflections ``H`` [m]: 1 to :data:`MAX_POINTS` of them, increasing,
-        ``0 <= H <= 0.8 a`` (:data:`~tireshell.contact.limits.MAX_DEFLECTION_RATIO`).
+        ``0 <= H <= 0.5 a`` (:data:`~tireshell.contact.limits.MAX_DEFLECTION_RATIO`).
     K : float
         Foundation ratio (Eq. 17) [-], in ``[1e-6, 1e12]``.
     surface : Surface, optional
         Default the flat road.
     method, nodes
-        As in :func:`tireshell.contact.solve.solve_contact`.
+        As in :func:`tireshell.contact.solve.solve_contact`.  A discretised curve solves at most
+        :data:`~tireshell.contact.limits.MAX_CURVE_WORK` grid nodes in all (points x nodes).
     progress : callable, optional
         Called with the fraction of the deflections done (0 to 1) after each one.
 
@@ -180,6 +182,9 @@ def load_deflection(
     a = check_scalar_positive("radius", radius)
     k = check_contact_K(K)
     h = _deflections(deflections, a)
+    smooth = surface is None or surface.symmetric_smooth
+    if method == "discrete" or (method == "exact" and not smooth):
+        check_curve_work(h.size, DEFAULT_NODES if nodes is None else nodes)
     solutions = []
     for x in h:
         solutions.append(solve_contact(a, float(x), k, surface, method=method, nodes=nodes))

@@ -60,7 +60,7 @@ def contact_problem(
     radius : float
         Band radius ``a`` [m].
     deflection : float
-        Deflection ``H`` against the level road [m], ``0 <= H <= 0.8 a``
+        Deflection ``H`` against the level road [m], ``0 <= H <= 0.5 a``
         (:data:`~tireshell.contact.limits.MAX_DEFLECTION_RATIO`).
     K : float
         Foundation ratio ``kbar/alpha^2`` (Eq. 17) [-], in ``[1e-6, 1e12]``
@@ -111,7 +111,7 @@ def solve_contact(
     radius : float
         Band radius ``a`` [m].
     deflection : float
-        Deflection ``H`` against the level road [m], ``0 <= H <= 0.8 a``
+        Deflection ``H`` against the level road [m], ``0 <= H <= 0.5 a``
         (:data:`~tireshell.contact.limits.MAX_DEFLECTION_RATIO`).
     K : float
         Foundation ratio ``kbar/alpha^2`` (Eq. 17) [-], in ``[1e-6, 1e12]``.

@@ -15,6 +15,7 @@ from ..contact_options import (
 )
 from ..options import Parser, number, surface_from
 from ..output import Output, Row, Text
+from ..progress import progress_bar
 
 __all__ = ["HELP", "configure", "run"]
 
@@ -68,9 +69,15 @@ def run(args: argparse.Namespace) -> Output:
     check_positive("exaggeration", args.exaggeration)
     surface, info = surface_from(args)
     scale = load_scale_from(args)
-    with solver_errors(args.profile):
+    with solver_errors(args.profile), progress_bar("contact") as update:
         sol = solve_contact(
-            args.radius, args.deflection, args.K, surface, method=args.method, nodes=args.nodes
+            args.radius,
+            args.deflection,
+            args.K,
+            surface,
+            method=args.method,
+            nodes=args.nodes,
+            progress=update,
         )
     payload = sol.to_dict(scale)
     payload.update(method=args.method, solver=_solver(sol.method), surface=info, plot=args.plot)

@@ -11,7 +11,7 @@ import numpy as np
 
 from ...common.errors import ParameterError
 from ...contact.intersection import intersection_length
-from ...contact.loaddeflection import load_deflection
+from ...contact.loaddeflection import MAX_POINTS, load_deflection
 from ...contact.solution import REGIMES
 from ...io.files import check_target
 from ...io.tables import write_table
@@ -24,12 +24,11 @@ from ..contact_options import (
 )
 from ..options import Parser, count, length, surface_from
 from ..output import Output, format_value
+from ..progress import progress_bar
 
-__all__ = ["HELP", "MAX_POINTS", "REGIME_CODES", "configure", "run"]
+__all__ = ["HELP", "REGIME_CODES", "configure", "run"]
 
 HELP = "Load, stiffness and patch length against deflection (exact contact)"
-#: Most deflections of one curve (``--points``, or the ``--deflections`` listed).
-MAX_POINTS = 1001
 #: Regime codes of the ``regime_code`` column of ``--out``.
 REGIME_CODES = {name: code for code, name in enumerate(REGIMES)}
 
@@ -126,10 +125,21 @@ def run(args: argparse.Namespace) -> Output:
     surface, info = surface_from(args)
     scale = load_scale_from(args)
     h = _deflections(args)
-    with solver_errors(args.profile):
-        curve = load_deflection(
-            args.radius, h, args.K, surface, method=args.method, nodes=args.nodes
-        )
+    with solver_errors(args.profile), progress_bar("load-deflection") as update:
+        try:
+            curve = load_deflection(
+                args.radius,
+                h,
+                args.K,
+                surface,
+                method=args.method,
+                nodes=args.nodes,
+                progress=update,
+            )
+        except ParameterError as exc:  # the deflections came from --max-deflection
+            if exc.name == "deflections" and args.max_deflection is not None:
+                raise ParameterError("--max-deflection", exc.value, exc.valid) from None
+            raise
     chord = np.array([intersection_length(surface, args.radius, float(x)) for x in h])
     out = write_table(args.out, _columns(curve, scale, chord), name="--out")
     plots = _plots(args, curve, scale, surface, chord)
