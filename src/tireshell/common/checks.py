@@ -19,6 +19,7 @@ from .errors import ParameterError
 __all__ = [
     "ParameterError",
     "as_float_array",
+    "broadcast_checked",
     "check_deflection",
     "check_nonnegative",
     "check_positive",
@@ -253,3 +254,43 @@ def check_deflection(name: str, deflection: ArrayLike, radius: ArrayLike) -> NDA
     wide = np.broadcast_to(h, a.shape)
     reject_first(name, wide, wide >= a, lambda i: f"in [0, radius) = [0, {float(a.ravel()[i]):g})")
     return h
+
+
+def broadcast_checked(**arrays: ArrayLike) -> tuple[NDArray[np.float64], ...]:
+    """Broadcast checked arrays against each other, naming the one whose shape does not fit.
+
+    Parameters
+    ----------
+    **arrays : ndarray
+        The checked inputs by parameter name, in the order of the function's signature (any
+        unit each).
+
+    Returns
+    -------
+    tuple of ndarray
+        Writable float copies of the inputs, all of the common shape, in the order given.
+
+    Raises
+    ------
+    ParameterError
+        If some input's shape does not broadcast with those before it: names that input, its
+        shape and the shape it must fit.
+
+    Examples
+    --------
+    >>> [x.shape for x in broadcast_checked(a=np.zeros(3), b=np.float64(1.0))]
+    [(3,), (3,)]
+    """
+    shape: tuple[int, ...] = ()
+    seen: list[str] = []
+    for name, arr in arrays.items():
+        try:
+            shape = np.broadcast_shapes(shape, np.shape(arr))
+        except ValueError:
+            raise ParameterError(
+                name,
+                f"shape {np.shape(arr)}",
+                f"a shape that broadcasts with {', '.join(seen)} (shape {shape})",
+            ) from None
+        seen.append(name)
+    return tuple(np.array(np.broadcast_to(arr, shape), dtype=float) for arr in arrays.values())

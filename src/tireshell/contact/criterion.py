@@ -23,41 +23,70 @@ References
 
 from __future__ import annotations
 
+import math
+from collections.abc import Callable
+
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import brentq
 
+from ..band.operator import BandOperator
+from ..common.checks import as_float_array, check_scalar_positive, reject_first
+from ..common.errors import ParameterError
+from ..report.criterion import check_contact_K, report_patch_end
 from .grid import grid, runs
 from .intersection import intersection_half_angle
 from .problem import ContactProblem
 from .solution import ContactSolution, LineLoad, resultants
+from .surfaces import Drum, FlatRoad
 
-__all__ = ["holding_pressure", "patch_pressure", "report_half_angle", "solve_report"]
+__all__ = [
+    "drum_deflection_limit",
+    "holding_pressure",
+    "patch_pressure",
+    "report_half_angle",
+    "solve_report",
+]
 
 FloatArray = NDArray[np.float64]
 
 _PRESSURE_POINTS = 401
 _QUADRATURE = np.polynomial.legendre.leggauss(64)
+_SCAN_POINTS = 65  # samples of L[g] over the intersection, to bracket its first zero
 
 
-def holding_pressure(problem: ContactProblem, theta: FloatArray) -> FloatArray:
+def holding_pressure(problem: ContactProblem, theta: ArrayLike) -> FloatArray:
     """``L[g]``, the pressure that holds the band on a smooth surface (Eq. 12 with zeta = g).
 
     Parameters
     ----------
     problem : ContactProblem
         On a :attr:`~tireshell.contact.surfaces.Surface.symmetric_smooth` surface.
-    theta : ndarray
-        Angles [rad].
+    theta : array_like
+        Angles [rad], on rays from the axle that meet the surface.
 
     Returns
     -------
     ndarray
         ``q`` [-].
+
+    Raises
+    ------
+    ParameterError
+        If the surface is not smooth and symmetric, or an angle is not finite or its ray
+        misses the surface.
     """
-    jet = problem.surface.jet(
-        problem.radius, problem.deflection, np.asarray(theta, dtype=float), problem.operator.order
+    _check_smooth(problem)
+    t = as_float_array("theta", theta)
+    reject_first(
+        "theta", t, ~np.isfinite(problem.gap(t)), "on a ray from the axle that meets the surface"
     )
+    return _raw_pressure(problem, t)
+
+
+def _raw_pressure(problem: ContactProblem, theta: FloatArray) -> FloatArray:
+    """``L[g]`` from the Taylor jet of the surface's gap."""
+    jet = problem.surface.jet(problem.radius, problem.deflection, theta, problem.operator.order)
     return problem.operator.apply_to_jet(jet)
 
 
@@ -87,39 +116,139 @@ def patch_pressure(problem: ContactProblem, beta: float) -> tuple[FloatArray, Fl
     >>> bool(abs(vertical - np.trapezoid(q * np.cos(theta), theta)) < 1e-4 * vertical)
     True
     """
+    b = check_scalar_positive("beta", beta)
+    edge = intersection_half_angle(problem.surface, problem.radius, problem.deflection)
+    if b > edge:
+        raise ParameterError("beta", b, f"<= the intersection half-angle {edge:g} rad")
+    return _on_patch(lambda t: holding_pressure(problem, t), b)
+
+
+def _on_patch(
+    pressure: Callable[[FloatArray], FloatArray], beta: float
+) -> tuple[FloatArray, FloatArray, float]:
+    """``pressure`` on 401 points of ``|theta| <= beta`` and its vertical resultant (Gauss)."""
     x, w = _QUADRATURE
-    vertical = float(beta * np.sum(w * holding_pressure(problem, beta * x) * np.cos(beta * x)))
+    vertical = float(beta * np.sum(w * pressure(beta * x) * np.cos(beta * x)))
     theta = np.linspace(-beta, beta, _PRESSURE_POINTS)
-    return theta, holding_pressure(problem, theta), vertical
+    return theta, pressure(theta), vertical
 
 
 def report_half_angle(problem: ContactProblem) -> float:
     """Root of ``L[g] = 0`` inside the geometric intersection (Eq. 16 on the flat road) [rad].
 
-    0 where ``L[g] <= 0`` at the centre (no patch by the criterion).
+    0 where ``L[g] <= 0`` at the centre (no patch by the criterion).  On the flat road with the
+    band operator of Eq. (12) the root of the quintic
+    (:func:`~tireshell.report.criterion.report_patch_end`, exact threshold test); otherwise the
+    first zero of ``L[g]`` from the centre, bracketed on 65 samples of the intersection and
+    refined by Brent's method (the whole intersection if ``L[g]`` stays positive on it).
 
     Parameters
     ----------
     problem : ContactProblem
-        On a :attr:`~tireshell.contact.surfaces.Surface.symmetric_smooth` surface.
+        On a :attr:`~tireshell.contact.surfaces.Surface.symmetric_smooth` surface; on a drum
+        ``H`` below :func:`drum_deflection_limit`.
 
     Returns
     -------
     float
         Half-angle ``beta`` of the criterion's patch [rad], 0 for no patch.
+
+    Raises
+    ------
+    ParameterError
+        If the surface is not smooth and symmetric, or a drum hides the crossing.
     """
-    if problem.deflection == 0.0 or holding_pressure(problem, np.array(0.0)) <= 0.0:
+    _check_smooth(problem)
+    if problem.deflection == 0.0:
         return 0.0
+    if _is_report_flat_road(problem):
+        return float(report_patch_end(problem.deflection / problem.radius, problem.K).half_angle)
+    _check_visible_crossing(problem)
     edge = intersection_half_angle(problem.surface, problem.radius, problem.deflection)
+    t = np.linspace(0.0, edge, _SCAN_POINTS)
+    q = _bounded_pressure(problem, t)
+    if not q[0] > 0.0:
+        return 0.0
+    down = np.flatnonzero(q <= 0.0)
+    if down.size == 0:
+        return float(edge)
+    i = int(down[0])
     return float(
         brentq(
-            lambda t: float(holding_pressure(problem, np.array(t))),
-            0.0,
-            edge,
+            lambda x: float(_bounded_pressure(problem, np.array([x]))[0]),
+            float(t[i - 1]),
+            float(t[i]),
             xtol=1e-15,
             rtol=4 * np.finfo(float).eps,
         )
     )
+
+
+def drum_deflection_limit(radius: float, drum_radius: float) -> float:
+    """Deflection beyond which a drum hides its crossing with the undeformed circle [m].
+
+    The circle of radius ``a`` about the axle meets the drum (radius ``R``, centre
+    ``d = a - H + R`` below the axle) where the axle sees it while ``a^2 <= d^2 - R^2`` (the
+    crossing no farther than the tangent from the axle), i.e. while
+    ``H <= a + R - sqrt(a^2 + R^2) = 2 a R/(a + R + sqrt(a^2 + R^2))`` (plane geometry; the
+    second form without cancellation).  Beyond it the rays between the crossing and the
+    tangent pass through the drum and the radial gap ends in a wall.
+
+    Parameters
+    ----------
+    radius : float
+        Band radius ``a`` [m].
+    drum_radius : float
+        Drum radius ``R`` [m].
+
+    Returns
+    -------
+    float
+        ``H_max`` [m], below ``min(a, R)``.
+
+    Examples
+    --------
+    >>> round(drum_deflection_limit(0.35, 1e9), 6)  # a large drum is a flat road: H < a
+    0.35
+    """
+    a = check_scalar_positive("radius", radius)
+    r = check_scalar_positive("drum_radius", drum_radius)
+    return 2.0 * a * r / (a + r + math.hypot(a, r))
+
+
+def _check_visible_crossing(problem: ContactProblem) -> None:
+    """The criterion needs the edge of the intersection where the gap vanishes, seen by the
+    axle; on a drum beyond :func:`drum_deflection_limit` it is hidden (a wall)."""
+    if isinstance(problem.surface, Drum):
+        limit = drum_deflection_limit(problem.radius, problem.surface.radius)
+        if not problem.deflection < limit:
+            raise ParameterError(
+                "deflection",
+                problem.deflection,
+                f"< {limit:g} = 2aR/(a + R + sqrt(a^2 + R^2)) for the report criterion on a "
+                f"drum of radius R = {problem.surface.radius:g} (beyond it the drum hides its "
+                "crossing with the undeformed circle from the axle); --method exact solves it",
+            )
+
+
+def _bounded_pressure(problem: ContactProblem, theta: FloatArray) -> FloatArray:
+    """``L[g]``, with the unbounded values at a ray grazing the drum as the most negative
+    float (the pressure falls without bound there), so that the root bracket stays finite."""
+    with np.errstate(all="ignore"):
+        q = _raw_pressure(problem, theta)
+    return np.where(np.isfinite(q), q, -np.finfo(float).max)
+
+
+def _is_report_flat_road(problem: ContactProblem) -> bool:
+    """Flat road and the operator of Eq. (12): the quintic of the report applies."""
+    return isinstance(problem.surface, FlatRoad) and type(problem.operator) is BandOperator
+
+
+def _check_smooth(problem: ContactProblem) -> None:
+    if not isinstance(problem, ContactProblem):
+        raise ParameterError("problem", problem, "a ContactProblem (see contact_problem)")
+    if not problem.surface.symmetric_smooth:
+        raise ParameterError("problem", problem.surface, "on a flat road or a drum")
 
 
 def solve_report(problem: ContactProblem, nodes: int) -> ContactSolution:
@@ -139,9 +268,12 @@ def solve_report(problem: ContactProblem, nodes: int) -> ContactSolution:
         The criterion's solution (``method="report"``): a patch where ``L[g] > 0``, a point
         contact, or no contact.
     """
+    if not isinstance(problem, ContactProblem):
+        raise ParameterError("problem", problem, "a ContactProblem (see contact_problem)")
+    check_contact_K(problem.K)
     theta = grid(nodes)
     if problem.surface.symmetric_smooth:
-        return _smooth(problem, theta)
+        return _finite(_smooth(problem, theta))
     dtheta = 2.0 * np.pi / nodes
     g = problem.gap(theta)
     pieces = problem.surface.pieces(problem.radius, problem.deflection, theta)
@@ -152,16 +284,18 @@ def solve_report(problem: ContactProblem, nodes: int) -> ContactSolution:
         (float(theta[r[0]] - 0.5 * dtheta), float(theta[r[-1]] + 0.5 * dtheta)) for r in chunks
     ]
     force = np.where(holding, needed, 0.0) * dtheta
-    return ContactSolution.build(
-        problem,
-        "report",
-        theta=theta,
-        zeta=problem.operator.fd_solve(force / dtheta),
-        zones=zones,
-        pressure_theta=theta[holding],
-        pressure=needed[holding],
-        loads=resultants(theta, force),
-        nodes=nodes,
+    return _finite(
+        ContactSolution.build(
+            problem,
+            "report",
+            theta=theta,
+            zeta=problem.operator.fd_solve(force / dtheta),
+            zones=zones,
+            pressure_theta=theta[holding],
+            pressure=needed[holding],
+            loads=resultants(theta, force),
+            nodes=nodes,
+        )
     )
 
 
@@ -171,10 +305,11 @@ def _smooth(problem: ContactProblem, theta: FloatArray) -> ContactSolution:
     beta = report_half_angle(problem)
     if beta == 0.0:
         return _point_contact(problem, theta)
+    pressure_on = _criterion_pressure(problem)
     inside = np.abs(theta) < beta
     pressure = np.zeros_like(theta)
-    pressure[inside] = holding_pressure(problem, theta[inside])  # the jet inside the patch only
-    q_theta, q, vertical = patch_pressure(problem, beta)
+    pressure[inside] = pressure_on(theta[inside])  # the jet inside the patch only
+    q_theta, q, vertical = _on_patch(pressure_on, beta)
     return ContactSolution.build(
         problem,
         "report",
@@ -186,6 +321,35 @@ def _smooth(problem: ContactProblem, theta: FloatArray) -> ContactSolution:
         loads=(vertical, 0.0),
         nodes=nodes,
     )
+
+
+def _criterion_pressure(problem: ContactProblem) -> Callable[[FloatArray], FloatArray]:
+    """``L[g]`` on the criterion's patch, where it is positive by definition.
+
+    On the flat road (Eq. 12) in the factored form of
+    :meth:`~tireshell.report.criterion.PatchEnd.pressure`, non-negative by construction and
+    accurate where the terms of Eq. (12) cancel (near the patch ends and the threshold); on a
+    drum from the jet, where values below zero are the rounding of that cancellation and are
+    set to zero.
+    """
+    if _is_report_flat_road(problem):
+        end = report_patch_end(problem.deflection / problem.radius, problem.K)
+        return lambda t: np.asarray(end.pressure(t), dtype=float)
+    return lambda t: np.maximum(holding_pressure(problem, t), 0.0)
+
+
+def _finite(solution: ContactSolution) -> ContactSolution:
+    """The solution, or an error naming the inputs when any of its numbers is not finite."""
+    parts = [solution.zeta, solution.pressure, [solution.load_parameter]]
+    parts += [[p.magnitude for p in solution.line_loads]]
+    if not all(np.all(np.isfinite(np.asarray(x, dtype=float))) for x in parts):
+        raise ParameterError(
+            "radius",
+            solution.problem.radius,
+            f"a magnitude for which the report criterion's solution is finite (deflection "
+            f"{solution.problem.deflection:g}, K = {solution.K:g}, {solution.problem.surface})",
+        )
+    return solution
 
 
 def _point_contact(problem: ContactProblem, theta: FloatArray) -> ContactSolution:

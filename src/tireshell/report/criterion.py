@@ -45,18 +45,24 @@ from numpy.typing import ArrayLike, NDArray
 from ..band.geometry import check_theta, check_theta0, shape_derivatives
 from ..band.operator import BandOperator
 from ..common.checks import (
+    broadcast_checked,
     check_deflection,
+    check_nonnegative,
     check_positive,
     check_range,
+    check_scalar_positive,
     reject_first,
     scalar_or_array,
 )
+from ..common.errors import ParameterError
 from .quintic import flat_road_polynomial, solve_quintic, taylor_at_one, threshold_excess
 
 __all__ = [
     "K_MAX",
+    "K_MIN",
     "PatchEnd",
     "check_K",
+    "check_contact_K",
     "check_deflection_ratio",
     "flat_road_polynomial",
     "interior_pressure",
@@ -73,6 +79,14 @@ BoolArray = NDArray[np.bool_]
 #: Largest K accepted (a bound on the input range, well past any tire: measured K are in the
 #: hundreds); beyond it the band is in the rigid-foundation limit for all practical purposes.
 K_MAX = 1.0e12
+#: Smallest K of a contact solution (:func:`check_contact_K`).  ``K = 12 (k/E)(a/h)^3``
+#: (Eq. 17) is the stiffness of the ring's rigid-body mode (``n = 1``) under a line load; as
+#: ``K -> 0`` the contact problem becomes singular (the free ring moves rigidly): responses grow
+#: like ``1/K``, and a difference form of the band on ``N`` nodes misplaces that mode's
+#: stiffness by ``(2 pi/N)^4/144``, which stays below its other ``O(N^-2)`` errors on every
+#: allowed grid only for ``K >= 1e-3``.  Measured tires have K in the hundreds; a thin band
+#: (``a/h >= 10``) with ``k/E >= 1e-6`` has ``K >= 0.012``.  Eq. (16) alone has no such limit.
+K_MIN = 1.0e-3
 
 
 def check_K(K: ArrayLike) -> FloatArray:
@@ -95,6 +109,42 @@ def check_K(K: ArrayLike) -> FloatArray:
     """
     k = check_positive("K", K)
     reject_first("K", k, k > K_MAX, f"in (0, {K_MAX:g}]")
+    return k
+
+
+def check_contact_K(K: ArrayLike) -> FloatArray:
+    """Validate ``K`` for a contact solution (the ring under loads): ``1e-3 <= K <= 1e12``.
+
+    See :data:`K_MIN` for the lower bound.
+
+    Parameters
+    ----------
+    K : array_like
+        Foundation ratio [-].
+
+    Returns
+    -------
+    ndarray
+        ``K`` as a float array.
+
+    Examples
+    --------
+    >>> float(check_contact_K(336))
+    336.0
+    >>> try:
+    ...     check_contact_K(1e-300)
+    ... except ValueError as exc:
+    ...     print(str(exc)[:52])
+    K = 1e-300 is invalid: must be in [0.001, 1e+12] for
+    """
+    k = check_positive("K", K)
+    reject_first(
+        "K",
+        k,
+        (k < K_MIN) | (k > K_MAX),
+        f"in [{K_MIN:g}, {K_MAX:g}] for a contact solution (below {K_MIN:g} the ring is all "
+        "but free and the problem singular)",
+    )
     return k
 
 
@@ -147,9 +197,9 @@ def interior_pressure(theta0: ArrayLike, K: ArrayLike, theta: ArrayLike) -> floa
     >>> bool(np.isclose(interior_pressure(t0, 336.0, 0.0), 337 * (1 - np.cos(t0)) - 7 * np.cos(t0)))
     True
     """
-    k = check_K(K)
-    t0 = check_theta0(theta0)
-    t = check_theta(theta)
+    t0, k, t = broadcast_checked(
+        theta0=check_theta0(theta0), K=check_K(K), theta=check_theta(theta)
+    )
     jet = shape_derivatives(2.0 * np.sin(0.5 * t0) ** 2, t, 4)  # 1 - cos(theta0) = H/a
     return scalar_or_array(BandOperator(k).apply_to_jet(jet))
 
@@ -201,11 +251,13 @@ def min_deflection(radius: ArrayLike, K: ArrayLike) -> float | FloatArray:
     >>> round(min_deflection(0.35, 336.0), 6)
     0.007122
     """
-    a = check_positive("radius", radius)
-    return scalar_or_array(a * np.asarray(min_deflection_ratio(K)))
+    a, k = broadcast_checked(radius=check_positive("radius", radius), K=check_K(K))
+    return scalar_or_array(a * np.asarray(min_deflection_ratio(k)))
 
 
-# ---------------------------------------------------------------------- error-free arithmetic
+def _sec_minus_one(theta: FloatArray) -> FloatArray:
+    """``sec(theta) - 1 = 2 sin^2(theta/2)/cos(theta)``, without cancellation at small angles."""
+    return 2.0 * np.sin(0.5 * theta) ** 2 / np.cos(theta)
 
 
 @dataclass(frozen=True)
@@ -250,9 +302,12 @@ class PatchEnd:
         float or ndarray
             Patch length ``L`` on the road [m]; 0 where ``has_patch`` is False.
         """
-        a = check_positive("radius", radius)
-        c0 = 1.0 - np.asarray(self.deflection_ratio)
-        return scalar_or_array(2.0 * a * c0 * np.tan(np.asarray(self.half_angle)))
+        a, r, half = broadcast_checked(
+            radius=check_positive("radius", radius),
+            deflection_ratio=self.deflection_ratio,
+            half_angle=self.half_angle,
+        )
+        return scalar_or_array(2.0 * a * (1.0 - r) * np.tan(half))
 
     def geometric_length(self, radius: ArrayLike) -> float | FloatArray:
         """Chord of the undeformed circle, ``2 a sin(theta0)`` [m].
@@ -267,8 +322,51 @@ class PatchEnd:
         float or ndarray
             Length of the chord the level road cuts from the undeformed circle [m].
         """
-        a = check_positive("radius", radius)
-        return scalar_or_array(2.0 * a * np.sin(np.asarray(self.theta0)))
+        a, t0 = broadcast_checked(radius=check_positive("radius", radius), theta0=self.theta0)
+        return scalar_or_array(2.0 * a * np.sin(t0))
+
+    def pressure(self, theta: ArrayLike) -> float | FloatArray:
+        """The holding pressure (12) on the patch, ``q = L[zeta]`` of the shape (13), >= 0.
+
+        With ``v = sec(theta) - 1``, ``v_e`` its value at the patch end and ``Q`` the quintic
+        of the module docstring, ``q = cos(theta0) (Q(v_e) - Q(v))`` (Eq. 16 holds at
+        ``v_e``), evaluated as ``cos(theta0) (v_e - v) sum_j Q_j sum_k v_e^k v^(j-1-k)``: every
+        factor is non-negative on the patch, so the pressure is too, to the last bit, and it
+        keeps its relative accuracy where the terms of Eq. (12) cancel (near the patch end
+        and near the threshold).
+
+        Parameters
+        ----------
+        theta : array_like
+            Angle from the patch centre [rad], ``|theta| < pi/2``, broadcast against the
+            solution.
+
+        Returns
+        -------
+        float or ndarray
+            ``q = pbar/alpha^2`` [-]; 0 outside the patch and where there is none.
+
+        Examples
+        --------
+        >>> end = report_patch_end(0.05, 336.0)
+        >>> t = 0.5 * end.half_angle
+        >>> bool(np.isclose(end.pressure(t), interior_pressure(end.theta0, 336.0, t)))
+        True
+        """
+        t, r, k, half = broadcast_checked(
+            theta=check_theta(theta),
+            deflection_ratio=self.deflection_ratio,
+            K=self.K,
+            half_angle=self.half_angle,
+        )
+        v_end, v = _sec_minus_one(half), _sec_minus_one(t)
+        _, m = flat_road_polynomial(BandOperator(k))
+        coefficients = taylor_at_one(m)
+        total = np.zeros(t.shape)
+        for j in range(1, len(coefficients)):
+            powers = sum(v_end**i * v ** (j - 1 - i) for i in range(j))
+            total += coefficients[j] * powers
+        return scalar_or_array((1.0 - r) * np.maximum(v_end - v, 0.0) * total)
 
     def to_dict(self, radius: float) -> dict[str, object]:
         """SI JSON of the solution for a band of ``radius`` [m] (unit-suffixed keys).
@@ -287,7 +385,11 @@ class PatchEnd:
             ``patch_length_m``, ``geometric_length_m``, ``has_patch`` and
             ``min_deflection_m`` (the threshold deflection ``7 a/(K + 8)``).
         """
-        a = float(check_positive("radius", radius))
+        a = check_scalar_positive("radius", radius)
+        if np.ndim(self.half_angle) != 0:
+            raise ParameterError(
+                "solution", f"shape {np.shape(self.half_angle)}", "a scalar solution for to_dict"
+            )
         return {
             "radius_m": a,
             "deflection_m": float(np.asarray(self.deflection_ratio)) * a,
@@ -330,7 +432,7 @@ def report_patch_end(deflection_ratio: ArrayLike, K: ArrayLike) -> PatchEnd:
     """
     r0 = check_deflection_ratio(deflection_ratio)
     k0 = check_K(K)
-    r, k = (np.array(x, dtype=float) for x in np.broadcast_arrays(r0, k0))
+    r, k = broadcast_checked(deflection_ratio=r0, K=k0)
     op = BandOperator(k0)  # K as given (a scalar stays one): the kernels below broadcast
     excess = threshold_excess(r, op)
     has_patch = excess > 0.0
@@ -380,6 +482,11 @@ def report_patch_length(
     >>> round(report_patch_length(0.3556, 0.0254, 336.0), 6)
     0.201152
     """
-    a = check_positive("radius", radius)
-    h = check_deflection("deflection", deflection, a)
-    return report_patch_end(h / a, K).patch_length(a)
+    k = check_K(K)
+    a, h0, _ = broadcast_checked(
+        radius=check_positive("radius", radius),
+        deflection=check_nonnegative("deflection", deflection),
+        K=k,
+    )
+    h = check_deflection("deflection", h0, a)
+    return report_patch_end(h / a, k).patch_length(a)

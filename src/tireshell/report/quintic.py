@@ -199,9 +199,10 @@ def solve_quintic(rhs: FloatArray, q: list[Any]) -> FloatArray:
     """Positive root of ``Q(v) = sum_j q[j] v^j = rhs`` (``q[0] = 0``, all ``q[j] > 0``).
 
     Each ``q[j]`` is a number or an array aligned with ``rhs``.  Newton's method on a convex
-    increasing function, started right of its root (the linear and the highest term alone
-    reaching ``rhs`` bound the root from above), decreases monotonically onto it; the whole
-    array is stepped in place until the largest relative step is a few ulps.
+    increasing function, started right of its root (each term ``q[j] v^j`` alone reaching
+    ``rhs`` bounds the root from above; the least bound is taken), decreases monotonically
+    onto it; the whole array is stepped in place until the largest relative step is a few
+    ulps.
 
     Parameters
     ----------
@@ -220,10 +221,16 @@ def solve_quintic(rhs: FloatArray, q: list[Any]) -> FloatArray:
     >>> round(float(solve_quintic(np.array([3.0]), [0.0, 1.0, 1.0])[0]), 12)  # v + v^2 = 3
     1.302775637732
     """
+    rhs = np.asarray(rhs, dtype=float)
     _check_positive_coefficients(rhs, q)
+    if rhs.size == 0:
+        return np.zeros(rhs.shape)
     degree = len(q) - 1
     top = q[degree]
-    v = np.minimum(rhs / q[1], np.power(rhs / top, 1.0 / degree))  # type: ignore[operator]
+    # each term alone reaching rhs bounds the root from above: start at the least such bound,
+    # formed in logarithms, where every term of Q is at most rhs (so Q and Q' stay finite)
+    log_rhs = np.log(rhs)
+    v = np.exp(np.min([(log_rhs - np.log(q[j])) / j for j in range(1, degree + 1)], axis=0))
     value, slope = np.empty_like(v), np.empty_like(v)
     tolerance = 4.0 * np.finfo(float).eps
     for _ in range(_NEWTON_MAX_ITERATIONS):
@@ -239,6 +246,9 @@ def solve_quintic(rhs: FloatArray, q: list[Any]) -> FloatArray:
         v -= value
         value /= v
         if not np.max(value, initial=0.0) > tolerance:
+            if not np.all(np.isfinite(v)):  # Q overflowed near the root
+                i = int(np.flatnonzero(~np.isfinite(v.ravel()))[0])
+                raise ParameterError("rhs", float(rhs.ravel()[i]), "small enough that Q is finite")
             return v
     raise RuntimeError("Eq. (16) Newton iteration did not converge; please report this input")
 
@@ -248,7 +258,25 @@ def _check_positive_coefficients(rhs: FloatArray, q: list[Any]) -> None:
     if len(q) < 2:
         raise ParameterError("q", q, "coefficients q[0..d] with degree d >= 1")
     for name, value in [("rhs", rhs)] + [(f"q[{j}]", c) for j, c in enumerate(q) if j]:
-        if not np.min(value) > 0.0:  # one reduction; a NaN makes the minimum NaN
+        try:
+            value = np.asarray(value, dtype=float)
+        except (TypeError, ValueError):
+            raise ParameterError(name, value, "a number or an array of numbers") from None
+        if value.size and not _fits(value.shape, rhs.shape):
+            raise ParameterError(
+                name, f"shape {value.shape}", f"a number or rhs's shape {rhs.shape}"
+            )
+        if rhs.size == 0:
+            continue
+        if not (np.min(value) > 0.0 and np.max(value) < np.inf):  # a NaN fails both
             values = np.ravel(value)
-            shown = float(values[np.flatnonzero(~(values > 0.0))[0]])
-            raise ParameterError(name, shown, "> 0")
+            shown = float(values[np.flatnonzero(~((values > 0.0) & (values < np.inf)))[0]])
+            raise ParameterError(name, shown, "finite and > 0")
+
+
+def _fits(shape: tuple[int, ...], target: tuple[int, ...]) -> bool:
+    """Whether an array of ``shape`` broadcasts to ``target`` without enlarging it."""
+    try:
+        return np.broadcast_shapes(shape, target) == target
+    except ValueError:
+        return False
