@@ -22,9 +22,15 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy import optimize
 
-from ..common.checks import check_deflection, check_positive
+from ..common.checks import (
+    check_deflection,
+    check_nonnegative,
+    check_positive,
+    check_scalar_positive,
+    reject_first,
+)
 from ..common.errors import ParameterError
-from ..report.calibration import KFit
+from ..report.calibration import KFit, check_identified
 from ..report.criterion import K_MAX, check_K
 from .loaddeflection import load_deflection
 from .solve import solve_contact
@@ -100,17 +106,21 @@ def calibrate_K_exact(
     >>> round(exact_patch_length(0.3665, 0.0254, K), 9)
     0.1
     """
-    a = float(check_positive("radius", radius))
-    h = float(check_deflection("deflection", deflection, a))
-    length = float(check_positive("patch_length", patch_length))
+    a = check_scalar_positive("radius", radius)
+    h = float(check_deflection("deflection", check_scalar_positive("deflection", deflection), a))
+    length = check_scalar_positive("patch_length", patch_length)
 
     def mismatch(log_k: float) -> float:
         return exact_patch_length(a, h, float(np.exp(log_k)), surface) - length
 
     lo, hi = np.log(1e-2), np.log(K_MAX)
-    if mismatch(lo) >= 0.0 or mismatch(hi) <= 0.0:
+    low, high = mismatch(lo), mismatch(hi)
+    if low >= 0.0 or high <= 0.0:
         raise ParameterError(
-            "patch_length", length, "between the exact patch lengths at K = 0.01 and K = 1e12"
+            "patch_length",
+            length,
+            f"in ({low + length:.6g}, {high + length:.6g}), the exact patch lengths at "
+            "K = 0.01 and K = 1e12",
         )
     return float(np.exp(optimize.brentq(mismatch, lo, hi, xtol=1e-12)))
 
@@ -151,10 +161,11 @@ def fit_K_exact(
     >>> round(fit_K_exact(0.35, H, L).K, 3)
     500.0
     """
-    a = float(check_positive("radius", radius))
+    a = check_scalar_positive("radius", radius)
     h = np.atleast_1d(check_deflection("deflections", deflections, a))
-    length = np.atleast_1d(np.asarray(patch_lengths, dtype=float))
+    length = np.atleast_1d(check_nonnegative("patch_lengths", patch_lengths))
     _check_pairs(h, length, "patch_lengths")
+    reject_first("deflections", h, h == 0, "> 0 (no deflection, no footprint: nothing on K)")
 
     def model(log_k: float) -> FloatArray:
         return np.array([exact_patch_length(a, x, float(np.exp(log_k)), surface) for x in h])
@@ -162,23 +173,25 @@ def fit_K_exact(
     # start from the median single-pair calibration: a fixed start can sit where every pair is
     # a point contact, with zero patch length and no gradient
     singles = []
-    for x, y in zip(h, length, strict=True):
+    for i, (x, y) in enumerate(zip(h, length, strict=True)):
+        if y == 0.0:
+            continue  # a point contact: explained by every K small enough
         try:
             singles.append(np.log(calibrate_K_exact(a, float(x), float(y), surface)))
-        except ParameterError:
-            continue
+        except ParameterError as exc:  # no K in the range gives that exact patch
+            raise ParameterError("patch_lengths", float(y), exc.valid, f"element {i}") from None
     if not singles:
         raise ParameterError(
-            "patch_lengths",
-            "none calibratable",
-            "with at least one pair whose exact patch can have that length",
+            "patch_lengths", "all zero", "some > 0: point contacts only bound K, not identify it"
         )
     fit = _scalar_least_squares(model, length, start=float(np.median(singles)))
-    return ExactKFit(
-        K=float(np.exp(fit[0])),
-        K_stderr=float(np.exp(fit[0]) * fit[1]),
-        rms_residual=fit[2],
-        n_points=int(h.size),
+    return check_identified(
+        ExactKFit(
+            K=float(np.exp(fit[0])),
+            K_stderr=float(np.exp(fit[0]) * fit[1]),
+            rms_residual=fit[2],
+            n_points=int(h.size),
+        )
     )
 
 
@@ -299,15 +312,11 @@ def fit_load_scale(
     >>> round(fit.K, 3), round(fit.load_scale, 6)
     (400.0, 250.0)
     """
-    a = float(check_positive("radius", radius))
+    a = check_scalar_positive("radius", radius)
     h = np.atleast_1d(check_deflection("deflections", deflections, a))
-    w = np.atleast_1d(np.asarray(loads, dtype=float))
+    w = np.atleast_1d(check_nonnegative("loads", loads))
     _check_pairs(h, w, "loads")
-
-    if np.any(w < 0.0):
-        raise ParameterError(
-            "loads", float(w[w < 0.0][0]), ">= 0 (compressive, upward on the axle)"
-        )
+    _check_loads(h, w)
     unique, back = np.unique(h, return_inverse=True)  # measurements may repeat or be unsorted
 
     def shape(k: float) -> FloatArray:
@@ -318,8 +327,12 @@ def fit_load_scale(
         f = shape(k)
         s, s_err, rms = _linear_scale(f, w)
         return LoadScaleFit(s, s_err, k, 0.0, rms)
-    if h.size < 3:
-        raise ParameterError("deflections", f"{h.size} points", ">= 3 to fit K and the load scale")
+    if unique.size < 3:
+        raise ParameterError(
+            "deflections",
+            f"{unique.size} distinct value(s)",
+            ">= 3 distinct deflections to fit K and the load scale (or give K)",
+        )
 
     def residual(log_k: float) -> FloatArray:
         f = shape(float(np.exp(log_k)))
@@ -351,7 +364,44 @@ def fit_load_scale(
             "spanning enough deflections to identify both (or give K)",
         )
     cov = sigma2 * np.linalg.inv(normal)
-    return LoadScaleFit(s, float(np.sqrt(cov[0, 0])), k, float(k * np.sqrt(cov[1, 1])), rms)
+    fit = LoadScaleFit(s, float(np.sqrt(cov[0, 0])), k, float(k * np.sqrt(cov[1, 1])), rms)
+    if not fit.K_stderr <= fit.K:
+        raise ParameterError(
+            "loads",
+            f"K = {fit.K:.4g} +- {fit.K_stderr:.2g}",
+            "data that identify K (standard error below K), or give K",
+        )
+    return fit
+
+
+def _check_loads(h: FloatArray, w: FloatArray) -> None:
+    """Loads no band explains: the load is 0 exactly at zero deflection and grows with it.
+
+    For every ``K`` the load ``S F(H)`` is zero at ``H = 0``, positive beyond, and increasing
+    (``F`` is the derivative of the convex energy of the constrained band in ``H``).  A load
+    that falls as the deflection grows contradicts every ``K``; repeated measurements at one
+    deflection may differ.  Each error names the pair by its element.
+    """
+    reject_first("loads", w, (h == 0.0) & (w > 0.0), "0 at zero deflection (no contact)")
+    reject_first(
+        "loads", w, (h > 0.0) & (w == 0.0), "> 0 at a positive deflection (the band touches)"
+    )
+    order = np.argsort(h, kind="stable")
+    hs, ws = h[order], w[order]
+    _, start, group = np.unique(hs, return_index=True, return_inverse=True)
+    below = np.concatenate([[-np.inf], np.maximum.accumulate(np.maximum.reduceat(ws, start))])
+    falls = np.zeros(h.shape, dtype=bool)
+    falls[order] = ws < below[group]  # below a load at a smaller deflection
+    if np.any(falls):
+        i = int(np.flatnonzero(falls)[0])
+        j = int(np.flatnonzero((h < h[i]) & (w > w[i]))[0])
+        raise ParameterError(
+            "loads",
+            float(w[i]),
+            f">= {w[j]:g} N, the load at the smaller deflection {h[j]:g} m: the "
+            "load grows with the deflection for every K",
+            f"element {i}",
+        )
 
 
 def _check_pairs(h: FloatArray, y: FloatArray, name: str) -> None:

@@ -24,7 +24,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import cache
-from typing import Any
+from typing import Any, TypeVar
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -38,6 +38,7 @@ from ..common.checks import (
     check_nonnegative,
     check_positive,
     check_range,
+    check_scalar_positive,
     reject_first,
     scalar_or_array,
 )
@@ -48,6 +49,7 @@ from .quintic import flat_road_polynomial, taylor_at_one
 __all__ = [
     "KFit",
     "calibrate_K",
+    "check_identified",
     "fit_K",
     "footprint_length_parameter",
     "radius_for_K",
@@ -194,6 +196,9 @@ class KFit:
         }
 
 
+_Fit = TypeVar("_Fit", bound=KFit)
+
+
 def _length_and_slope(h: FloatArray, a: float, K: float) -> tuple[FloatArray, FloatArray]:
     """Eq. (16) patch length and its derivative ``dL/dK`` (implicit differentiation)."""
     end = report_patch_end(h / a, K)
@@ -215,7 +220,11 @@ def _length_and_slope(h: FloatArray, a: float, K: float) -> tuple[FloatArray, Fl
 def fit_K(radius: float, deflections: ArrayLike, patch_lengths: ArrayLike) -> KFit:
     """Least-squares ``K`` from measured (deflection, patch length) pairs, with standard error.
 
-    Minimises the sum of squared patch-length residuals of Eq. (16).
+    Minimises the sum of squared patch-length residuals of Eq. (16).  Data no ``K`` can
+    explain are refused, naming the pair (its element): a zero deflection, a patch not shorter
+    than the geometric chord or otherwise out of reach of Eq. (16) for ``0 < K <= 1e12``; so
+    are data that do not identify ``K`` (all patches zero, or a standard error larger than the
+    fitted ``K``, see :func:`check_identified`).
 
     Parameters
     ----------
@@ -232,6 +241,12 @@ def fit_K(radius: float, deflections: ArrayLike, patch_lengths: ArrayLike) -> KF
         Best-fit ``K`` [-], its standard error [-], the RMS patch-length residual [m] and the
         number of pairs.
 
+    Raises
+    ------
+    ParameterError
+        For bad input, a pair no ``K`` explains (``where`` names its element), or data that do
+        not identify ``K``.
+
     Examples
     --------
     Data generated from ``K = 300`` are fitted back exactly:
@@ -242,7 +257,7 @@ def fit_K(radius: float, deflections: ArrayLike, patch_lengths: ArrayLike) -> KF
     >>> round(fit.K, 6), fit.n_points
     (300.0, 3)
     """
-    a = float(check_positive("radius", radius))
+    a = check_scalar_positive("radius", radius)
     h = np.atleast_1d(check_deflection("deflections", deflections, a))
     length = np.atleast_1d(check_nonnegative("patch_lengths", patch_lengths))
     if h.shape != length.shape or h.ndim != 1:
@@ -256,6 +271,15 @@ def fit_K(radius: float, deflections: ArrayLike, patch_lengths: ArrayLike) -> KF
             "deflections",
             f"{h.size} point(s)",
             "at least 2 points for a fit with a standard error (use calibrate_K for one pair)",
+        )
+    reject_first("deflections", h, h == 0, "> 0 (no deflection, no footprint: nothing on K)")
+    _each_explicable(a, h, length)
+    if not np.any(length > 0.0):
+        raise ParameterError(
+            "patch_lengths",
+            "all zero",
+            f"some > 0: zero patches only bound K (K <= {7.0 * a / float(h.max()) - 8.0:.6g}, "
+            "the Eq. (16) threshold), they do not identify it",
         )
     start = _starting_K(a, h, length)
     last: dict[float, tuple[FloatArray, FloatArray]] = {}
@@ -300,12 +324,66 @@ def fit_K(radius: float, deflections: ArrayLike, patch_lengths: ArrayLike) -> KF
         )
     dof = h.size - 1
     sigma2 = float(np.sum(res**2)) / dof
-    return KFit(
-        K=K,
-        K_stderr=float(np.sqrt(sigma2 / information)),
-        rms_residual=float(np.sqrt(np.mean(res**2))),
-        n_points=int(h.size),
+    return check_identified(
+        KFit(
+            K=K,
+            K_stderr=float(np.sqrt(sigma2 / information)),
+            rms_residual=float(np.sqrt(np.mean(res**2))),
+            n_points=int(h.size),
+        )
     )
+
+
+def _each_explicable(a: float, h: FloatArray, length: FloatArray) -> None:
+    """Every pair must be one that some ``K`` in ``(0, K_MAX]`` reproduces (Eq. 16).
+
+    The patch grows with ``K`` from the threshold towards the chord, so a pair is explicable
+    exactly when :func:`calibrate_K` solves it (a zero patch below ``H/a = 7/8`` is the
+    threshold's ``K``); its errors name the pair by its element.
+    """
+    try:
+        calibrate_K(a, h, length)
+    except ParameterError as exc:  # named as fit_K's arguments
+        plural = {"deflection": "deflections", "patch_length": "patch_lengths"}
+        raise exc.renamed(plural.get(exc.name, exc.name)) from None
+
+
+def check_identified(fit: _Fit) -> _Fit:
+    """The fit, or an error when its data do not identify ``K``.
+
+    ``K`` is taken as not identifiable when its standard error exceeds ``K`` itself (the
+    footprints are insensitive to ``K``: patches near the chord, where ``K`` is in the
+    rigid-foundation limit, or scatter larger than ``K`` moves them); that fit is refused
+    rather than printed.
+
+    Parameters
+    ----------
+    fit : KFit
+        A least-squares fit.
+
+    Returns
+    -------
+    KFit
+        ``fit`` itself, with finite ``K`` and ``K_stderr <= K``.
+
+    Raises
+    ------
+    ParameterError
+        Naming ``patch_lengths``, the fitted ``K`` and its standard error.
+
+    Examples
+    --------
+    >>> check_identified(KFit(336.0, 2.0, 1e-4, 3)).K
+    336.0
+    """
+    if not (np.isfinite(fit.K) and np.isfinite(fit.K_stderr) and fit.K_stderr <= fit.K):
+        raise ParameterError(
+            "patch_lengths",
+            f"K = {fit.K:.4g} +- {fit.K_stderr:.2g}",
+            "data that identify K (standard error below K): these footprints are "
+            "insensitive to K (near the chord, or scatter larger than K moves them)",
+        )
+    return fit
 
 
 def _starting_K(a: float, h: FloatArray, length: FloatArray) -> float:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+from collections.abc import Mapping
 
 from ...common.errors import ParameterError
 from ...contact.calibration import calibrate_K_exact, fit_K_exact
@@ -11,11 +12,47 @@ from ...report.calibration import calibrate_K, fit_K
 from ..options import Parser, add_radius, length
 from ..output import Output, Row, format_value
 
-__all__ = ["ALIASES", "HELP", "configure", "run"]
+__all__ = ["ALIASES", "HELP", "at_line", "configure", "run"]
 
 HELP = "Calibrate K from measured deflection and patch length"
 #: Library names read from the data file.
 ALIASES = {"deflections": "--data", "patch_lengths": "--data"}
+
+
+#: Library argument -> (column of the data file, SI unit of the values the library sees).
+_COLUMNS = {"deflections": ("deflection", "m"), "patch_lengths": ("patch_length", "m")}
+
+
+def at_line(
+    exc: ParameterError, path: str, columns: Mapping[str, tuple[str, str]]
+) -> ParameterError:
+    """An error of a fit to the columns of a data file, naming the file and the line.
+
+    The library names a bad pair by its element ``i`` of an argument read from a column;
+    data row ``i`` is line ``i + 2`` of the file (after the header, as
+    :func:`~tireshell.io.tables.read_table` counts them).
+
+    Parameters
+    ----------
+    exc : ParameterError
+        The error from the fit.
+    path : str
+        The data file.
+    columns : mapping
+        Library argument -> (column name, SI unit of its values).
+
+    Returns
+    -------
+    ParameterError
+        Naming the file, ``line N, column 'name'`` and the value with its unit, or ``exc``
+        unchanged when it is not about one element of a column.
+    """
+    if exc.name not in columns or not exc.where.startswith("element "):
+        return exc
+    column, unit = columns[exc.name]
+    line = int(exc.where.split()[1]) + 2
+    value = f"{exc.value:.6g} {unit}" if isinstance(exc.value, float) else exc.value
+    return ParameterError(path, value, f"{exc.valid} [{unit}]", f"line {line}, column '{column}'")
 
 
 def configure(p: Parser) -> None:
@@ -66,7 +103,10 @@ def run(args: argparse.Namespace) -> Output:
             raise ParameterError("--data", args.data, "used without --deflection/--patch-length")
         cols = read_table(args.data, {"deflection": "length", "patch_length": "length"})
         fitter = fit_K_exact if exact else fit_K
-        fit = fitter(args.radius, cols["deflection"], cols["patch_length"])
+        try:
+            fit = fitter(args.radius, cols["deflection"], cols["patch_length"])
+        except ParameterError as exc:
+            raise at_line(exc, args.data, _COLUMNS) from None
         payload = {"method": args.method, "radius_m": args.radius, **fit.to_dict()}
         return Output(
             payload,

@@ -6,15 +6,19 @@ import argparse
 from typing import Any
 
 from ...common.checks import check_positive
+from ...common.errors import ParameterError
 from ...contact.calibration import fit_load_scale
 from ...io.tables import read_table
 from ..options import Parser, add_K, add_radius, length
 from ..output import Output, Row, format_value
+from .calibrate import at_line
 
 __all__ = ["ALIASES", "HELP", "configure", "run"]
 
 HELP = "Fit the load scale b E h^3/(12 a^2) (and K) to measured load against deflection"
 ALIASES = {"deflections": "--data", "loads": "--data"}
+#: Library argument -> (column of the data file, SI unit), for :func:`.calibrate.at_line`.
+_COLUMNS = {"deflections": ("deflection", "m"), "loads": ("load", "N")}
 
 
 def configure(p: Parser) -> None:
@@ -56,7 +60,10 @@ def run(args: argparse.Namespace) -> Output:
     if args.width is not None:
         check_positive("width", args.width)
     cols = read_table(args.data, {"deflection": "length", "load": "force"})
-    fit = fit_load_scale(args.radius, cols["deflection"], cols["load"], K=args.K)
+    try:
+        fit = fit_load_scale(args.radius, cols["deflection"], cols["load"], K=args.K)
+    except ParameterError as exc:
+        raise at_line(exc, args.data, _COLUMNS) from None
     payload: dict[str, Any] = {
         "radius_m": args.radius,
         "n_points": int(cols["load"].size),
