@@ -34,6 +34,7 @@ from ..band.geometry import geometric_length
 from ..band.operator import BandOperator
 from ..band.polynomials import horner
 from ..common.checks import (
+    broadcast_checked,
     check_deflection,
     check_nonnegative,
     check_positive,
@@ -123,10 +124,12 @@ def calibrate_K(
     >>> round(calibrate_K(0.3556, 0.0254, 0.2032), 1)
     348.6
     """
-    a0 = check_positive("radius", radius)
-    h0 = check_deflection("deflection", deflection, a0)
-    l0 = check_nonnegative("patch_length", patch_length)
-    h, length, a = (np.array(x, dtype=float) for x in np.broadcast_arrays(h0, l0, a0))
+    a, h, length = broadcast_checked(
+        radius=check_positive("radius", radius),
+        deflection=check_nonnegative("deflection", deflection),
+        patch_length=check_nonnegative("patch_length", patch_length),
+    )
+    check_deflection("deflection", h, a)
     reject_first("deflection", h, h == 0, "> 0 for a calibration")
     chord = np.asarray(geometric_length(a, h))
     reject_first(
@@ -430,11 +433,16 @@ def radius_for_K(deflection: float, K: float, patch_length: float) -> float:
     >>> round(radius_for_K(0.0254, 336.0, 0.2032) / 0.0254, 3)
     14.43
     """
-    target = float(check_K(K))
-    h = float(check_positive("deflection", deflection))
-    length = float(check_positive("patch_length", patch_length))
+    target = float(check_K(check_scalar_positive("K", K)))
+    h = check_scalar_positive("deflection", deflection)
+    length = check_scalar_positive("patch_length", patch_length)
     # smallest radius whose chord exceeds the patch: 2 sqrt(h (2a - h)) = L
-    a_chord = max((length**2 / 4.0 + h**2) / (2.0 * h), h)
+    ratio = length / h
+    if not 1e-6 <= ratio <= 1e6:  # keeps the radius search (up to 1e4 chords) finite
+        raise ParameterError(
+            "patch_length", length, f"between 1e-6 and 1e6 times the deflection {h:g}"
+        )
+    a_chord = h * max((ratio**2 / 4.0 + 1.0) / 2.0, 1.0)
 
     def k_of(a: float) -> float:
         try:

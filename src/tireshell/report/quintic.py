@@ -226,6 +226,16 @@ def solve_quintic(rhs: FloatArray, q: list[Any]) -> FloatArray:
     if rhs.size == 0:
         return np.zeros(rhs.shape)
     degree = len(q) - 1
+    with np.errstate(all="ignore"):  # a root beyond the float range shows as inf, checked
+        v = _newton(rhs, q, degree)
+    if not np.all(np.isfinite(v)):  # Q overflowed near the root
+        i = int(np.flatnonzero(~np.isfinite(v.ravel()))[0])
+        raise ParameterError("rhs", float(rhs.ravel()[i]), "small enough that Q is finite")
+    return v
+
+
+def _newton(rhs: FloatArray, q: list[Any], degree: int) -> FloatArray:
+    """Newton's method for :func:`solve_quintic`, from the least upper bound of the root."""
     top = q[degree]
     # each term alone reaching rhs bounds the root from above: start at the least such bound,
     # formed in logarithms, where every term of Q is at most rhs (so Q and Q' stay finite)
@@ -244,11 +254,8 @@ def solve_quintic(rhs: FloatArray, q: list[Any]) -> FloatArray:
         value -= rhs
         value /= slope  # the Newton step, >= 0 up to rounding
         v -= value
-        value /= v
-        if not np.max(value, initial=0.0) > tolerance:
-            if not np.all(np.isfinite(v)):  # Q overflowed near the root
-                i = int(np.flatnonzero(~np.isfinite(v.ravel()))[0])
-                raise ParameterError("rhs", float(rhs.ravel()[i]), "small enough that Q is finite")
+        np.divide(value, v, out=value, where=v > 0.0)  # relative step (0 where v underflows)
+        if not np.max(np.where(np.isfinite(v), value, 0.0), initial=0.0) > tolerance:
             return v
     raise RuntimeError("Eq. (16) Newton iteration did not converge; please report this input")
 

@@ -22,7 +22,13 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..band.geometry import check_theta, check_theta0, shape_derivatives
-from ..common.checks import check_nonnegative, check_positive, check_range, scalar_or_array
+from ..common.checks import (
+    broadcast_checked,
+    check_nonnegative,
+    check_positive,
+    check_range,
+    scalar_or_array,
+)
 from ..common.errors import ParameterError
 
 __all__ = [
@@ -45,6 +51,28 @@ def _check_in_patch(theta: FloatArray, theta0: FloatArray) -> None:
         t = float(np.broadcast_to(theta, outside.shape)[outside].ravel()[0])
         t0 = float(np.broadcast_to(theta0, outside.shape)[outside].ravel()[0])
         raise ParameterError("theta", t, f"within the contact region |theta| <= theta0 = {t0:g}")
+
+
+def _finite(result: FloatArray, what: str, **inputs: FloatArray) -> float | FloatArray:
+    """``result``, or an error naming the input of the most extreme magnitude (the likeliest
+    cause) when the result over- or underflows to a non-finite number."""
+    if np.all(np.isfinite(result)):
+        return scalar_or_array(result)
+    i = int(np.flatnonzero(~np.isfinite(np.ravel(result)))[0])
+    at = {k: float(np.broadcast_to(v, np.shape(result)).ravel()[i]) for k, v in inputs.items()}
+    culprit = max(at, key=lambda k: abs(np.log10(abs(at[k]))) if at[k] else 0.0)
+    others = ", ".join(f"{k} = {v:g}" for k, v in at.items() if k != culprit)
+    raise ParameterError(
+        culprit, at[culprit], f"a magnitude for which {what} is a finite number (with {others})"
+    )
+
+
+def _curvature(theta0: ArrayLike, theta: ArrayLike) -> FloatArray:
+    """``zeta + zeta''`` on the shape (13) inside the patch, Eq. (19)."""
+    t, t0 = check_theta(theta), check_theta0(theta0)
+    _check_in_patch(t, t0)
+    jet = shape_derivatives(2.0 * np.sin(0.5 * t0) ** 2, t, 2)  # 1 - cos(theta0) = H/a
+    return np.asarray(jet[0] + jet[2], dtype=float)
 
 
 def inflation_stress(
@@ -71,10 +99,14 @@ def inflation_stress(
     >>> inflation_stress(10.0, 0.1, 100.0)
     10000.0
     """
-    a = check_positive("radius", radius)
-    h = check_positive("thickness", thickness)
-    p = check_nonnegative("pressure", pressure)
-    return scalar_or_array(p * a / h)
+    a, h, p = broadcast_checked(
+        radius=check_positive("radius", radius),
+        thickness=check_positive("thickness", thickness),
+        pressure=check_nonnegative("pressure", pressure),
+    )
+    with np.errstate(all="ignore"):
+        sigma = p * (a / h)
+    return _finite(sigma, "the inflation stress", radius=a, thickness=h, pressure=p)
 
 
 def bending_moment(
@@ -109,14 +141,15 @@ def bending_moment(
     >>> round(bending_moment(1.0, 1.0, 12.0, 0.0, 0.0), 12)
     -1.0
     """
-    t, t0 = check_theta(theta), check_theta0(theta0)
-    _check_in_patch(t, t0)
-    a = check_positive("radius", radius)
-    h = check_positive("thickness", thickness)
-    e = check_positive("modulus", modulus)
-    jet = shape_derivatives(2.0 * np.sin(0.5 * t0) ** 2, t, 2)  # 1 - cos(theta0) = H/a
-    curvature = jet[0] + jet[2]
-    return scalar_or_array(e * h**3 / (12.0 * a) * curvature)
+    a, h, e, curvature = broadcast_checked(
+        radius=check_positive("radius", radius),
+        thickness=check_positive("thickness", thickness),
+        modulus=check_positive("modulus", modulus),
+        theta=_curvature(theta0, theta),
+    )
+    with np.errstate(all="ignore"):
+        m = e * h * (h / a) * (h / 12.0) * curvature
+    return _finite(m, "the bending moment", radius=a, thickness=h, modulus=e)
 
 
 def outer_fibre_bending_stress(
@@ -142,9 +175,15 @@ def outer_fibre_bending_stress(
     >>> round(outer_fibre_bending_stress(10.0, 0.1, 1e5, 0.0, 0.0), 9)
     -500.0
     """
-    m = bending_moment(radius, thickness, modulus, theta0, theta)
-    h = check_positive("thickness", thickness)
-    return scalar_or_array(6.0 * np.asarray(m) / h**2)
+    a, h, e, curvature = broadcast_checked(
+        radius=check_positive("radius", radius),
+        thickness=check_positive("thickness", thickness),
+        modulus=check_positive("modulus", modulus),
+        theta=_curvature(theta0, theta),
+    )
+    with np.errstate(all="ignore"):
+        sigma = 0.5 * e * (h / a) * curvature  # Eq. (21): 6 M/h^2 without forming h^3/h^2
+    return _finite(sigma, "the bending stress", radius=a, thickness=h, modulus=e)
 
 
 def critical_pressure_parameter(theta0: ArrayLike, theta: ArrayLike) -> float | FloatArray:
@@ -170,6 +209,7 @@ def critical_pressure_parameter(theta0: ArrayLike, theta: ArrayLike) -> float | 
     0.5
     """
     t, t0 = check_theta(theta), check_theta0(theta0)
+    t, t0 = broadcast_checked(theta=t, theta0=t0)
     _check_in_patch(t, t0)
     return scalar_or_array(0.5 * (2.0 * np.cos(t0) / np.cos(t) ** 3 - 1.0))
 
@@ -219,7 +259,7 @@ def deflection_ratio_for_parameter(parameter: ArrayLike) -> float | FloatArray:
     0.233
     """
     p = check_range("critical_pressure_parameter", parameter, 0.5, np.inf, high_open=True)
-    return scalar_or_array(1.0 - np.sqrt(2.0 / (2.0 * p + 1.0)))
+    return scalar_or_array(1.0 - np.sqrt(1.0 / (p + 0.5)))  # 2/(2P + 1), without overflow
 
 
 def critical_pressure(
@@ -253,10 +293,15 @@ def critical_pressure(
     >>> round(critical_pressure(10.0, np.sqrt(0.1), 1e5, np.arccos(np.sqrt(2 / 3))), 9)
     100.0
     """
-    a = check_positive("radius", radius)
-    h = check_positive("thickness", thickness)
-    e = check_positive("modulus", modulus)
-    return scalar_or_array(e * h**2 / a**2 * np.asarray(max_critical_pressure_parameter(theta0)))
+    a, h, e, parameter = broadcast_checked(
+        radius=check_positive("radius", radius),
+        thickness=check_positive("thickness", thickness),
+        modulus=check_positive("modulus", modulus),
+        theta0=max_critical_pressure_parameter(theta0),
+    )
+    with np.errstate(all="ignore"):
+        p = e * (h / a) ** 2 * parameter
+    return _finite(p, "the critical pressure", radius=a, thickness=h, modulus=e)
 
 
 def tension_margin(
@@ -294,4 +339,7 @@ def tension_margin(
     t0 = check_theta0(theta0)
     sigma_1 = np.asarray(inflation_stress(radius, thickness, pressure))
     sigma_2 = np.asarray(outer_fibre_bending_stress(radius, thickness, modulus, t0, t0))
-    return scalar_or_array(sigma_1 + sigma_2)
+    s1, s2 = broadcast_checked(pressure=sigma_1, modulus=sigma_2)
+    with np.errstate(all="ignore"):
+        margin = s1 + s2
+    return _finite(margin, "the tension margin", inflation_stress=s1, bending_stress=s2)
