@@ -96,11 +96,12 @@ def test_report_cli_below_threshold_says_point_not_no_contact(capsys):
 # ------------------------------------------------------------ 2. no negative load or pressure
 
 
-@pytest.mark.parametrize("K", [1e-3, 0.5, 3.0, 336.0, 1e8])
+@pytest.mark.parametrize("K", [6.5, 14.0, 336.0, 1e8])
 @pytest.mark.parametrize("excess", [1e-15, 1e-12, 1e-9, 1e-6])
 def test_report_patch_near_threshold_never_negative(K, excess):
-    # thick bands (small K) have their threshold near H = a; just above it the terms of
-    # Eq. (12) cancel to the last bits, which printed negative pressures and loads
+    # thick bands (small K) have their threshold at large H (K = 6.5: H/a = 0.483, near the
+    # contact limit 0.5; smaller K are refused); just above it the terms of Eq. (12) cancel to
+    # the last bits, which printed negative pressures and loads
     h = 7 * A / (K + 8) * (1 + excess)
     sol = solve_contact(A, h, K, method="report", nodes=256)
     assert sol.regime == "patch"
@@ -128,7 +129,7 @@ def test_report_pressure_matches_the_printed_eq16(K):
 
 def test_report_cli_thick_bands_print_no_negative_load(capsys):
     for K in ("0.001", "0.5", "3"):
-        for ratio in (0.3, 0.7, 0.9, 0.99):
+        for ratio in (0.1, 0.3, 0.45, 0.5):  # up to the contact limit H/a = 0.5
             code, out, err = cli(
                 capsys, "contact", "--radius", "0.35", "--deflection", f"{ratio * A}",
                 "--K", K, "--method", "report", "--width", "0.2", "--thickness", "0.1",
@@ -151,22 +152,24 @@ def test_drum_deflection_limit_is_where_the_tangent_from_the_axle_reaches_the_ci
 
 
 def test_report_on_a_drum_near_h_equal_a_is_a_clear_error(capsys):
-    R = 0.36
+    # a small drum hides its crossing well inside the contact limit H/a <= 0.5
+    R = 0.05
+    h = 0.99 * 0.5 * A
     with pytest.raises(ParameterError, match="deflection") as info:
-        solve_contact(A, 0.99 * A, 10.0, Drum(R), method="report", nodes=256)
+        solve_contact(A, h, 10.0, Drum(R), method="report", nodes=256)
     assert f"{drum_deflection_limit(A, R):g}" in str(info.value)
     code, _, err = cli(
-        capsys, "contact", "--radius", "0.35", "--deflection", f"{0.99 * A}", "--K", "10",
-        "--drum-radius", "0.36", "--method", "report",
+        capsys, "contact", "--radius", "0.35", "--deflection", f"{h}", "--K", "10",
+        "--drum-radius", "0.05", "--method", "report",
     )  # fmt: skip
     assert code == 2
     assert "--deflection" in one_line_error(err)
 
 
 def test_report_on_a_drum_just_inside_the_limit_has_its_patch_inside_the_crossing():
-    R = 0.36
-    h = drum_deflection_limit(A, R) * (1 - 1e-9)
-    for K in (50.0, 336.0, 1e6):  # above the flat-road threshold 7/(K + 8) of H/a = 0.59
+    R = 0.2
+    h = drum_deflection_limit(A, R) * (1 - 1e-9)  # H/a = 0.42, within the contact limit
+    for K in (336.0, 1e4, 1e6):  # stiff enough for a patch on this drum
         sol = solve_contact(A, h, K, Drum(R), method="report", nodes=256)
         assert sol.regime == "patch"
         assert np.all(np.isfinite(sol.zeta)) and np.all(sol.pressure >= 0.0)
@@ -276,7 +279,6 @@ except ImportError:  # pragma: no cover
 SPECIAL = [0.0, -0.0, 5e-324, 1e-300, 1e-12, 1e-3, 0.5, 1.0, 336.0, 1e12, 1.1e12, 1e300, -1.0]
 FUNCTIONS = [
     (crit.check_K, 1),
-    (crit.check_contact_K, 1),
     (crit.interior_pressure, 3),
     (crit.min_deflection_ratio, 1),
     (crit.min_deflection, 2),

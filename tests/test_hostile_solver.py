@@ -175,7 +175,7 @@ def test_hard_cases_end_quickly(deflection, K, surface, nodes) -> None:  # type:
 @pytest.mark.parametrize("K", [1e-300, 0.5 * K_MIN, 2.0 * K_MAX, 1e300, float("nan")])
 def test_K_outside_the_solvers_range_is_refused(K: float) -> None:
     for method in ("exact", "discrete"):
-        with pytest.raises(ParameterError, match=r"^K = .* must be (.*1e-06, 1e\+12|finite)"):
+        with pytest.raises(ParameterError, match=r"^K = .* must be (.*0\.001, 1e\+12|finite)"):
             solve_contact(A, 0.02, K, method=method)  # type: ignore[arg-type]
 
 

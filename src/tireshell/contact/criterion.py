@@ -33,9 +33,10 @@ from scipy.optimize import brentq
 from ..band.operator import BandOperator
 from ..common.checks import as_float_array, check_scalar_positive, reject_first
 from ..common.errors import ParameterError
-from ..report.criterion import check_contact_K, report_patch_end
+from ..report.criterion import report_patch_end
 from .grid import grid, runs
 from .intersection import intersection_half_angle
+from .limits import check_contact_K
 from .problem import ContactProblem
 from .solution import ContactSolution, LineLoad, resultants
 from .surfaces import Drum, FlatRoad

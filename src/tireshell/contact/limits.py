@@ -32,12 +32,15 @@ __all__ = [
     "nodes_for",
 ]
 
-#: Least foundation ratio ``K`` of a contact problem.  Below it the band's rigid translation
-#: (the ``n = 1`` mode, of stiffness ``K``) is so soft that the closed-form Green's function
-#: meets a double characteristic root and the difference form's own error at ``n = 1``
-#: (about ``h^4/144``) approaches ``K``; the load is then ``K`` times a limit (about 0.17 on
-#: the report's tire), reached to six digits well above this bound.
-K_MIN = 1.0e-6
+#: Least foundation ratio ``K`` of a contact problem.  ``K = 12 (k/E)(a/h)^3`` (Eq. 17) is the
+#: stiffness of the ring's rigid translation (``n = 1``) under a line load; as ``K -> 0`` the
+#: problem becomes singular (the free ring moves rigidly) and responses grow like ``1/K``.  The
+#: closed-form Green's function meets a double characteristic root (below about 1e-14), and a
+#: difference form on ``N`` nodes misplaces that mode's stiffness by ``(2 pi/N)^4/144``, which
+#: stays below 1e-3 of ``K`` on every allowed grid only for ``K >= 1e-3``.  Measured tires have
+#: ``K`` in the hundreds; a thin band (``a/h >= 10``) with ``k/E >= 1e-6`` has ``K >= 0.012``.
+#: Eq. (16) alone has no such limit (:func:`tireshell.report.criterion.check_K`).
+K_MIN = 1.0e-3
 
 #: Largest deflection ratio ``H/a`` of a contact problem.  Eq. (12) takes the contact pressure
 #: radial, which is right near the vertical: at a patch end at angle ``theta`` the radial

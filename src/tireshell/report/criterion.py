@@ -59,10 +59,8 @@ from .quintic import flat_road_polynomial, solve_quintic, taylor_at_one, thresho
 
 __all__ = [
     "K_MAX",
-    "K_MIN",
     "PatchEnd",
     "check_K",
-    "check_contact_K",
     "check_deflection_ratio",
     "flat_road_polynomial",
     "interior_pressure",
@@ -79,14 +77,6 @@ BoolArray = NDArray[np.bool_]
 #: Largest K accepted (a bound on the input range, well past any tire: measured K are in the
 #: hundreds); beyond it the band is in the rigid-foundation limit for all practical purposes.
 K_MAX = 1.0e12
-#: Smallest K of a contact solution (:func:`check_contact_K`).  ``K = 12 (k/E)(a/h)^3``
-#: (Eq. 17) is the stiffness of the ring's rigid-body mode (``n = 1``) under a line load; as
-#: ``K -> 0`` the contact problem becomes singular (the free ring moves rigidly): responses grow
-#: like ``1/K``, and a difference form of the band on ``N`` nodes misplaces that mode's
-#: stiffness by ``(2 pi/N)^4/144``, which stays below its other ``O(N^-2)`` errors on every
-#: allowed grid only for ``K >= 1e-3``.  Measured tires have K in the hundreds; a thin band
-#: (``a/h >= 10``) with ``k/E >= 1e-6`` has ``K >= 0.012``.  Eq. (16) alone has no such limit.
-K_MIN = 1.0e-3
 
 
 def check_K(K: ArrayLike) -> FloatArray:
@@ -109,42 +99,6 @@ def check_K(K: ArrayLike) -> FloatArray:
     """
     k = check_positive("K", K)
     reject_first("K", k, k > K_MAX, f"in (0, {K_MAX:g}]")
-    return k
-
-
-def check_contact_K(K: ArrayLike) -> FloatArray:
-    """Validate ``K`` for a contact solution (the ring under loads): ``1e-3 <= K <= 1e12``.
-
-    See :data:`K_MIN` for the lower bound.
-
-    Parameters
-    ----------
-    K : array_like
-        Foundation ratio [-].
-
-    Returns
-    -------
-    ndarray
-        ``K`` as a float array.
-
-    Examples
-    --------
-    >>> float(check_contact_K(336))
-    336.0
-    >>> try:
-    ...     check_contact_K(1e-300)
-    ... except ValueError as exc:
-    ...     print(str(exc)[:52])
-    K = 1e-300 is invalid: must be in [0.001, 1e+12] for
-    """
-    k = check_positive("K", K)
-    reject_first(
-        "K",
-        k,
-        (k < K_MIN) | (k > K_MAX),
-        f"in [{K_MIN:g}, {K_MAX:g}] for a contact solution (below {K_MIN:g} the ring is all "
-        "but free and the problem singular)",
-    )
     return k
 
 
