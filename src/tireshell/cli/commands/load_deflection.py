@@ -152,7 +152,17 @@ def run(args: argparse.Namespace) -> Output:
         "out": str(out),
         "plots": [str(p) for p in plots],
     }
-    return Output(payload, *_table(args, curve, scale, surface, out, plots))
+    notes = [REPORT_LOAD_NOTE] if args.method == "report" else []
+    return Output(payload, *_table(args, curve, scale, surface, out, plots), notes)
+
+
+#: Why the report method's loads are not a load-deflection curve of the band.
+REPORT_LOAD_NOTE = (
+    "note: Eq. (16) ends the patch where the holding pressure vanishes and carries no edge line "
+    "loads, so above its threshold 7a/(K+8) the load is that of the patch pressure alone and "
+    "drops below the point load just under the threshold; for the band's loads use --method "
+    "exact"
+)
 
 
 def _columns(curve: Any, scale: float | None, chord: Any) -> dict[str, tuple[str, Any]]:
