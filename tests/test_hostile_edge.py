@@ -386,3 +386,10 @@ def test_a_bug_is_one_line_and_status_70(capsys, monkeypatch):
     monkeypatch.setenv("TIRESHELL_TRACEBACK", "1")
     with pytest.raises(TypeError):
         main(["patch", "--radius", "14in", "--deflection", "1in", "--K", "336"])
+
+
+def test_a_refused_row_is_named_by_its_line_even_after_blank_lines(capsys, tmp_path):
+    # a footprint longer than the geometric chord on line 5 (blank lines 2 and 4 above it)
+    path = tmp_path / "fp.csv"
+    path.write_text("deflection [in],patch_length [in]\n\n0.75,6.5\n\n1.0,80.0\n1.25,9.2\n")
+    refused(capsys, ["calibrate", "--radius", "14.43in", "--data", str(path)], "line 5", "chord")

@@ -24,7 +24,14 @@ from ..common.errors import ParameterError
 from .files import write_atomic
 from .units import si_factor
 
-__all__ = ["MAX_FILE_BYTES", "parse_header", "read_table", "read_text_file", "write_table"]
+__all__ = [
+    "MAX_FILE_BYTES",
+    "parse_header",
+    "read_table",
+    "read_table_lines",
+    "read_text_file",
+    "write_table",
+]
 
 FloatArray = NDArray[np.float64]
 
@@ -88,13 +95,57 @@ def read_table(path: str | os.PathLike[str], kinds: Mapping[str, str]) -> dict[s
         Missing file or column, missing or wrong unit, a non-numeric or non-finite cell,
         ragged rows or an empty table; the message names the file, line and column.
     """
+    return read_table_lines(path, kinds)[0]
+
+
+def read_table_lines(
+    path: str | os.PathLike[str], kinds: Mapping[str, str]
+) -> tuple[dict[str, FloatArray], NDArray[np.int_]]:
+    """:func:`read_table`, with the line of the file that each data row stands on.
+
+    Blank lines are skipped, so a row's line is not its index plus two; errors found later
+    about one row (a fit refusing a pair) name the line from here.
+
+    Parameters
+    ----------
+    path : path-like
+        The CSV file.
+    kinds : mapping
+        Required column name -> physical kind, as for :func:`read_table`.
+
+    Returns
+    -------
+    columns : dict
+        Column name -> float array in SI.
+    lines : ndarray of int
+        The line number (from 1) of each data row.
+
+    Raises
+    ------
+    ParameterError
+        As :func:`read_table`.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> p = pathlib.Path(tempfile.mkdtemp()) / "a.csv"
+    >>> _ = p.write_text(chr(10).join(["x [mm]", "1", "", "2"]))
+    >>> read_table_lines(p, {"x": "length"})[1]
+    array([2, 4])
+    """
     name = str(path)
     text = read_text_file(path)
-    rows = [row for row in csv.reader(io.StringIO(text)) if any(c.strip() for c in row)]
+    numbered = [
+        (line, row)
+        for line, row in enumerate(csv.reader(io.StringIO(text)), start=1)
+        if any(c.strip() for c in row)
+    ]
+    rows = [row for _, row in numbered]
     if len(rows) < 2:
         raise ParameterError(name, f"{len(rows)} row(s)", "a header row and at least one data row")
     header = [parse_header(cell, name) for cell in rows[0]]
     columns = {col: (i, unit) for i, (col, unit) in enumerate(header)}
+    lines = np.array([line for line, _ in numbered[1:]], dtype=int)
     out: dict[str, FloatArray] = {}
     for col, kind in kinds.items():
         if col not in columns:
@@ -110,8 +161,8 @@ def read_table(path: str | os.PathLike[str], kinds: Mapping[str, str]) -> dict[s
                 name, "no unit", f"a unit in brackets, e.g. '{col} [in]'", f"column '{col}'"
             )
         factor = si_factor(unit, kind, f"{name}: unit of column '{col}'")
-        out[col] = factor * _column(rows, index, col, name)
-    return out
+        out[col] = factor * _column(rows, lines, index, col, name)
+    return out, lines
 
 
 #: Largest data file read [bytes]: 64 MiB, some two million rows of two columns.
@@ -178,10 +229,12 @@ def read_text_file(path: str | os.PathLike[str]) -> str:
         ) from None
 
 
-def _column(rows: Sequence[Sequence[str]], index: int, col: str, name: str) -> FloatArray:
+def _column(
+    rows: Sequence[Sequence[str]], lines: NDArray[np.int_], index: int, col: str, name: str
+) -> FloatArray:
     values = []
     width = len(rows[0])
-    for line, row in enumerate(rows[1:], start=2):
+    for line, row in zip(lines.tolist(), rows[1:], strict=True):
         if len(row) != width:
             raise ParameterError(
                 name, f"{len(row)} cells", f"{width} cells, as in the header", f"line {line}"

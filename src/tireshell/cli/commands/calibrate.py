@@ -3,11 +3,14 @@
 from __future__ import annotations
 
 import argparse
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
+
+import numpy as np
+from numpy.typing import NDArray
 
 from ...common.errors import ParameterError
 from ...contact.calibration import calibrate_K_exact, fit_K_exact
-from ...io.tables import read_table
+from ...io.tables import read_table_lines
 from ...report.calibration import calibrate_K, fit_K
 from ..options import Parser, add_radius, length
 from ..output import Output, Row, format_value
@@ -24,13 +27,16 @@ _COLUMNS = {"deflections": ("deflection", "m"), "patch_lengths": ("patch_length"
 
 
 def at_line(
-    exc: ParameterError, path: str, columns: Mapping[str, tuple[str, str]]
+    exc: ParameterError,
+    path: str,
+    columns: Mapping[str, tuple[str, str]],
+    lines: Sequence[int] | NDArray[np.int_],
 ) -> ParameterError:
     """An error of a fit to the columns of a data file, naming the file and the line.
 
     The library names a bad pair by its element ``i`` of an argument read from a column;
-    data row ``i`` is line ``i + 2`` of the file (after the header, as
-    :func:`~tireshell.io.tables.read_table` counts them).
+    data row ``i`` stands on line ``lines[i]`` of the file
+    (:func:`~tireshell.io.tables.read_table_lines`).
 
     Parameters
     ----------
@@ -40,6 +46,8 @@ def at_line(
         The data file.
     columns : mapping
         Library argument -> (column name, SI unit of its values).
+    lines : sequence of int
+        The line of each data row.
 
     Returns
     -------
@@ -50,7 +58,7 @@ def at_line(
     if exc.name not in columns or not exc.where.startswith("element "):
         return exc
     column, unit = columns[exc.name]
-    line = int(exc.where.split()[1]) + 2
+    line = int(lines[int(exc.where.split()[1])])
     value = f"{exc.value:.6g} {unit}" if isinstance(exc.value, float) else exc.value
     return ParameterError(path, value, f"{exc.valid} [{unit}]", f"line {line}, column '{column}'")
 
@@ -101,12 +109,14 @@ def run(args: argparse.Namespace) -> Output:
     if args.data is not None:
         if args.deflection is not None or args.patch_length is not None:
             raise ParameterError("--data", args.data, "used without --deflection/--patch-length")
-        cols = read_table(args.data, {"deflection": "length", "patch_length": "length"})
+        cols, lines = read_table_lines(
+            args.data, {"deflection": "length", "patch_length": "length"}
+        )
         fitter = fit_K_exact if exact else fit_K
         try:
             fit = fitter(args.radius, cols["deflection"], cols["patch_length"])
         except ParameterError as exc:
-            raise at_line(exc, args.data, _COLUMNS) from None
+            raise at_line(exc, args.data, _COLUMNS, lines) from None
         payload = {"method": args.method, "radius_m": args.radius, **fit.to_dict()}
         return Output(
             payload,

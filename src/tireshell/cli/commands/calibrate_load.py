@@ -8,7 +8,7 @@ from typing import Any
 from ...common.checks import check_positive
 from ...common.errors import ParameterError
 from ...contact.calibration import fit_load_scale
-from ...io.tables import read_table
+from ...io.tables import read_table_lines
 from ..options import Parser, add_K, add_radius, length
 from ..output import Output, Row, format_value
 from .calibrate import at_line
@@ -59,11 +59,11 @@ def run(args: argparse.Namespace) -> Output:
     """
     if args.width is not None:
         check_positive("width", args.width)
-    cols = read_table(args.data, {"deflection": "length", "load": "force"})
+    cols, lines = read_table_lines(args.data, {"deflection": "length", "load": "force"})
     try:
         fit = fit_load_scale(args.radius, cols["deflection"], cols["load"], K=args.K)
     except ParameterError as exc:
-        raise at_line(exc, args.data, _COLUMNS) from None
+        raise at_line(exc, args.data, _COLUMNS, lines) from None
     payload: dict[str, Any] = {
         "radius_m": args.radius,
         "n_points": int(cols["load"].size),
