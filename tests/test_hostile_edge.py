@@ -393,3 +393,16 @@ def test_a_refused_row_is_named_by_its_line_even_after_blank_lines(capsys, tmp_p
     path = tmp_path / "fp.csv"
     path.write_text("deflection [in],patch_length [in]\n\n0.75,6.5\n\n1.0,80.0\n1.25,9.2\n")
     refused(capsys, ["calibrate", "--radius", "14.43in", "--data", str(path)], "line 5", "chord")
+
+
+def test_unknown_options_are_named_by_the_command(capsys):
+    err = refused(capsys, ["patch", "--bogus", "1", "--radius", "13in"], "--bogus")
+    assert err.startswith("tireshell patch: error:")
+
+
+@pytest.mark.parametrize("option", ["--data", "--profile"])
+def test_an_empty_file_name_is_named_by_its_option(capsys, option):
+    argv = ["calibrate-load", "--radius", "13in", "--data="]
+    if option == "--profile":
+        argv = [*CONTACT, "--profile="]
+    refused(capsys, argv, f"{option} = ''")

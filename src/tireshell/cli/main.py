@@ -72,7 +72,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser, subparsers = build_parser()
     if not tokens:
         return _print(parser.format_help())
-    args = parser.parse_args(tokens)
+    args, extra = parser.parse_known_args(tokens)
+    if extra:  # named by the command's parser, as its other usage errors are
+        subparsers[args.command].error(f"unrecognized arguments: {' '.join(extra)}")
     module = COMMANDS[args.command]
     prefix = f"tireshell {args.command}: error:"
     try:

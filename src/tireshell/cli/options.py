@@ -390,9 +390,11 @@ def profile_errors(path: str | None) -> Iterator[None]:
     except ParameterError as exc:
         if path is None or exc.name.startswith("-"):
             raise
-        if exc.name.startswith(str(path)):
+        if exc.name == "data file":  # the file itself: its value is the path
+            raise exc.renamed("--profile") from None
+        if exc.name == str(path) or exc.name.startswith(f"{path}:"):
             raise exc.renamed(f"--profile {exc.name}") from None
-        if exc.name.startswith("profile") or exc.name == "data file":
+        if exc.name.startswith("profile"):
             raise exc.renamed(f"--profile {path}: {exc.name}") from None
         raise
 
@@ -441,7 +443,7 @@ class _Shown(str):
 _SI_UNITS = {"length": "m", "pressure": "Pa", "force": "N", "stiffness": "N/m"}
 
 
-def given_options(tokens: Sequence[str]) -> dict[str, str]:
+def given_options(tokens: Sequence[str]) -> dict[str, str | None]:
     """The options in a command line and the text given for each (``""`` for a flag).
 
     Parameters
@@ -451,22 +453,23 @@ def given_options(tokens: Sequence[str]) -> dict[str, str]:
 
     Returns
     -------
-    dict of str to str
-        Option -> the text of its (last) value.
+    dict of str to str or None
+        Option -> the text of its (last) value, None for a flag.
 
     Examples
     --------
-    >>> given_options(["contact", "--radius=14in", "--K", "336", "--json"])
-    {'--radius': '14in', '--K': '336', '--json': ''}
+    >>> given_options(["contact", "--radius=14in", "--K", "336", "--json", "--data="])
+    {'--radius': '14in', '--K': '336', '--json': None, '--data': ''}
     """
-    given: dict[str, str] = {}
+    given: dict[str, str | None] = {}
     for i, token in enumerate(tokens):
         if not token.startswith("--"):
             continue
-        option, eq, value = token.partition("=")
+        option, eq, text = token.partition("=")
+        value: str | None = text
         if not eq:
-            following = tokens[i + 1] if i + 1 < len(tokens) else ""
-            value = "" if following.startswith("--") else following
+            following = tokens[i + 1] if i + 1 < len(tokens) else None
+            value = None if following is None or following.startswith("--") else following
         given[option] = value
     return given
 
@@ -497,13 +500,14 @@ def in_user_units(
     """
     given = given_options(tokens)
     if exc.name in ("data file", "output"):
-        for option, text in given.items():
-            if text and text == str(exc.value):
+        for option, given_text in given.items():
+            if given_text is not None and given_text == str(exc.value):
                 return exc.renamed(option)
     if exc.name == "input":
-        numbers = [o for o, t in given.items() if t and o not in ("--out", "--plot", "--data")]
+        files = ("--out", "--plot", "--patch-plot", "--data", "--profile")
+        numbers = [o for o, t in given.items() if t and o not in files]
         return exc.renamed("/".join(numbers) or "input")
-    text = given.get(exc.name, "")
+    text = given.get(exc.name) or ""
     dest = exc.name.lstrip("-").replace("-", "_")
     parsed = getattr(args, dest, None)
     if not text or not isinstance(parsed, float) or parsed != exc.value:
