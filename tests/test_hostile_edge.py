@@ -396,7 +396,8 @@ def test_a_refused_row_is_named_by_its_line_even_after_blank_lines(capsys, tmp_p
 
 
 def test_unknown_options_are_named_by_the_command(capsys):
-    err = refused(capsys, ["patch", "--bogus", "1", "--radius", "13in"], "--bogus")
+    argv = ["patch", "--bogus", "1", "--radius", "13in", "--deflection", "1in", "--K", "336"]
+    err = refused(capsys, argv, "--bogus")
     assert err.startswith("tireshell patch: error:")
 
 
