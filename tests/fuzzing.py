@@ -24,6 +24,7 @@ Nothing here imports tireshell at module level: the workers set their environmen
 from __future__ import annotations
 
 import contextlib
+import functools
 import io
 import itertools
 import json
@@ -656,6 +657,7 @@ def _bad_data(rng: random.Random, draft: _Draft) -> str | None:
     table = {"calibrate": "footprints", "calibrate-load": "loads"}.get(draft.command, "profile")
     if rng.random() < 0.25:
         path = rng.choice(SPECIAL_INPUTS)
+        draft.fixtures.pop(draft.get(option), None)
         if path.startswith("afile/"):
             draft.fixtures["afile"] = "file"
         draft.set(option, path)
@@ -908,6 +910,7 @@ def _file_values(argv: Sequence[str]) -> set[str]:
     return values
 
 
+@functools.cache
 def _command_options(command: str) -> set[str]:
     from tireshell.cli.parser import build_parser
 
@@ -988,6 +991,8 @@ def _curve_problems(h: Sequence[float], load: Sequence[float], method: str) -> l
     """The load of a rigid surface pressed in by ``h`` never decreases (exact contact)."""
     if method not in ("exact", "discrete"):
         return []
+    if len(h) != len(load):
+        return [f"{len(h)} deflections but {len(load)} loads"]
     pairs = sorted(zip(h, load, strict=True))
     peak = max((abs(f) for _, f in pairs), default=0.0)
     for (h0, f0), (h1, f1) in itertools.pairwise(pairs):
@@ -1058,7 +1063,8 @@ def _written_csv_problems(case: Case, folder: Path) -> list[str]:
     )
     if not problems and "deflection" in columns:
         method = _argument(case.argv, "--method") or "exact"
-        problems += _curve_problems(columns["deflection"], columns["load_parameter"], method)
+        loads = columns.get("load_parameter", [])
+        problems += _curve_problems(columns["deflection"], loads, method)
     return [f"--out {out}: {p}" for p in problems]
 
 
@@ -1088,6 +1094,19 @@ def _left_behind(before: Snapshot, after: Snapshot) -> list[str]:
         + [f"changed {p}" for p in changed[:3]]
         + [f"removed {p}" for p in gone[:3]]
     )
+
+
+_FRAME = re.compile(r'File "([^"]+)", line (\d+), in (\S+)')
+
+
+def _where(error: str) -> str:
+    """The exception of a traceback and where tireshell called into the failing code."""
+    last = error.strip().splitlines()[-1][:200]
+    frames = [m for m in _FRAME.finditer(error) if "/tireshell/" in m[1]]
+    if not frames:
+        return last
+    path, line, function = frames[-1].groups()
+    return f"{last} in {path.split('/tireshell/', 1)[1]}:{line} {function}"
 
 
 def classify(
@@ -1131,7 +1150,7 @@ def classify(
     if error is None and "Traceback (most recent call last)" in stderr:
         error = stderr
     if error is not None:
-        return "traceback", [error.strip().splitlines()[-1][:300]]
+        return "traceback", [_where(error)]
     left = _left_behind(before, after)
     if status != 0 and left:
         return "file_left_after_error", left
@@ -1259,6 +1278,8 @@ def _serve(connection: Any, base: str, timeout: float) -> None:
             connection.send(run_in_process(case, Path(base), timeout))
         except MemoryError:
             connection.send(None)
+        except Exception:
+            connection.send(traceback.format_exc())  # a bug of this harness, not of tireshell
 
 
 class InProcessRunner:
@@ -1310,6 +1331,8 @@ class InProcessRunner:
         if self._connection.poll(wait):
             with contextlib.suppress(EOFError):
                 outcome = self._connection.recv()
+                if isinstance(outcome, str):
+                    raise RuntimeError(f"the fuzz harness failed on {case.shell()}:\n{outcome}")
                 if outcome is not None:
                     return outcome
             self.close()
@@ -1447,14 +1470,14 @@ def run_cases(
 
 
 def summarize(outcomes: Sequence[Outcome], examples: int = 3, slowest: int = 0) -> str:
-    """Counts per class, the slowest cases and a few examples of each bad class.
+    """Counts per class, the slowest cases and the kinds of each bad class with an example each.
 
     Parameters
     ----------
     outcomes : sequence of Outcome
         The runs.
     examples : int
-        Examples shown per bad class.
+        Kinds of failure shown per bad class (the commonest first), one example each.
     slowest : int
         Slowest cases listed.
 
@@ -1471,21 +1494,30 @@ def summarize(outcomes: Sequence[Outcome], examples: int = 3, slowest: int = 0) 
         for o in sorted(outcomes, key=lambda o: -o.seconds)[:slowest]:
             lines.append(f"  {o.seconds:7.2f} s  {o.outcome:<14} {o.case.shell()[:200]}")
     for name in BAD_CLASSES:
-        found = [o for o in outcomes if o.outcome == name]
-        if found:
-            lines.append(f"{name} ({len(found)}), e.g.:")
-            lines += [o.describe() for o in _varied(found, examples)]
+        kinds: dict[str, list[Outcome]] = {}
+        for o in outcomes:
+            if o.outcome == name:
+                kinds.setdefault(_kind(o), []).append(o)
+        if kinds:
+            lines.append(f"{name} ({counts[name]}), by kind:")
+            ranked = sorted(kinds.items(), key=lambda kv: -len(kv[1]))
+            for kind, found in ranked[:examples]:
+                lines.append(f"  {len(found)} x {kind}")
+                lines.append(found[0].describe())
+            if len(ranked) > examples:
+                lines.append(f"  ... and {len(ranked) - examples} more kinds")
     return "\n".join(lines)
 
 
-def _varied(found: Sequence[Outcome], count: int) -> list[Outcome]:
-    """Examples with different reasons first (the first reason, numbers blanked, as the key)."""
-    seen: dict[str, Outcome] = {}
-    for o in found:
-        key = re.sub(r"[-+\d.e]+", "#", (o.reasons or ("",))[0])[:80] + o.case.command
-        seen.setdefault(key, o)
-    chosen = list(seen.values())[:count]
-    return chosen + [o for o in found if o not in chosen][: count - len(chosen)]
+def _kind(outcome: Outcome) -> str:
+    """A failure's kind: its first reason and the error message, values blanked."""
+    reason = (outcome.reasons or ("",))[0]
+    message = outcome.stderr.strip().splitlines()[-1:] if outcome.stderr.strip() else [""]
+    detail = message[0].split("error: ", 1)[-1] if outcome.outcome == "wrong_status" else ""
+    text = f"{reason} ({detail})" if detail else reason
+    text = re.sub(r"'[^']*'|\"[^\"]*\"", "'...'", text)
+    text = re.sub(r"\b(new|changed|removed) \S+", r"\1 <file>", text)
+    return re.sub(r"(?<![A-Za-z])[-+]?\d[\d.e+-]*", "#", text)[:120]
 
 
 # ---------------------------------------------------------------------------------------------
