@@ -205,6 +205,21 @@ def _call(function: Any, kwargs: dict[str, Any]) -> str | None:
     return problems[0] if problems else None
 
 
+def _explicit_calls(names: list[str]) -> Iterator[dict[str, Any]]:
+    """Calls always made: each parameter None, NaN, text or empty in turn (the others good), a
+    list one element short of the others, and two scalars given arrays of different shapes."""
+    good = {n: GOOD.get(n, 1.0) for n in names}
+    for name in names:
+        for bad in (None, float("nan"), "abc", np.array([])):
+            yield {**good, name: bad}
+        if isinstance(good[name], list):
+            yield {**good, name: good[name][:-1]}
+    scalars = [n for n in names if isinstance(good[n], float)]
+    if len(scalars) >= 2:
+        first, second = scalars[:2]
+        yield {**good, first: np.full(2, good[first]), second: np.full(3, good[second])}
+
+
 @pytest.mark.parametrize("name", API)
 def test_api_hostile_arguments(name: str) -> None:
     function = getattr(tireshell, name)
@@ -213,7 +228,7 @@ def test_api_hostile_arguments(name: str) -> None:
     calls = Counter[str]()
 
     @settings(
-        max_examples=80,
+        max_examples=150,
         deadline=None,
         derandomize=True,
         database=None,
@@ -229,6 +244,8 @@ def test_api_hostile_arguments(name: str) -> None:
             failures[key].append(f"{name}({args}) -> {problem}")
 
     call()
+    for kwargs in _explicit_calls(names):
+        call.hypothesis.inner_test(kwargs)
     lines = [f"{sum(map(len, failures.values()))} of {calls['all']} calls of {name} failed:"]
     for key, examples in sorted(failures.items(), key=lambda kv: -len(kv[1])):
         lines.append(f"  {key} ({len(examples)}), e.g.:")
