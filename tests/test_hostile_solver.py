@@ -16,10 +16,11 @@ from hypothesis import strategies as st
 
 from tireshell import ContactSolverError, ParameterError, load_deflection, solve_contact
 from tireshell.band.operator import BandOperator
-from tireshell.contact.complementarity import solve_lcp_nnls
-from tireshell.contact.grid import grid
+from tireshell.contact.complementarity import GAP_TOLERANCE, solve_lcp_nnls
+from tireshell.contact.grid import grid, runs
 from tireshell.contact.limits import K_MAX, K_MIN, MAX_DEFLECTION_RATIO, nodes_for
 from tireshell.contact.surfaces import Cleat, Drum, FlatRoad, Profile
+from tireshell.contact.zones import zone
 
 A = 0.3665  # the report's tire [m]
 
@@ -104,6 +105,104 @@ def test_profile_loads_are_nonnegative_or_refused(K: float, nodes: int) -> None:
     except ContactSolverError:
         return  # refused: the clear error the command line shows
     assert _least_load(sol) >= 0.0
+
+
+def _dense_load(surface, ratio: float, K: float, nodes: int = 1024):  # type: ignore[no-untyped-def]
+    """Vertical load and contact runs of the dense NNLS solution (no cascade, no pivoting)."""
+    theta = grid(nodes)
+    g = surface.gap_values(A, ratio * A, theta)
+    dense = solve_lcp_nnls(g, BandOperator(K))
+    touching = (dense.force > 0.0) | (np.abs(dense.gap) <= 1e-12 * np.max(g))
+    return float(np.sum(dense.force * np.cos(theta))), dense, runs(touching)
+
+
+@pytest.mark.parametrize("edge_load", [0.0, 1e-4, 0.05])
+@pytest.mark.parametrize("offset", [0.0, 0.25, 0.5, 0.75])
+def test_zone_with_a_pressure_falling_to_zero_at_its_edge(edge_load: float, offset: float) -> None:
+    # nodal forces of a zone on [-b, b] with the pressure 1 - (theta/b)^2 and line loads P at
+    # its edges, each split between the two nodes around it in proportion to its position: the
+    # edge loads are P to the distributed force on a node next to the edge, the edges within a
+    # node of b, and no pressure or load is negative (the end nodes' pressure extrapolated from
+    # the interior came out below zero, the edge load of P = 0 a node and more outside)
+    nodes = 1024
+    theta, h = grid(nodes), 2.0 * np.pi / nodes
+    b = (48.0 + offset) * h
+    force = h * np.where(np.abs(theta) <= b, 1.0 - (theta / b) ** 2, 0.0)
+    for side in (-1.0, 1.0):
+        x = side * b / h
+        node = int(np.floor(x))
+        force[node % nodes] += edge_load * (1.0 - (x - node))
+        force[(node + 1) % nodes] += edge_load * (x - node)
+    run = np.flatnonzero(force > 0.0)
+    run = run[np.argsort(theta[run])]
+    span, loads, _, pressure = zone(theta, force, run, h)
+    near_edge = h * (2.0 / b) * h  # the distributed force on the node next to the edge
+    assert [p.magnitude for p in loads] == pytest.approx([edge_load] * 2, abs=near_edge)
+    assert min(p.magnitude for p in loads) >= 0.0 and pressure.min() >= 0.0
+    assert np.allclose(span, [-b, b], atol=h)
+
+
+#: Discretisation error of the load on 2048 or 4096 nodes against 1024 (O(h^2); at most 7e-5
+#: measured for K = 10 to 100 and H/a = 0.3 to 0.5).
+_GRID_AGREEMENT = 2e-4
+
+
+def test_soft_foundation_at_large_deflection_is_the_dense_answer() -> None:
+    # issue 7 point 6: on 1024 to 8192 nodes the discrete solution was refused with a negative
+    # pressure (-0.132 against 23.7), though its nodal forces were the dense NNLS answer: the
+    # pressure of the patch falls to zero a node short of its edges, where a line contact
+    # sits, and the end nodes' pressure, extrapolated from the interior, came out below zero
+    K, ratio = 10**1.53125, 0.46875
+    reference, _, _ = _dense_load(FlatRoad(), ratio, K)
+    loads = []
+    for nodes in (1024, 2048, 4096, 8192):
+        sol = solve_contact(A, ratio * A, K, method="discrete", nodes=nodes)
+        assert _least_load(sol) >= 0.0
+        rel = 1e-9 if nodes == 1024 else _GRID_AGREEMENT
+        assert sol.load_parameter == pytest.approx(reference, rel=rel)
+        loads.append(max(p.magnitude for p in sol.line_loads))
+    # the edge loads (line contacts less than a node beyond the patch) agree between grids
+    assert np.ptp(loads) < _GRID_AGREEMENT * reference
+    exact = solve_contact(A, ratio * A, K, nodes=4096)  # the closed form's patch fails here
+    assert _least_load(exact) >= 0.0
+    assert exact.load_parameter == pytest.approx(reference, rel=_GRID_AGREEMENT)
+
+
+def test_line_contacts_beside_the_patch_are_real() -> None:
+    # at H/a = 0.5 the same foundation gives a patch with tiny edge loads and a line contact
+    # beyond each edge: the dense NNLS solution has the same three runs of contact nodes,
+    # separated by a lift-off far above the rounding of the gap
+    K = 10**1.53125
+    reference, dense, dense_runs = _dense_load(FlatRoad(), 0.5, K)
+    theta = grid(1024)
+    lifted = (dense.force == 0.0) & (np.abs(theta) > 0.55) & (np.abs(theta) < 0.58)
+    assert len(dense_runs) == 3
+    reach = np.max(FlatRoad().gap_values(A, 0.5 * A, theta))
+    assert np.min(dense.gap[lifted]) > 1e3 * GAP_TOLERANCE * reach
+    for nodes in (1024, 2048, 4096):
+        sol = solve_contact(A, 0.5 * A, K, method="discrete", nodes=nodes)
+        assert sol.regime == "multiple" and len(sol.zones) == 3
+        assert _least_load(sol) >= 0.0
+        ends = np.sort(np.abs(np.array(sol.zones).ravel()))
+        # patch edge and line contact where the dense runs put them, to a node of 1024
+        assert np.allclose(ends[[0, -1]], [0.5584, 0.5847], atol=2 * np.pi / 1024)
+        edge = sorted(sol.line_loads, key=lambda p: abs(p.theta))[0].magnitude
+        assert edge < 1e-3 * reference  # the patch's own edge loads are tiny, not negative
+        rel = 1e-9 if nodes == 1024 else _GRID_AGREEMENT
+        assert sol.load_parameter == pytest.approx(reference, rel=rel)
+
+
+@pytest.mark.parametrize("kind", ["flat", "drum"])
+@pytest.mark.parametrize("K", np.geomspace(10.0, 100.0, 4).tolist())
+def test_soft_foundations_at_large_deflection_agree_with_dense_nnls(kind: str, K: float) -> None:
+    surface = _surface(kind, 0.0)
+    for ratio in (0.3, 0.375, 0.4375, 0.5):
+        reference, _, _ = _dense_load(surface, ratio, K)
+        for nodes in (1024, 2048, 4096):
+            sol = solve_contact(A, ratio * A, K, surface, method="discrete", nodes=nodes)
+            assert _least_load(sol) >= 0.0, (ratio, nodes)
+            rel = 1e-6 if nodes == 1024 else _GRID_AGREEMENT
+            assert sol.load_parameter == pytest.approx(reference, rel=rel), (ratio, nodes)
 
 
 # ---------------------------------------------------------------- 3. symmetric answers

@@ -7,6 +7,14 @@ itself is only first-order accurate; the edge loads follow instead from the bala
 its nodal forces (resultant along and across the zone's mid-direction) equal the distributed
 pressure, fitted on the interior nodes and integrated between the edges, plus the two edge
 loads.  Both are then second-order accurate.
+
+Where an edge load is below the resolution of the grid (a patch whose pressure falls to zero at
+its edge, next to a line contact less than a node away, as on the flat road at large deflection
+for a soft foundation), the split of the end nodes' forces can come out slightly negative: the
+edge then lies between the two end nodes (at the end node without an excess), a pressure the fit
+extrapolates below zero is zero, and an edge load negative within the distributed force near
+that edge and the misfit of the pressure fit is zero; one negative beyond that is refused
+(:class:`ContactSolverError`).
 """
 
 from __future__ import annotations
@@ -15,7 +23,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .grid import wrapped
-from .solution import LineLoad
+from .solution import ContactSolverError, LineLoad
 
 __all__ = ["POINT_NODES", "zone"]
 
@@ -42,7 +50,7 @@ def zone(
     theta : ndarray
         The grid [rad].
     force : ndarray
-        Nodal forces (pressure times the spacing) [-].
+        Nodal forces (pressure times the spacing) [-], non-negative.
     run : ndarray of int
         The nodes of the zone, in order (it may wrap round the grid).
     dtheta : float
@@ -53,9 +61,17 @@ def zone(
     zone : (float, float)
         Start and end angles [rad]; equal for a point contact.
     line_loads : list of LineLoad
-        The two edge loads, or the single load of a point contact.
+        The two edge loads, or the single load of a point contact; non-negative.
     pressure_theta, pressure : ndarray
-        The distributed pressure ``q`` [-] at the zone's nodes (empty for a point contact).
+        The distributed pressure ``q`` [-] at the zone's nodes (empty for a point contact),
+        non-negative.
+
+    Raises
+    ------
+    ContactSolverError
+        If an edge load comes out negative beyond the resolution of its split from the
+        distributed pressure (see :func:`_edge_load`): the nodal forces are not those of a
+        zone with edge loads and a smooth pressure.
     """
     t = _unwrap(theta, run)
     f = force[run]
@@ -63,31 +79,74 @@ def zone(
         centre = float(wrapped(np.sum(f * t) / np.sum(f)))
         return (centre, centre), [LineLoad(centre, float(f.sum()))], np.zeros(0), np.zeros(0)
     q = f / dtheta
-    ends = []
-    for side in (slice(0, 2), slice(-2, None)):
-        idx = np.arange(run.size)[side]
-        inner = np.array([2, 3]) if side.start == 0 else np.array([run.size - 3, run.size - 4])
-        slope = (q[inner[1]] - q[inner[0]]) / (t[inner[1]] - t[inner[0]])
-        smooth = q[inner[0]] + slope * (t[idx] - t[inner[0]])
-        excess = f[idx] - smooth * dtheta
-        magnitude = float(excess.sum())
-        ends.append(float(np.sum(excess * t[idx]) / magnitude) if magnitude != 0 else t[idx][0])
-    left, right = ends
+    left, right = _edge(t, f, q, dtheta, 0), _edge(t, f, q, dtheta, -1)
     inner_t, inner_q = t[2:-2], q[2:-2]
     centre = float(np.mean(inner_t))
     coef = np.polyfit(inner_t - centre, inner_q, min(4, inner_t.size - 1))
     mid, half = 0.5 * (left + right), 0.5 * (right - left)
     x, w = _GAUSS
     xs = mid + half * x
-    qs = np.polyval(coef, xs - centre)
+    qs = np.maximum(np.polyval(coef, xs - centre), 0.0)
     along = float(np.sum(f * np.cos(t - mid))) - half * float(np.sum(w * qs * np.cos(xs - mid)))
     across = float(np.sum(f * np.sin(t - mid))) - half * float(np.sum(w * qs * np.sin(xs - mid)))
     total = along / np.cos(half)
     difference = across / np.sin(half) if half > 0.0 else 0.0
-    q[:2] = np.polyval(coef, t[:2] - centre)
-    q[-2:] = np.polyval(coef, t[-2:] - centre)
+    fit_error = dtheta * float(np.sum(np.abs(np.polyval(coef, inner_t - centre) - inner_q)))
+    nodal = q.copy()
+    # the end nodes carry the edge loads: their pressure is the fit, continued smoothly (an
+    # end node may lie just outside the edge), and zero where it falls below zero (the fit
+    # extrapolates there from the interior, whose nodal pressures are non-negative)
+    for ends in (slice(0, 2), slice(-2, None)):
+        q[ends] = np.maximum(np.polyval(coef, t[ends] - centre), 0.0)
+    near = (np.r_[q[:2], nodal[2:4]], np.r_[q[-2:], nodal[-4:-2]])  # four nodes at each end
+    magnitudes = [
+        _edge_load(0.5 * (total - difference), dtheta * float(np.sum(near[0])) + fit_error),
+        _edge_load(0.5 * (total + difference), dtheta * float(np.sum(near[1])) + fit_error),
+    ]
     loads = [
-        LineLoad(float(wrapped(left)), 0.5 * (total - difference)),
-        LineLoad(float(wrapped(right)), 0.5 * (total + difference)),
+        LineLoad(float(wrapped(left)), magnitudes[0]),
+        LineLoad(float(wrapped(right)), magnitudes[1]),
     ]
     return (loads[0].theta, loads[1].theta), loads, wrapped(t), q
+
+
+def _edge(t: FloatArray, f: FloatArray, q: FloatArray, dtheta: float, end: int) -> float:
+    """Edge of a zone at its first (``end = 0``) or last (``end = -1``) node.
+
+    The line load falls on the two end nodes in proportion to its position; their excess force
+    over the distributed pressure, extrapolated linearly from the next two nodes, locates it.
+    The edge lies between the two end nodes (a load beyond them would load the node beyond);
+    without an excess (a line load below the resolution of the grid) it is the end node.
+    """
+    n = t.size
+    idx, inner = np.array([0, 1]), np.array([2, 3])
+    if end != 0:
+        idx, inner = n - 1 - idx, n - 1 - inner
+    slope = (q[inner[1]] - q[inner[0]]) / (t[inner[1]] - t[inner[0]])
+    smooth = q[inner[0]] + slope * (t[idx] - t[inner[0]])
+    excess = f[idx] - smooth * dtheta
+    magnitude = float(excess.sum())
+    if magnitude <= 0.0:
+        return float(t[idx[0]])
+    located = float(np.sum(excess * t[idx]) / magnitude)
+    return float(np.clip(located, min(t[idx]), max(t[idx])))
+
+
+def _edge_load(load: float, resolution: float) -> float:
+    """An edge load from the balance of its zone, a negative within its resolution set to 0.
+
+    The balance splits the end nodes' forces between the edge load and the distributed
+    pressure integrated from the edge; its error is at most the ``resolution``: the distributed
+    force on the four nodes at that end (the edge is located to within a node) and the misfit
+    of the pressure fit on the interior.  A load negative by more than that is not an error of
+    the split.
+    """
+    if load >= 0.0:
+        return float(load)
+    if -load > resolution:
+        raise ContactSolverError(
+            f"an edge load of the discrete solution comes out at {load:.3g}, beyond the "
+            f"resolution of the grid ({resolution:.3g}): its nodal forces are not those of a "
+            "zone with edge loads and a smooth pressure"
+        )
+    return 0.0
