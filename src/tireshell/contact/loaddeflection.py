@@ -28,7 +28,7 @@ from ..common.checks import check_deflection, check_positive, check_scalar_posit
 from ..common.errors import ParameterError
 from .grid import DEFAULT_NODES
 from .limits import check_contact_deflection, check_contact_K, check_curve_work
-from .solve import Method, solve_contact
+from .solve import Method, check_method, check_progress, contact_problem, solve_contact
 from .surfaces import Surface
 
 __all__ = ["MAX_POINTS", "LoadDeflectionCurve", "load_deflection"]
@@ -182,8 +182,10 @@ def load_deflection(
     a = check_scalar_positive("radius", radius)
     k = check_contact_K(K)
     h = _deflections(deflections, a)
-    smooth = surface is None or surface.symmetric_smooth
-    if method == "discrete" or (method == "exact" and not smooth):
+    check_method(method)
+    check_progress(progress)
+    road = contact_problem(a, float(h[-1]), k, surface).surface  # checked at the deepest
+    if method == "discrete" or (method == "exact" and not road.symmetric_smooth):
         check_curve_work(h.size, DEFAULT_NODES if nodes is None else nodes)
     solutions = []
     for x in h:

@@ -44,7 +44,14 @@ from .semianalytic import solve_semianalytic
 from .solution import ContactSolution, ContactSolverError, LineLoad
 from .surfaces import FlatRoad, Surface, check_setting
 
-__all__ = ["METHODS", "Method", "contact_problem", "solve_contact"]
+__all__ = [
+    "METHODS",
+    "Method",
+    "check_method",
+    "check_progress",
+    "contact_problem",
+    "solve_contact",
+]
 
 Method = Literal["exact", "discrete", "report"]
 METHODS = ("exact", "discrete", "report")
@@ -151,8 +158,8 @@ def solve_contact(
     True
     """
     problem = contact_problem(radius, deflection, K, surface)
-    if method not in METHODS:
-        raise ParameterError("method", method, f"one of {', '.join(METHODS)}")
+    check_method(method)
+    check_progress(progress)
     n = check_nodes(DEFAULT_NODES if nodes is None else nodes)
     start = time.perf_counter()
     if method == "exact" and problem.surface.symmetric_smooth:
@@ -171,6 +178,48 @@ def solve_contact(
     if progress is not None:
         progress(1.0)
     return _nonnegative(sol).replaced(solve_seconds=time.perf_counter() - start)
+
+
+def check_method(method: object) -> None:
+    """Refuse anything but one of :data:`METHODS`.
+
+    Parameters
+    ----------
+    method : object
+        The method asked for.
+
+    Raises
+    ------
+    ParameterError
+        If ``method`` is not one of the names in :data:`METHODS`.
+
+    Examples
+    --------
+    >>> check_method("exact")
+    """
+    if not isinstance(method, str) or method not in METHODS:
+        raise ParameterError("method", method, f"one of {', '.join(METHODS)}")
+
+
+def check_progress(progress: object) -> None:
+    """Refuse a progress callback that cannot be called.
+
+    Parameters
+    ----------
+    progress : object
+        None, or a function of the fraction done.
+
+    Raises
+    ------
+    ParameterError
+        If ``progress`` is neither None nor callable.
+
+    Examples
+    --------
+    >>> check_progress(None)
+    """
+    if progress is not None and not callable(progress):
+        raise ParameterError("progress", progress, "None or a function of the fraction done")
 
 
 #: Negative loads or pressures within this fraction of the largest are rounding, set to zero.

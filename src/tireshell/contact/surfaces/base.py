@@ -48,7 +48,10 @@ def check_setting(radius: float, deflection: float) -> tuple[float, float]:
         If ``radius`` is not a single positive number or ``deflection`` is out of range.
     """
     a = float(check_scalar_positive("radius", radius))
-    return a, float(check_deflection("deflection", deflection, a))
+    h = np.asarray(check_deflection("deflection", deflection, a))
+    if h.ndim != 0:
+        raise ParameterError("deflection", deflection, "a single number in [0, radius)")
+    return a, float(h)
 
 
 class Surface(ABC):
