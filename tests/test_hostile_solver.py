@@ -327,3 +327,18 @@ def test_hostile_api_calls_name_the_parameter(call, name: str) -> None:  # type:
     with pytest.raises(ParameterError) as info:
         call()
     assert info.value.name == name
+
+
+def test_a_contact_wrapping_round_a_small_drum_is_refused() -> None:
+    # a 50 mm drum, 120 mm deep: the line contacts sit at 0.172 rad, where the drum meets the
+    # rays at more than 60 degrees to its normal (sin(phi) = d sin(theta)/R > sin 60)
+    a, R, H = 0.35, 0.05, 0.12
+    with pytest.raises(ParameterError, match="60 degrees") as info:
+        solve_contact(a, H, 1e6, Drum(R))
+    assert info.value.name == "deflection"
+    d = a - H + R
+    widest = float(np.arcsin(R * np.sin(np.pi / 3) / d))
+    assert f"{widest:.4g}" in str(info.value)
+    # shallower, or on a big drum, the same band is answered
+    assert solve_contact(a, 0.03, 1e6, Drum(R)).regime == "patch"
+    assert solve_contact(a, 0.0254, 336.0, Drum(0.854)).regime == "patch"

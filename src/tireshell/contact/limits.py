@@ -25,6 +25,7 @@ __all__ = [
     "LAYER_NODES",
     "MAX_CURVE_WORK",
     "MAX_DEFLECTION_RATIO",
+    "MAX_INCIDENCE",
     "check_contact_K",
     "check_contact_deflection",
     "check_curve_work",
@@ -51,6 +52,12 @@ K_MIN = 1.0e-3
 #: and on rough profiles the solves slow down with the many contact zones.  The report's own
 #: tables stop at 0.4; tires in service stay below about 0.3.
 MAX_DEFLECTION_RATIO = 0.5
+
+#: Largest angle [rad] between a ray from the axle and the normal of the surface where a contact
+#: on a drum may sit: 60 degrees, the incidence at the ends of the geometric contact on the flat
+#: road at :data:`MAX_DEFLECTION_RATIO` (there the incidence is ``theta`` itself).  Radial
+#: pressures beyond it describe a band wrapping round a small drum, which they cannot.
+MAX_INCIDENCE = math.pi / 3.0
 
 #: Most grid-node solves ``points x nodes`` of one discretised load-deflection curve: 16 points
 #: on 65,536 nodes, 256 on 4,096 (the default 51 points on 4,096 nodes is within).  The slowest

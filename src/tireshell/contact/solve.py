@@ -27,6 +27,7 @@ References
 
 from __future__ import annotations
 
+import math
 import time
 from collections.abc import Callable
 from typing import Literal
@@ -38,11 +39,11 @@ from ..common.errors import ParameterError
 from .criterion import solve_report
 from .discrete import solve_discrete
 from .grid import DEFAULT_NODES, check_nodes
-from .limits import check_contact_deflection, check_contact_K, check_resolution
+from .limits import MAX_INCIDENCE, check_contact_deflection, check_contact_K, check_resolution
 from .problem import ContactProblem
 from .semianalytic import solve_semianalytic
 from .solution import ContactSolution, ContactSolverError, LineLoad
-from .surfaces import FlatRoad, Surface, check_setting
+from .surfaces import Drum, FlatRoad, Surface, check_setting
 
 __all__ = [
     "METHODS",
@@ -177,6 +178,7 @@ def solve_contact(
         sol = solve_discrete(problem, n, progress)
     if progress is not None:
         progress(1.0)
+    _check_in_view(sol, problem)
     return _nonnegative(sol).replaced(solve_seconds=time.perf_counter() - start)
 
 
@@ -220,6 +222,32 @@ def check_progress(progress: object) -> None:
     """
     if progress is not None and not callable(progress):
         raise ParameterError("progress", progress, "None or a function of the fraction done")
+
+
+def _check_in_view(sol: ContactSolution, problem: ContactProblem) -> None:
+    """Refuse a contact on a drum met by its rays at more than :data:`MAX_INCIDENCE`.
+
+    Eq. (12) presses the band radially.  A ray from the axle at angle ``theta`` meets a drum of
+    radius ``R`` whose centre is ``d = a - H + R`` away at the incidence ``phi`` to the drum's
+    normal with ``sin(phi) = d sin(theta)/R`` (the sine rule); at the rays tangent to the drum
+    it is 90 degrees.  A contact beyond :data:`MAX_INCIDENCE` (a small drum, deep) is the band
+    wrapping round the drum, which radial pressures cannot describe.
+    """
+    surface = problem.surface
+    if not isinstance(surface, Drum) or not sol.zones:
+        return
+    d = problem.radius - problem.deflection + surface.radius
+    widest = math.asin(min(1.0, surface.radius * math.sin(MAX_INCIDENCE) / d))
+    reach = max(max(abs(t0), abs(t1)) for t0, t1 in sol.zones)
+    if reach > widest:
+        raise ParameterError(
+            "deflection",
+            problem.deflection,
+            f"small enough that the drum meets the band's rays at less than "
+            f"{math.degrees(MAX_INCIDENCE):g} degrees to its normal (contact within "
+            f"|theta| < {widest:.4g} rad; it reaches {reach:.4g}): deeper, the band wraps round "
+            "the drum",
+        )
 
 
 #: Negative loads or pressures within this fraction of the largest are rounding, set to zero.
