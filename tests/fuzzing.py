@@ -931,6 +931,9 @@ def _error_problems(case: Case, stderr: str) -> list[str]:
     known = _options_named(case.argv) | _command_options(case.command)
     if named & known or any(v in message for v in _file_values(case.argv)):
         return []
+    stray = message.partition("unrecognized arguments: ")[2].split()
+    if stray and all(token in case.argv for token in stray):
+        return []  # names the arguments the command does not take, as typed
     if named:
         return [f"names {', '.join(sorted(named))}, not an option of the command"]
     return ["names no option or file of the argv"]

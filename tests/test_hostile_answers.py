@@ -20,7 +20,7 @@ from tireshell.contact.calibration import fit_load_scale
 from tireshell.contact.criterion import drum_deflection_limit, solve_report
 from tireshell.contact.loaddeflection import load_deflection
 from tireshell.contact.solve import contact_problem, solve_contact
-from tireshell.contact.surfaces import Drum, FlatRoad
+from tireshell.contact.surfaces import Cleat, Drum, FlatRoad
 from tireshell.report import calibration as cal
 from tireshell.report import criterion as crit
 from tireshell.report import quintic, stresses
@@ -379,3 +379,19 @@ if hypothesis is not None:
     @hypothesis.given(rhs=ARG, q=st.lists(NUMBER, min_size=0, max_size=6))
     def test_solve_quintic_is_right_or_refused(rhs, q):
         right_or_refused(quintic.solve_quintic, np.atleast_1d(np.asarray(rhs, dtype=float)), q)
+
+
+@pytest.mark.parametrize(
+    "cleat",
+    [Cleat(0.005, 0.0254, 0.0, "rect"), Cleat(0.0127, 0.025, 0.0, "round")],
+    ids=["rect", "round"],
+)
+def test_report_method_touches_a_cleat_below_its_threshold(cleat):
+    # fuzzed: regime 'none' at a positive deflection on a cleat (the band penetrates it); below
+    # the criterion's threshold the band touches at points, the exact solution there
+    a, h, K = 0.36652, 0.0508, 3.47
+    report = solve_contact(a, h, K, cleat, method="report", nodes=512)
+    exact = solve_contact(a, h, K, cleat, method="discrete", nodes=512)
+    assert report.regime != "none" and report.load_parameter > 0.0
+    assert report.load_parameter == pytest.approx(exact.load_parameter, rel=1e-12)
+    assert report.regime == exact.regime

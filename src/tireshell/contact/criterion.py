@@ -34,9 +34,10 @@ from ..band.operator import BandOperator
 from ..common.checks import as_float_array, check_scalar_positive, reject_first
 from ..common.errors import ParameterError
 from ..report.criterion import report_patch_end
+from .discrete import solve_discrete
 from .grid import grid, runs
 from .intersection import intersection_half_angle
-from .limits import check_contact_K
+from .limits import check_contact_K, check_resolution
 from .problem import ContactProblem
 from .solution import ContactSolution, LineLoad, resultants
 from .surfaces import Drum, FlatRoad
@@ -280,6 +281,10 @@ def solve_report(problem: ContactProblem, nodes: int) -> ContactSolution:
     pieces = problem.surface.pieces(problem.radius, problem.deflection, theta)
     needed = _difference_holding_pressure(problem, g, dtheta, pieces)
     holding = np.isfinite(g) & (g > 0.0) & (needed > 0.0)
+    if not holding.any() and np.any(np.isfinite(g) & (g > 0.0)):
+        # below the criterion's threshold nowhere holds the band, yet it meets the surface:
+        # it touches at points, as on the smooth surfaces (the exact contact there)
+        return _finite(_touching(problem, nodes))
     chunks = sorted(runs(holding), key=lambda r: float(theta[r[0]]))
     zones = [
         (float(theta[r[0]] - 0.5 * dtheta), float(theta[r[-1]] + 0.5 * dtheta)) for r in chunks
@@ -298,6 +303,15 @@ def solve_report(problem: ContactProblem, nodes: int) -> ContactSolution:
             nodes=nodes,
         )
     )
+
+
+def _touching(problem: ContactProblem, nodes: int) -> ContactSolution:
+    """The band touching a surface nowhere held by the criterion: the exact (discretised)
+    contact, which below the threshold is made of point contacts."""
+    check_resolution(nodes, problem.K)
+    sol = solve_discrete(problem, nodes)
+    note = "below the criterion's threshold: the band touches at points (exact contact)"
+    return sol.replaced(method="report", note=note)
 
 
 def _smooth(problem: ContactProblem, theta: FloatArray) -> ContactSolution:

@@ -27,13 +27,13 @@ def configure(p: Parser) -> None:
     p.add_argument("--out", default=DEFAULT_OUT, help=f"output folder (default {DEFAULT_OUT})")
 
 
-def write_figures(out: Path) -> list[Path]:
+def write_figures(out: str) -> list[Path]:
     """Write the figures into the folder ``out`` (created if needed).
 
     Parameters
     ----------
-    out : pathlib.Path
-        Output folder.
+    out : str
+        Output folder, as ``--out`` gave it.
 
     Returns
     -------
@@ -43,7 +43,7 @@ def write_figures(out: Path) -> list[Path]:
     Raises
     ------
     ParameterError
-        If matplotlib is missing or ``out`` is a file.
+        If matplotlib is missing, ``out`` is empty or it is a file.
     """
     from ...plots.base import require_matplotlib
     from ...plots.report_figures import write_report_figures
@@ -52,10 +52,13 @@ def write_figures(out: Path) -> list[Path]:
         require_matplotlib()
     except ImportError as exc:
         raise ParameterError("figures", "unavailable", f"matplotlib installed ({exc})") from None
-    if out.exists() and not out.is_dir():
-        raise ParameterError("--out", str(out), "a folder (this is a file)")
+    if not out.strip():
+        raise ParameterError("--out", out, "a folder name")
+    folder = Path(out)
+    if folder.exists() and not folder.is_dir():
+        raise ParameterError("--out", out, "a folder (this is a file)")
     with progress_bar("figures") as update:
-        return write_report_figures(out, name="--out", progress=update)
+        return write_report_figures(folder, name="--out", progress=update)
 
 
 def run(args: argparse.Namespace) -> Output:
@@ -76,5 +79,5 @@ def run(args: argparse.Namespace) -> Output:
     ParameterError
         If matplotlib is missing or ``--out`` is a file.
     """
-    paths = write_figures(Path(args.out))
+    paths = write_figures(str(args.out))
     return Output({"figures": [str(p) for p in paths]}, "Figures", [f"wrote {p}" for p in paths])

@@ -55,7 +55,7 @@ def run(args: argparse.Namespace) -> Output:
         figures: list[str] = []
         notes = ['figures skipped: matplotlib is not installed (pip install "tireshell[plot]")']
     else:
-        figures = [str(p) for p in write_figures(Path(args.out))]
+        figures = [str(p) for p in write_figures(str(args.out))]
         notes = [f"Figures 5, 7 and 8 written to {Path(args.out).resolve()}/:"]
         notes += [f"  {Path(p).name}" for p in figures]
     return Output({**results, "figures": figures}, format_report(results), (), ["", *notes])
