@@ -15,7 +15,14 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..common.checks import check_deflection, check_positive, check_range, scalar_or_array
+from ..common.checks import (
+    broadcast_checked,
+    check_deflection,
+    check_positive,
+    check_range,
+    check_representable,
+    scalar_or_array,
+)
 from ..common.errors import ParameterError
 
 __all__ = [
@@ -49,7 +56,9 @@ SECANT_DERIVATIVES: dict[int, tuple[float, ...]] = {
 def theta0_from_deflection(radius: ArrayLike, deflection: ArrayLike) -> float | FloatArray:
     """Half-angle of the geometric intersection, from ``H = a (1 - cos theta0)``, Eq. (14).
 
-    Computed as ``2 asin(sqrt(H / 2a))``, which keeps full relative accuracy at small ``H``.
+    Computed as ``2 asin(sqrt(H / 2a))``, which keeps full relative accuracy at small ``H``
+    (with the square roots taken apart, so that neither ``2a`` overflows nor ``H/a``
+    underflows).
 
     Parameters
     ----------
@@ -70,7 +79,7 @@ def theta0_from_deflection(radius: ArrayLike, deflection: ArrayLike) -> float | 
     """
     a = check_positive("radius", radius)
     h = check_deflection("deflection", deflection, a)
-    return scalar_or_array(2.0 * np.arcsin(np.sqrt(h / (2.0 * a))))
+    return scalar_or_array(2.0 * np.arcsin(np.sqrt(h) / (np.sqrt(2.0) * np.sqrt(a))))
 
 
 def deflection_from_theta0(radius: ArrayLike, theta0: ArrayLike) -> float | FloatArray:
@@ -93,9 +102,8 @@ def deflection_from_theta0(radius: ArrayLike, theta0: ArrayLike) -> float | Floa
     >>> round(deflection_from_theta0(0.3556, 0.380251206693), 12)
     0.0254
     """
-    a = check_positive("radius", radius)
-    t0 = check_theta0(theta0)
-    return scalar_or_array(2.0 * a * np.sin(0.5 * t0) ** 2)
+    a, t0 = broadcast_checked(radius=check_positive("radius", radius), theta0=check_theta0(theta0))
+    return scalar_or_array(a * (2.0 * np.sin(0.5 * t0) ** 2))  # H < a: no overflow
 
 
 def check_theta(theta: ArrayLike) -> FloatArray:
@@ -157,12 +165,18 @@ def contact_shape(theta0: ArrayLike, theta: ArrayLike, derivative: int = 0) -> f
     theta : array_like
         Angle from the patch centre [rad], ``|theta| < pi/2``.
     derivative : int
-        Order of the derivative with respect to ``theta``, 0 to 4.
+        Order of the derivative with respect to ``theta``, an integer from 0 to 4.
 
     Returns
     -------
     float or ndarray
-        ``zeta`` or its derivative [-].
+        ``zeta`` or its derivative [-], shaped like ``theta0`` and ``theta`` broadcast.
+
+    Raises
+    ------
+    ParameterError
+        If an angle is out of range, the shapes of ``theta0`` and ``theta`` do not broadcast, or
+        ``derivative`` is not an integer from 0 to 4.
 
     Examples
     --------
@@ -171,10 +185,11 @@ def contact_shape(theta0: ArrayLike, theta: ArrayLike, derivative: int = 0) -> f
     >>> contact_shape(np.pi / 3, 0.0, derivative=4)
     -2.5000000000000004
     """
-    t = check_theta(theta)
-    t0 = check_theta0(theta0)
-    if derivative not in range(5):
+    integer = isinstance(derivative, int | np.integer) and not isinstance(derivative, bool)
+    if not (integer and 0 <= derivative <= 4):
         raise ParameterError("derivative", derivative, "an integer from 0 to 4")
+    t0, t = broadcast_checked(theta0=check_theta0(theta0), theta=check_theta(theta))
+    derivative = int(derivative)
     ratio = 2.0 * np.sin(0.5 * t0) ** 2  # 1 - cos(theta0) = H/a
     return scalar_or_array(shape_derivatives(ratio, t, derivative)[derivative])
 
@@ -246,10 +261,14 @@ def footprint_coordinate(
     >>> round(footprint_coordinate(2.0, 0.0, np.pi / 4), 12)
     2.0
     """
-    t = check_theta(theta)
-    t0 = check_theta0(theta0)
-    a = check_positive("radius", radius)
-    return scalar_or_array(a * np.cos(t0) * np.tan(t))
+    a, t0, t = broadcast_checked(
+        radius=check_positive("radius", radius),
+        theta0=check_theta0(theta0),
+        theta=check_theta(theta),
+    )
+    x = a * np.cos(t0) * np.tan(t)
+    inputs = {"radius": a, "theta0": t0, "theta": t}
+    return scalar_or_array(check_representable("x = a cos(theta0) tan(theta)", x, inputs))
 
 
 def geometric_length(radius: ArrayLike, deflection: ArrayLike) -> float | FloatArray:
@@ -276,4 +295,7 @@ def geometric_length(radius: ArrayLike, deflection: ArrayLike) -> float | FloatA
     """
     a = check_positive("radius", radius)
     h = check_deflection("deflection", deflection, a)
-    return scalar_or_array(2.0 * np.sqrt(h * (2.0 * a - h)))
+    a, h = broadcast_checked(radius=a, deflection=h)
+    length = 2.0 * np.sqrt(2.0 * h) * np.sqrt(a - 0.5 * h)  # no overflow before the result's
+    inputs = {"radius": a, "deflection": h}
+    return scalar_or_array(check_representable("2 sqrt(H (2a - H))", length, inputs))

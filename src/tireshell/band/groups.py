@@ -20,7 +20,10 @@ from numpy.typing import ArrayLike, NDArray
 
 from ..common.checks import (
     as_float_array,
+    broadcast_checked,
     check_positive,
+    check_representable,
+    check_scalar_positive,
     scalar_or_array,
 )
 from ..common.errors import ParameterError
@@ -32,6 +35,7 @@ __all__ = [
     "kbar",
     "load_scale",
     "pbar",
+    "product_of_powers",
     "time_scale",
 ]
 
@@ -59,7 +63,9 @@ def alpha_squared(radius: ArrayLike, thickness: ArrayLike) -> float | FloatArray
     6.8027210884e-05
     """
     a, h = _band(radius=radius, thickness=thickness)
-    return scalar_or_array(h**2 / (12.0 * a**2))
+    return scalar_or_array(
+        product_of_powers("alpha^2 = h^2/(12 a^2)", 1.0 / 12.0, thickness=(h, 2), radius=(a, -2))
+    )
 
 
 def kbar(
@@ -91,7 +97,16 @@ def kbar(
     a, h, e, k = _band(
         radius=radius, thickness=thickness, modulus=modulus, foundation_modulus=foundation_modulus
     )
-    return scalar_or_array(k * a / (e * h))
+    return scalar_or_array(
+        product_of_powers(
+            "kbar = k a/(E h)",
+            1.0,
+            radius=(a, 1),
+            thickness=(h, -1),
+            modulus=(e, -1),
+            foundation_modulus=(k, 1),
+        )
+    )
 
 
 def pbar(
@@ -120,9 +135,17 @@ def pbar(
     >>> pbar(0.35, 0.01, 1.0e8, 2.0e5)
     0.07
     """
-    a, h, e = _band(radius=radius, thickness=thickness, modulus=modulus)
-    p = as_float_array("pressure", pressure)
-    return scalar_or_array(p * a / (e * h))
+    a, h, e, p = _band(radius=radius, thickness=thickness, modulus=modulus, pressure=pressure)
+    return scalar_or_array(
+        product_of_powers(
+            "pbar = p a/(E h)",
+            1.0,
+            radius=(a, 1),
+            thickness=(h, -1),
+            modulus=(e, -1),
+            pressure=(p, 1),
+        )
+    )
 
 
 def foundation_ratio(
@@ -154,7 +177,16 @@ def foundation_ratio(
     a, h, e, k = _band(
         radius=radius, thickness=thickness, modulus=modulus, foundation_modulus=foundation_modulus
     )
-    return scalar_or_array(12.0 * (k / e) * (a / h) ** 3)
+    return scalar_or_array(
+        product_of_powers(
+            "K = 12 (k/E)(a/h)^3",
+            12.0,
+            radius=(a, 3),
+            thickness=(h, -3),
+            modulus=(e, -1),
+            foundation_modulus=(k, 1),
+        )
+    )
 
 
 def time_scale(radius: ArrayLike, modulus: ArrayLike, density: ArrayLike) -> float | FloatArray:
@@ -179,10 +211,12 @@ def time_scale(radius: ArrayLike, modulus: ArrayLike, density: ArrayLike) -> flo
     >>> round(time_scale(0.35, 1.0e8, 1000.0), 12)
     0.001106797181
     """
-    a = check_positive("radius", radius)
-    e = check_positive("modulus", modulus)
-    rho = check_positive("density", density)
-    return scalar_or_array(a * np.sqrt(rho / e))
+    a, e, rho = _band(radius=radius, modulus=modulus, density=density)
+    return scalar_or_array(
+        product_of_powers(
+            "a sqrt(rho/E)", 1.0, radius=(a, 1), modulus=(e, -0.5), density=(rho, 0.5)
+        )
+    )
 
 
 def load_scale(
@@ -241,32 +275,114 @@ def load_scale(
     if width is None:
         given = "thickness/modulus" if by_band else "foundation_modulus"
         raise ParameterError("width", None, f"given with {given} (forces need the band width)")
-    a = float(check_positive("radius", radius))
-    b = float(check_positive("width", width))
+    a = check_scalar_positive("radius", radius)
+    b = check_scalar_positive("width", width)
     if by_band:
         if thickness is None:
             raise ParameterError("thickness", None, "given with modulus (or foundation_modulus)")
         if modulus is None:
             raise ParameterError("modulus", None, "given with thickness (or foundation_modulus)")
-        h, e = _band(thickness=thickness, modulus=modulus)  # the radius is checked above
-        check_thin(np.asarray(a), h)
-        return b * float(e) * float(h) ** 3 / (12.0 * a**2)
+        h = check_scalar_positive("thickness", thickness)
+        e = check_scalar_positive("modulus", modulus)
+        check_thin(np.asarray(a), np.asarray(h))
+        return float(
+            product_of_powers(
+                "the load scale b E h^3/(12 a^2)",
+                1.0 / 12.0,
+                radius=(a, -2),
+                width=(b, 1),
+                thickness=(h, 3),
+                modulus=(e, 1),
+            )
+        )
     if foundation_modulus is None:
         raise ParameterError(
             "thickness", None, "given with modulus, or foundation_modulus instead, for forces"
         )
     if K is None:
         raise ParameterError("K", None, "given with foundation_modulus")
-    k = float(check_positive("foundation_modulus", foundation_modulus))
-    return b * k * a / float(check_positive("K", K))
+    k = check_scalar_positive("foundation_modulus", foundation_modulus)
+    return float(
+        product_of_powers(
+            "the load scale b k a/K",
+            1.0,
+            radius=(a, 1),
+            width=(b, 1),
+            foundation_modulus=(k, 1),
+            K=(check_scalar_positive("K", K), -1),
+        )
+    )
+
+
+def product_of_powers(what: str, constant: float, **factors: tuple[ArrayLike, float]) -> FloatArray:
+    """``constant * prod(x**p)`` over ``name=(x, p)``, without overflow in between.
+
+    Each ``x = m 2^e`` (:func:`numpy.frexp`, ``0.5 <= |m| < 1``) contributes ``m^p`` to a
+    mantissa of modest size and ``e p`` to a binary exponent, applied once at the end
+    (:func:`numpy.ldexp`): a result that is a float is found whatever its factors, and one that
+    is not is refused rather than returned as ``inf`` or ``0``.
+
+    Parameters
+    ----------
+    what : str
+        The result, for the error message (``"kbar = k a/(E h)"``).
+    constant : float
+        Positive constant factor [-].
+    **factors : tuple of (array_like, float)
+        By parameter name: the checked, broadcast value ``x`` (nonzero where ``p < 0``, and
+        positive where ``p`` is not an integer), in its unit, and the power ``p``, an integer or
+        half an odd integer.
+
+    Returns
+    -------
+    ndarray
+        The product, in the unit of the product of the factors.
+
+    Raises
+    ------
+    ParameterError
+        If the product overflows, or underflows below the smallest normal float while no
+        factor is zero; names every factor and its value.
+
+    Examples
+    --------
+    >>> float(product_of_powers("x y^2", 1.0, x=(1e300, 1), y=(1e-200, 2)))
+    1e-100
+    """
+    top, bottom = np.asarray(constant, dtype=float), np.asarray(1.0)
+    exponent = np.asarray(0, dtype=np.int64)
+    for x, power in factors.values():
+        m, e = np.frexp(np.asarray(x, dtype=float))
+        scaled = e * power  # an integer or half of one
+        whole = np.floor(scaled)
+        exponent = exponent + whole.astype(np.int64)
+        if power > 0:
+            top = top * m**power * np.exp2(scaled - whole)
+        else:
+            bottom = bottom * m**-power * np.exp2(whole - scaled)
+    mantissa = top / bottom  # numerator over denominator, as the formulas are written
+    with np.errstate(over="ignore", under="ignore"):
+        result = np.ldexp(mantissa, exponent)
+    lost = (mantissa != 0.0) & (np.abs(result) < np.finfo(float).tiny)
+    inputs = {name: x for name, (x, _) in factors.items()}
+    return check_representable(what, result, inputs, underflow=lost)
+
+
+#: Parameters of :func:`_band` that may have either sign (the others must be positive).
+_SIGNED = ("pressure",)
 
 
 def _band(**named: ArrayLike) -> tuple[FloatArray, ...]:
-    """Check each ``name=value`` as positive, in order, the radius and thickness also as thin."""
-    values = {name: check_positive(name, value) for name, value in named.items()}
-    if "radius" in values and "thickness" in values:
-        check_thin(values["radius"], values["thickness"])
-    return tuple(values.values())
+    """Check each ``name=value`` (positive, or finite if signed) and broadcast them together,
+    naming one whose shape does not fit; the radius and thickness also as thin."""
+    values = {
+        name: (as_float_array if name in _SIGNED else check_positive)(name, value)
+        for name, value in named.items()
+    }
+    arrays = dict(zip(values, broadcast_checked(**values), strict=True))
+    if "radius" in arrays and "thickness" in arrays:
+        check_thin(arrays["radius"], arrays["thickness"])
+    return tuple(arrays.values())
 
 
 def check_thin(a: FloatArray, h: FloatArray) -> None:

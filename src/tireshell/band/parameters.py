@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..common.checks import check_nonnegative, check_positive
+from ..common.checks import check_nonnegative, check_scalar_positive, check_single
 from ..common.errors import ParameterError
 from .groups import (
     alpha_squared,
@@ -24,6 +24,7 @@ from .groups import (
     kbar,
     load_scale,
     pbar,
+    product_of_powers,
     time_scale,
 )
 from .operator import BandOperator
@@ -91,12 +92,13 @@ class BandParameters:
         for name in ("radius", "width", "thickness", "modulus", "foundation_modulus", "density"):
             value = getattr(self, name)
             if value is not None:
-                object.__setattr__(self, name, float(check_positive(name, value)))
-        object.__setattr__(self, "damping", float(check_nonnegative("damping", self.damping)))
+                object.__setattr__(self, name, check_scalar_positive(name, value))
+        damping = check_single("damping", self.damping, check_nonnegative("damping", self.damping))
+        object.__setattr__(self, "damping", damping)
         if self.radius is not None and self.thickness is not None:
             check_thin(np.asarray(self.radius), np.asarray(self.thickness))
         if self.K_given is not None:
-            object.__setattr__(self, "K_given", float(check_positive("K", self.K_given)))
+            object.__setattr__(self, "K_given", check_scalar_positive("K", self.K_given))
             if self.foundation_modulus is not None:
                 raise ParameterError(
                     "K", self.K_given, "given alone or derived from foundation_modulus, not both"
@@ -110,6 +112,7 @@ class BandParameters:
                         "given (radius, thickness, modulus and foundation_modulus are needed, "
                         "or make the parameters from K alone with BandParameters.from_K)",
                     )
+            _ = self.K  # refuse a band whose K is not a float
 
     @classmethod
     def from_K(cls, K: float, **dimensions: float) -> BandParameters:
@@ -175,7 +178,15 @@ class BandParameters:
         if self.foundation_modulus is not None:
             return self.foundation_modulus
         e, a, h = self._need("modulus", "radius", "thickness")
-        return self.K * e * h**3 / (12.0 * a**3)
+        k = product_of_powers(
+            "k = K E h^3/(12 a^3)",
+            1.0 / 12.0,
+            K=(self.K, 1),
+            modulus=(e, 1),
+            thickness=(h, 3),
+            radius=(a, -3),
+        )
+        return float(k)
 
     @property
     def time_scale(self) -> float:
@@ -192,7 +203,15 @@ class BandParameters:
         ``c / (h sqrt(E rho))``, which is what this returns.
         """
         h, e, rho = self._need("thickness", "modulus", "density")
-        return self.damping / (h * np.sqrt(e * rho))
+        ratio = product_of_powers(
+            "c/(h sqrt(E rho))",
+            1.0,
+            damping=(self.damping, 1),
+            thickness=(h, -1),
+            modulus=(e, -0.5),
+            density=(rho, -0.5),
+        )
+        return float(ratio)
 
     @property
     def load_scale(self) -> float:

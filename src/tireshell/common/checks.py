@@ -8,7 +8,7 @@ forms), so that a function checks and converts its inputs in one line.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from typing import Any
 
 import numpy as np
@@ -24,7 +24,9 @@ __all__ = [
     "check_nonnegative",
     "check_positive",
     "check_range",
+    "check_representable",
     "check_scalar_positive",
+    "check_single",
     "reject_first",
     "scalar_or_array",
 ]
@@ -221,10 +223,89 @@ def check_scalar_positive(name: str, value: float) -> float:
     ParameterError
         If ``value`` is not a single finite number, or is <= 0.
     """
-    arr = check_positive(name, value)
+    return check_single(name, value, check_positive(name, value))
+
+
+def check_single(
+    name: str, value: object, arr: NDArray[np.float64], valid: str = "a single number, not an array"
+) -> float:
+    """The checked ``arr`` as a Python float, refusing an array (of any shape, even empty).
+
+    Parameters
+    ----------
+    name : str
+        Parameter name, used in the error message.
+    value : object
+        The value as given (for the message).
+    arr : ndarray
+        ``value`` as a checked float array, any unit.
+    valid : str, optional
+        What the value must be, for the message.
+
+    Returns
+    -------
+    float
+        ``arr`` as a Python float (same unit as ``value``).
+
+    Raises
+    ------
+    ParameterError
+        If ``arr`` is not 0-dimensional.
+    """
     if arr.ndim != 0:
-        raise ParameterError(name, value, "a single number, not an array")
+        raise ParameterError(name, value, valid)
     return float(arr)
+
+
+def check_representable(
+    what: str,
+    result: NDArray[np.float64],
+    inputs: Mapping[str, ArrayLike],
+    underflow: NDArray[np.bool_] | None = None,
+) -> NDArray[np.float64]:
+    """Refuse a result of finite inputs that overflowed (or, where flagged, underflowed).
+
+    Parameters
+    ----------
+    what : str
+        The result, for the message (``"K = 12 (k/E)(a/h)^3"``).
+    result : ndarray
+        The computed result, any unit.
+    inputs : mapping
+        The inputs by parameter name, each broadcastable to ``result`` (any unit each); the
+        error names them all and their values at the first bad element.
+    underflow : ndarray of bool, optional
+        Which elements lost their value to underflow (the caller knows the exact result is
+        not 0); none by default.
+
+    Returns
+    -------
+    ndarray
+        ``result`` itself.
+
+    Raises
+    ------
+    ParameterError
+        If an element of ``result`` is not finite or is flagged in ``underflow``.
+    """
+    over = ~np.isfinite(result)
+    bad = over if underflow is None else over | underflow
+    if np.any(bad):
+        i = int(np.flatnonzero(bad.ravel())[0])
+        values = ", ".join(
+            f"{float(np.broadcast_to(v, result.shape).ravel()[i]):g}" for v in inputs.values()
+        )
+        fin = np.finfo(float)
+        how = (
+            f"overflows (> {fin.max:.3g})" if over.ravel()[i] else f"underflows (< {fin.tiny:.3g})"
+        )
+        raise ParameterError(
+            ", ".join(inputs),
+            values,
+            f"such that {what} is a float: it {how}",
+            "" if result.ndim == 0 else f"element {i}",
+        )
+    return result
 
 
 def check_deflection(name: str, deflection: ArrayLike, radius: ArrayLike) -> NDArray[np.float64]:
@@ -247,13 +328,11 @@ def check_deflection(name: str, deflection: ArrayLike, radius: ArrayLike) -> NDA
     Raises
     ------
     ParameterError
-        If ``deflection`` is not finite, is negative, or is not below ``radius``.
+        If ``deflection`` is not finite, is negative, is not below ``radius`` or has a shape
+        that does not broadcast with it.
     """
     h = check_nonnegative(name, deflection)
-    a = np.broadcast_to(
-        np.asarray(radius, dtype=float), np.broadcast_shapes(h.shape, np.shape(radius))
-    )
-    wide = np.broadcast_to(h, a.shape)
+    a, wide = broadcast_checked(radius=radius, **{name: h})
     reject_first(name, wide, wide >= a, lambda i: f"in [0, radius) = [0, {float(a.ravel()[i]):g})")
     return h
 

@@ -31,10 +31,11 @@ from ..common.checks import (
 )
 from ..common.errors import ParameterError
 from ..report.calibration import KFit, check_identified
-from ..report.criterion import K_MAX, check_K
+from ..report.criterion import K_MAX
+from .limits import check_contact_K
 from .loaddeflection import load_deflection
 from .solve import solve_contact
-from .surfaces import Surface
+from .surfaces import Surface, check_surface
 
 __all__ = [
     "ExactKFit",
@@ -74,7 +75,7 @@ def exact_patch_length(
     >>> round(exact_patch_length(0.3665, 0.0254, 336.0) / 0.0254, 2)
     1.5
     """
-    return solve_contact(radius, deflection, K, surface).patch_length
+    return solve_contact(radius, deflection, K, check_surface(surface)).patch_length
 
 
 def calibrate_K_exact(
@@ -109,9 +110,10 @@ def calibrate_K_exact(
     a = check_scalar_positive("radius", radius)
     h = float(check_deflection("deflection", check_scalar_positive("deflection", deflection), a))
     length = check_scalar_positive("patch_length", patch_length)
+    road = check_surface(surface)
 
     def mismatch(log_k: float) -> float:
-        return exact_patch_length(a, h, float(np.exp(log_k)), surface) - length
+        return exact_patch_length(a, h, float(np.exp(log_k)), road) - length
 
     lo, hi = np.log(1e-2), np.log(K_MAX)
     low, high = mismatch(lo), mismatch(hi)
@@ -166,9 +168,10 @@ def fit_K_exact(
     length = np.atleast_1d(check_nonnegative("patch_lengths", patch_lengths))
     _check_pairs(h, length, "patch_lengths")
     reject_first("deflections", h, h == 0, "> 0 (no deflection, no footprint: nothing on K)")
+    road = check_surface(surface)
 
     def model(log_k: float) -> FloatArray:
-        return np.array([exact_patch_length(a, x, float(np.exp(log_k)), surface) for x in h])
+        return np.array([exact_patch_length(a, x, float(np.exp(log_k)), road) for x in h])
 
     # start from the median single-pair calibration: a fixed start can sit where every pair is
     # a point contact, with zero patch length and no gradient
@@ -177,7 +180,7 @@ def fit_K_exact(
         if y == 0.0:
             continue  # a point contact: explained by every K small enough
         try:
-            singles.append(np.log(calibrate_K_exact(a, float(x), float(y), surface)))
+            singles.append(np.log(calibrate_K_exact(a, float(x), float(y), road)))
         except ParameterError as exc:  # no K in the range gives that exact patch
             raise ParameterError("patch_lengths", float(y), exc.valid, f"element {i}") from None
     if not singles:
@@ -317,13 +320,14 @@ def fit_load_scale(
     w = np.atleast_1d(check_nonnegative("loads", loads))
     _check_pairs(h, w, "loads")
     _check_loads(h, w)
+    road = check_surface(surface)
     unique, back = np.unique(h, return_inverse=True)  # measurements may repeat or be unsorted
 
     def shape(k: float) -> FloatArray:
-        return load_deflection(a, unique, k, surface).load_parameter[back]
+        return load_deflection(a, unique, k, road).load_parameter[back]
 
     if K is not None:
-        k = float(check_K(K))
+        k = check_contact_K(K)
         f = shape(k)
         s, s_err, rms = _linear_scale(f, w)
         return LoadScaleFit(s, s_err, k, 0.0, rms)
@@ -340,7 +344,7 @@ def fit_load_scale(
 
     log_k, _, _ = _scalar_least_squares(residual, w, start=np.log(300.0), dof_extra=1)
     k = float(np.exp(log_k))
-    curve = load_deflection(a, unique, k, surface)
+    curve = load_deflection(a, unique, k, road)
     if all(x == "point" for x in curve.regime):
         # F = (H/a)/G(0; K) is then linear in H: only S/G(0) can be found, not S and K
         raise ParameterError(

@@ -25,6 +25,15 @@ References
 
 from .base import Surface, check_setting, surface_point
 from .obstacles import Cleat, Profile
-from .smooth import Drum, FlatRoad
+from .smooth import Drum, FlatRoad, check_surface
 
-__all__ = ["Cleat", "Drum", "FlatRoad", "Profile", "Surface", "check_setting", "surface_point"]
+__all__ = [
+    "Cleat",
+    "Drum",
+    "FlatRoad",
+    "Profile",
+    "Surface",
+    "check_setting",
+    "check_surface",
+    "surface_point",
+]

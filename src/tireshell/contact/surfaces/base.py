@@ -19,12 +19,18 @@ from abc import ABC, abstractmethod
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ...common.checks import as_float_array, check_deflection, check_scalar_positive
+from ...common.checks import as_float_array, check_deflection, check_scalar_positive, check_single
 from ...common.errors import ParameterError
 
-__all__ = ["Surface", "check_setting", "surface_point"]
+__all__ = ["LENGTH_MAX", "Surface", "check_setting", "surface_point"]
 
 FloatArray = NDArray[np.float64]
+
+#: Largest length [m] describing a surface (a drum radius, a profile coordinate).  Beyond it a
+#: drum's gap differs from the flat road's by about ``x^2/(2 R a)``, below 1e-12 for any band of
+#: radius up to a metre or so (use :class:`~tireshell.contact.surfaces.FlatRoad`); the closed
+#: forms and the ray-segment intersections multiply lengths, which overflow beyond about 1e154 m.
+LENGTH_MAX = 1.0e12
 
 
 def check_setting(radius: float, deflection: float) -> tuple[float, float]:
@@ -47,8 +53,9 @@ def check_setting(radius: float, deflection: float) -> tuple[float, float]:
     ParameterError
         If ``radius`` is not a single positive number or ``deflection`` is out of range.
     """
-    a = float(check_scalar_positive("radius", radius))
-    return a, float(check_deflection("deflection", deflection, a))
+    a = check_scalar_positive("radius", radius)
+    h = check_deflection("deflection", deflection, a)
+    return a, check_single("deflection", deflection, h, f"a single number in [0, {a:g})")
 
 
 class Surface(ABC):

@@ -18,15 +18,18 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ...common.checks import as_float_array, check_positive
+from ...common.checks import as_float_array, check_scalar_positive, check_single
 from ...common.errors import ParameterError
-from .base import Surface
+from .base import LENGTH_MAX, Surface
 from .rays import ray_polyline_hits
 from .smooth import FlatRoad
 
-__all__ = ["Cleat", "Profile"]
+__all__ = ["CLEAT_SHAPES", "Cleat", "Profile"]
 
 FloatArray = NDArray[np.float64]
+
+#: The cross-sections of a :class:`Cleat`: vertical walls and a flat top, or a circular segment.
+CLEAT_SHAPES = ("rect", "round")
 
 
 @dataclass(frozen=True)
@@ -50,11 +53,14 @@ class Cleat(Surface):
     shape: str = "rect"
 
     def __post_init__(self) -> None:
-        check_positive("cleat_height", self.height)
-        check_positive("cleat_width", self.width)
-        as_float_array("cleat_position", self.position)
-        if self.shape not in ("rect", "round"):
-            raise ParameterError("cleat_shape", self.shape, "'rect' or 'round'")
+        if not (isinstance(self.shape, str) and self.shape in CLEAT_SHAPES):
+            raise ParameterError("cleat_shape", self.shape, " or ".join(map(repr, CLEAT_SHAPES)))
+        object.__setattr__(self, "height", check_scalar_positive("cleat_height", self.height))
+        object.__setattr__(self, "width", check_scalar_positive("cleat_width", self.width))
+        position = as_float_array("cleat_position", self.position)
+        object.__setattr__(
+            self, "position", check_single("cleat_position", self.position, position)
+        )
 
     def validate(self, radius: float, deflection: float) -> None:
         """Raise :class:`ParameterError` when the cleat does not fit the tire.
@@ -200,6 +206,11 @@ class Profile(Surface):
                 f"{xs.size} x and {es.size} elevation values",
                 "two 1-D arrays of the same length, at least 2 points",
             )
+        for name, values in (("profile x", xs), ("profile elevation", es)):
+            far = np.flatnonzero(np.abs(values) > LENGTH_MAX)
+            if far.size:
+                valid = f"in [-{LENGTH_MAX:g}, {LENGTH_MAX:g}] m"
+                raise ParameterError(name, float(values[far[0]]), valid, f"point {far[0] + 1}")
         bad = np.flatnonzero(np.diff(xs) <= 0.0)
         if bad.size:
             raise ParameterError(
@@ -240,7 +251,7 @@ class Profile(Surface):
         # the undeformed circle dips below the highest point for |x| < sqrt(a^2 - depth^2); the
         # band bulges a little beyond, hence the 10 % margin
         depth = radius - deflection - top
-        need = min(1.1 * math.sqrt(max(radius**2 - depth**2, 0.0)), radius)
+        need = min(1.1 * math.sqrt(max((radius - depth) * (radius + depth), 0.0)), radius)
         if self.x[0] > -need or self.x[-1] < need:
             raise ParameterError(
                 "profile x range",

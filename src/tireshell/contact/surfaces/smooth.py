@@ -18,12 +18,12 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ...band.geometry import shape_derivatives
-from ...common.checks import as_float_array, check_positive
+from ...common.checks import as_float_array, check_scalar_positive
 from ...common.errors import ParameterError
-from .base import Surface
+from .base import LENGTH_MAX, Surface
 from .jets import jet_cos_sin, jet_div, jet_mul, jet_sqrt, jet_to_derivatives
 
-__all__ = ["Drum", "FlatRoad"]
+__all__ = ["Drum", "FlatRoad", "check_surface"]
 
 FloatArray = NDArray[np.float64]
 
@@ -120,7 +120,12 @@ class Drum(Surface):
     symmetric_smooth = True
 
     def __post_init__(self) -> None:
-        check_positive("drum_radius", self.radius)
+        radius = check_scalar_positive("drum_radius", self.radius)
+        if radius > LENGTH_MAX:
+            raise ParameterError(
+                "drum_radius", radius, f"<= {LENGTH_MAX:g} m (use the flat road beyond)"
+            )
+        object.__setattr__(self, "radius", radius)
 
     def elevation(self, x: ArrayLike) -> FloatArray:
         """Height of the drum surface relative to its top, ``sqrt(R^2 - x^2) - R`` [m].
@@ -211,3 +216,35 @@ class Drum(Surface):
         jet = -s / radius
         jet[0] += 1.0
         return jet_to_derivatives(jet)
+
+
+def check_surface(surface: object, name: str = "surface") -> Surface:
+    """The surface under the tire, checked: ``None`` means the level road.
+
+    Parameters
+    ----------
+    surface : Surface or None
+        The surface, or None for :class:`FlatRoad`.
+    name : str, optional
+        Parameter name, used in the error message.
+
+    Returns
+    -------
+    Surface
+        ``surface`` itself, or a new ``FlatRoad()`` for None.
+
+    Raises
+    ------
+    ParameterError
+        If ``surface`` is neither None nor a :class:`Surface`.
+
+    Examples
+    --------
+    >>> check_surface(None)
+    FlatRoad()
+    """
+    if surface is None:
+        return FlatRoad()
+    if not isinstance(surface, Surface):
+        raise ParameterError(name, surface, "a Surface (FlatRoad, Drum, Cleat or Profile) or None")
+    return surface
