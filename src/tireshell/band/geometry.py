@@ -266,7 +266,8 @@ def footprint_coordinate(
         theta0=check_theta0(theta0),
         theta=check_theta(theta),
     )
-    x = a * np.cos(t0) * np.tan(t)
+    with np.errstate(over="ignore"):  # refused just below
+        x = a * np.cos(t0) * np.tan(t)
     inputs = {"radius": a, "theta0": t0, "theta": t}
     return scalar_or_array(check_representable("x = a cos(theta0) tan(theta)", x, inputs))
 
@@ -296,6 +297,7 @@ def geometric_length(radius: ArrayLike, deflection: ArrayLike) -> float | FloatA
     a = check_positive("radius", radius)
     h = check_deflection("deflection", deflection, a)
     a, h = broadcast_checked(radius=a, deflection=h)
-    length = 2.0 * np.sqrt(2.0 * h) * np.sqrt(a - 0.5 * h)  # no overflow before the result's
+    with np.errstate(over="ignore"):  # only where the result itself does, refused just below
+        length = 2.0 * np.sqrt(2.0 * h) * np.sqrt(a - 0.5 * h)
     inputs = {"radius": a, "deflection": h}
     return scalar_or_array(check_representable("2 sqrt(H (2a - H))", length, inputs))
