@@ -43,7 +43,7 @@ from .limits import MAX_INCIDENCE, check_contact_deflection, check_contact_K, ch
 from .problem import ContactProblem
 from .semianalytic import solve_semianalytic
 from .solution import ContactSolution, ContactSolverError, LineLoad
-from .surfaces import Drum, FlatRoad, Surface, check_setting
+from .surfaces import Drum, Surface, check_setting, check_surface
 
 __all__ = [
     "METHODS",
@@ -95,9 +95,7 @@ def contact_problem(
     a, h = check_setting(radius, deflection)
     check_contact_deflection("deflection", h, a)
     k = check_contact_K(K)
-    road = FlatRoad() if surface is None else surface
-    if not isinstance(road, Surface):
-        raise ParameterError("surface", road, "a Surface (FlatRoad, Drum, Cleat or Profile)")
+    road = check_surface(surface)
     road.validate(a, h)
     return ContactProblem(road, a, h, BandOperator(k))
 
