@@ -407,3 +407,31 @@ def test_an_empty_file_name_is_named_by_its_option(capsys, option):
     if option == "--profile":
         argv = [*CONTACT, "--profile="]
     refused(capsys, argv, f"{option} = ''")
+
+
+# ------------------------------------------------------------- found by the 10,000-case fuzz
+
+
+@pytest.mark.parametrize(
+    ("argv", "names"),
+    [
+        (["contact", "--radius", "1.7976931348623157e308", "--deflection", "10mm", "--K", "8.64"],
+         ["--radius", "1e+12"]),
+        ([*CONTACT, "--drum-radius=1e-300"], ["--drum-radius", "1e-06"]),
+        (["contact", "--radius", "254mm", "--deflection", "0.04", "--K", "336", "--width", "0.15",
+          "--thickness=5e-324", "--modulus=10MPa"], ["--thickness", "underflows"]),
+        (["calibrate-load", "--radius=13in", "--data=examples/loads.csv", "--width=5e-324"],
+         ["--width", "overflows"]),
+        (["figures", "--out", "N" * 300], ["--out", "too long"]),
+        (["reproduce", "--out", "N" * 300], ["--out", "too long"]),
+    ],
+)  # fmt: skip
+def test_extreme_values_found_by_fuzzing_are_refused(capsys, monkeypatch, tmp_path, argv, names):
+    import shutil
+    from pathlib import Path
+
+    shutil.copytree(Path(__file__).resolve().parents[1] / "examples", tmp_path / "examples")
+    monkeypatch.chdir(tmp_path)
+    before = _listing(tmp_path)
+    refused(capsys, argv, *names)
+    assert _listing(tmp_path) == before

@@ -424,6 +424,10 @@ def as_option(
     """
     if exc.name.startswith("-"):
         return exc
+    parts = [p.replace(" ", "_") for p in exc.name.split(", ")]
+    if len(parts) > 1 and any(p in options for p in parts):
+        # a result of several parameters (a load scale that underflows): name them all
+        return exc.renamed(", ".join(options.get(p, p) for p in parts))
     name = exc.name.split(" ", 1)[0]
     if name in aliases:
         return exc.renamed(aliases[name] + exc.name[len(name) :])
@@ -515,9 +519,10 @@ def in_user_units(
     unit = _SI_UNITS.get(_option_kind(exc.name))
     if unit is None:  # a number: show it as typed
         return ParameterError(exc.name, _Shown(text), exc.valid, exc.where)
-    bare = text.strip() == repr(parsed) or text.strip() == f"{parsed:g}"
+    bare = not any(c.isalpha() for c in text.lower().replace("e", ""))  # a number: SI already
     shown = _Shown(text if bare else f"{text} ({parsed:.6g} {unit})")
-    valid = f"{exc.valid} [{unit}]" if any(c.isdigit() for c in exc.valid) else exc.valid
+    numeric = any(c.isdigit() for c in exc.valid) and f" {unit}" not in exc.valid
+    valid = f"{exc.valid} [{unit}]" if numeric else exc.valid
     return ParameterError(exc.name, shown, valid, exc.where)
 
 

@@ -22,6 +22,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy import optimize
 
+from ..band.groups import product_of_powers
 from ..common.checks import (
     check_deflection,
     check_nonnegative,
@@ -255,8 +256,17 @@ class LoadScaleFit:
         float
             ``E h^3 = 12 a^2 S / b`` [N m] (Young's modulus [Pa] times thickness cubed [m^3]).
         """
+        a = float(check_positive("radius", radius))
         b = float(check_positive("width", width))
-        return 12.0 * float(check_positive("radius", radius)) ** 2 * self.load_scale / b
+        return float(
+            product_of_powers(
+                "E h^3 = 12 a^2 S / b",
+                12.0,
+                radius=(a, 2.0),
+                load_scale=(self.load_scale, 1.0),
+                width=(b, -1.0),
+            )
+        )
 
     def foundation_modulus(self, radius: float, width: float) -> float:
         """``k = K E h^3/(12 a^3)`` [Pa] implied (Eq. 17).
@@ -273,8 +283,17 @@ class LoadScaleFit:
         float
             Foundation modulus ``k = K S/(a b)`` [Pa] (pressure per unit ``zeta = w/a``).
         """
+        a = float(check_positive("radius", radius))
         b = float(check_positive("width", width))
-        return self.K * self.load_scale / (float(check_positive("radius", radius)) * b)
+        return float(
+            product_of_powers(
+                "k = K S/(a b)",
+                self.K,
+                load_scale=(self.load_scale, 1.0),
+                radius=(a, -1.0),
+                width=(b, -1.0),
+            )
+        )
 
 
 def fit_load_scale(

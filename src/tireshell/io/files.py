@@ -118,10 +118,10 @@ def make_folder(folder: Path, name: str = "output folder") -> Path:
     ParameterError
         If ``folder`` is a file or cannot be created.
     """
-    missing = [p for p in (folder, *folder.parents) if not p.exists()]
-    if folder.exists() and not folder.is_dir():
-        raise ParameterError(name, str(folder), "a folder (this is a file)")
     try:
+        missing = [p for p in (folder, *folder.parents) if not p.exists()]
+        if folder.exists() and not folder.is_dir():
+            raise ParameterError(name, str(folder), "a folder (this is a file)")
         folder.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
         raise ParameterError(

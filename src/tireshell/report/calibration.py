@@ -140,7 +140,7 @@ def calibrate_K(
     )
     r = h / a
     c0 = 1.0 - r
-    v = _sec_minus_one(length / (2.0 * a * c0))
+    v = _sec_minus_one(0.5 * (length / a) / c0)  # (not 2 a: it overflows near the largest a)
     constant, m = _at_zero()
     dconstant, dm = _K_part()
     numerator = c0 * horner(m, v) - constant
@@ -448,7 +448,9 @@ def radius_for_K(deflection: float, K: float, patch_length: float) -> float:
         try:
             return float(calibrate_K(a, h, length))
         except ParameterError:
-            return np.inf  # only next to a_chord, where K exceeds K_MAX
+            # only next to a_chord, where K exceeds K_MAX: a finite stand-in above every
+            # valid K keeps the bounded search's arithmetic finite (inf - inf is NaN)
+            return 10.0 * K_MAX
 
     found = optimize.minimize_scalar(
         lambda log_a: k_of(float(np.exp(log_a))),

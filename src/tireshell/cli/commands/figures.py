@@ -54,9 +54,7 @@ def write_figures(out: str) -> list[Path]:
         raise ParameterError("figures", "unavailable", f"matplotlib installed ({exc})") from None
     if not out.strip():
         raise ParameterError("--out", out, "a folder name")
-    folder = Path(out)
-    if folder.exists() and not folder.is_dir():
-        raise ParameterError("--out", out, "a folder (this is a file)")
+    folder = Path(out)  # made, or refused naming --out, by write_report_figures
     with progress_bar("figures") as update:
         return write_report_figures(folder, name="--out", progress=update)
 

@@ -22,7 +22,7 @@ from numpy.typing import ArrayLike, NDArray
 from ...common.checks import as_float_array, check_deflection, check_scalar_positive, check_single
 from ...common.errors import ParameterError
 
-__all__ = ["LENGTH_MAX", "Surface", "check_setting", "surface_point"]
+__all__ = ["LENGTH_MAX", "LENGTH_MIN", "Surface", "check_setting", "surface_point"]
 
 FloatArray = NDArray[np.float64]
 
@@ -31,6 +31,9 @@ FloatArray = NDArray[np.float64]
 #: radius up to a metre or so (use :class:`~tireshell.contact.surfaces.FlatRoad`); the closed
 #: forms and the ray-segment intersections multiply lengths, which overflow beyond about 1e154 m.
 LENGTH_MAX = 1.0e12
+#: Least radius [m] of the band and of a drum: a micron.  Smaller is no tire or drum, and the
+#: geometry (axis of a plot, the drum's angular size ``R/d``) loses its digits.
+LENGTH_MIN = 1.0e-6
 
 
 def check_setting(radius: float, deflection: float) -> tuple[float, float]:
@@ -51,9 +54,12 @@ def check_setting(radius: float, deflection: float) -> tuple[float, float]:
     Raises
     ------
     ParameterError
-        If ``radius`` is not a single positive number or ``deflection`` is out of range.
+        If ``radius`` is not a single number in ``[LENGTH_MIN, LENGTH_MAX]`` or
+        ``deflection`` is out of range.
     """
     a = check_scalar_positive("radius", radius)
+    if not LENGTH_MIN <= a <= LENGTH_MAX:
+        raise ParameterError("radius", a, f"in [{LENGTH_MIN:g}, {LENGTH_MAX:g}] m")
     h = check_deflection("deflection", deflection, a)
     return a, check_single("deflection", deflection, h, f"a single number in [0, {a:g})")
 

@@ -20,7 +20,7 @@ from numpy.typing import ArrayLike, NDArray
 from ...band.geometry import shape_derivatives
 from ...common.checks import as_float_array, check_scalar_positive
 from ...common.errors import ParameterError
-from .base import LENGTH_MAX, Surface
+from .base import LENGTH_MAX, LENGTH_MIN, Surface
 from .jets import jet_cos_sin, jet_div, jet_mul, jet_sqrt, jet_to_derivatives
 
 __all__ = ["Drum", "FlatRoad", "check_surface"]
@@ -121,9 +121,11 @@ class Drum(Surface):
 
     def __post_init__(self) -> None:
         radius = check_scalar_positive("drum_radius", self.radius)
-        if radius > LENGTH_MAX:
+        if not LENGTH_MIN <= radius <= LENGTH_MAX:
             raise ParameterError(
-                "drum_radius", radius, f"<= {LENGTH_MAX:g} m (use the flat road beyond)"
+                "drum_radius",
+                radius,
+                f"in [{LENGTH_MIN:g}, {LENGTH_MAX:g}] m (use the flat road beyond)",
             )
         object.__setattr__(self, "radius", radius)
 
