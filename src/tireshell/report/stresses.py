@@ -69,7 +69,7 @@ def _finite(result: FloatArray, what: str, **inputs: FloatArray) -> float | Floa
 
 def _curvature(theta0: ArrayLike, theta: ArrayLike) -> FloatArray:
     """``zeta + zeta''`` on the shape (13) inside the patch, Eq. (19)."""
-    t, t0 = check_theta(theta), check_theta0(theta0)
+    t, t0 = broadcast_checked(theta=check_theta(theta), theta0=check_theta0(theta0))
     _check_in_patch(t, t0)
     jet = shape_derivatives(2.0 * np.sin(0.5 * t0) ** 2, t, 2)  # 1 - cos(theta0) = H/a
     return np.asarray(jet[0] + jet[2], dtype=float)
