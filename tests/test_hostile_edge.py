@@ -6,6 +6,7 @@ error with status 2 (or the right answer).
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
 from tireshell.cli import main
@@ -435,3 +436,32 @@ def test_extreme_values_found_by_fuzzing_are_refused(capsys, monkeypatch, tmp_pa
     before = _listing(tmp_path)
     refused(capsys, argv, *names)
     assert _listing(tmp_path) == before
+
+
+@pytest.mark.parametrize(
+    ("command", "rows", "limit"),
+    [
+        ("calibrate", 10_001, "10000"),
+        ("calibrate-exact", 501, "500"),
+        ("calibrate-load", 501, "500"),
+    ],
+)
+def test_fits_refuse_more_points_than_their_limit_up_front(capsys, tmp_path, command, rows, limit):
+    # a 64 MiB data file holds millions of rows: a fit of them would run for hours
+    import time
+
+    h = np.linspace(0.5, 1.5, rows)
+    path = tmp_path / "data.csv"
+    if command == "calibrate-load":
+        lines = [f"{x:.9f},{1000 * x:.9f}" for x in h]
+        path.write_text("deflection [in],load [lbf]\n" + "\n".join(lines) + "\n")
+        argv = ["calibrate-load", "--radius", "14.43in", "--data", str(path)]
+    else:
+        lines = [f"{x:.9f},{8 * x:.9f}" for x in h]
+        path.write_text("deflection [in],patch_length [in]\n" + "\n".join(lines) + "\n")
+        argv = ["calibrate", "--radius", "14.43in", "--data", str(path)]
+        if command == "calibrate-exact":
+            argv += ["--method", "exact"]
+    start = time.perf_counter()
+    refused(capsys, argv, "--data", limit)
+    assert time.perf_counter() - start < 20.0  # refused before the fit (generous)

@@ -39,6 +39,7 @@ from .solve import solve_contact
 from .surfaces import Surface, check_surface
 
 __all__ = [
+    "MAX_EXACT_FIT_POINTS",
     "ExactKFit",
     "LoadScaleFit",
     "calibrate_K_exact",
@@ -427,11 +428,18 @@ def _check_loads(h: FloatArray, w: FloatArray) -> None:
         )
 
 
+#: Most data points of a fit by exact contact: each point is a contact solve at every step of
+#: the fit (about 30 ms a point for K), so 500 points take some 15 s.
+MAX_EXACT_FIT_POINTS = 500
+
+
 def _check_pairs(h: FloatArray, y: FloatArray, name: str) -> None:
     if h.shape != y.shape or h.ndim != 1:
         raise ParameterError(name, f"shape {y.shape}", f"a 1-D array like deflections {h.shape}")
-    if h.size < 2:
-        raise ParameterError("deflections", f"{h.size} point(s)", "at least 2 points")
+    if not 2 <= h.size <= MAX_EXACT_FIT_POINTS:
+        raise ParameterError(
+            "deflections", f"{h.size} point(s)", f"from 2 to {MAX_EXACT_FIT_POINTS} points"
+        )
     if not np.all(np.isfinite(y)):
         raise ParameterError(name, "NaN or infinite", "finite")
 

@@ -48,6 +48,7 @@ from .criterion import K_MAX, check_K, report_patch_end
 from .quintic import flat_road_polynomial, taylor_at_one
 
 __all__ = [
+    "MAX_FIT_POINTS",
     "KFit",
     "calibrate_K",
     "check_identified",
@@ -220,6 +221,11 @@ def _length_and_slope(h: FloatArray, a: float, K: float) -> tuple[FloatArray, Fl
     return length, np.where(np.asarray(end.has_patch), dL_dv * dv_dK, 0.0)
 
 
+#: Most data points of an Eq. (16) fit of K: the fit evaluates the criterion at every point on
+#: each of its steps; 10,000 points take about 2 s.
+MAX_FIT_POINTS = 10_000
+
+
 def fit_K(radius: float, deflections: ArrayLike, patch_lengths: ArrayLike) -> KFit:
     """Least-squares ``K`` from measured (deflection, patch length) pairs, with standard error.
 
@@ -275,6 +281,8 @@ def fit_K(radius: float, deflections: ArrayLike, patch_lengths: ArrayLike) -> KF
             f"{h.size} point(s)",
             "at least 2 points for a fit with a standard error (use calibrate_K for one pair)",
         )
+    if h.size > MAX_FIT_POINTS:
+        raise ParameterError("deflections", f"{h.size} points", f"at most {MAX_FIT_POINTS}")
     reject_first("deflections", h, h == 0, "> 0 (no deflection, no footprint: nothing on K)")
     _each_explicable(a, h, length)
     if not np.any(length > 0.0):
