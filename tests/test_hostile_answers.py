@@ -253,7 +253,7 @@ def test_calibrate_load_hostile_data(tmp_path, capsys):
         "zero.csv": (head + "0.5,0\n1.0,0\n1.5,0\n", "line 2"),
         "negative.csv": (head + "0.5,300\n1.0,-700\n1.5,1200\n", "line 3"),
         "falling.csv": (head + "0.5,1200\n1.0,700\n1.5,300\n", "line 3"),
-        "one.csv": (head + "0.5,300\n", "2 points"),
+        "one.csv": (head + "0.5,300\n", "from 2 to 500 points"),
         "repeats.csv": (head + "0.5,300\n0.5,300\n0.5,300\n", "3 distinct"),
         "load_at_rest.csv": (head + "0,10\n0.5,300\n1.0,700\n", "line 2"),
     }
