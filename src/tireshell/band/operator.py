@@ -45,7 +45,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..common.checks import as_float_array, check_nonnegative
+from ..common.checks import as_float_array, broadcast_checked, check_nonnegative, reject_first
 from ..common.errors import ParameterError
 from .closed_forms import ClosedForms
 from .polynomials import (
@@ -58,7 +58,7 @@ from .polynomials import (
     polynomial_in,
 )
 
-__all__ = ["BandOperator", "periodic_convolve"]
+__all__ = ["BandOperator", "periodic_convolve", "stability_margin"]
 
 FloatArray = NDArray[np.float64]
 ComplexArray = NDArray[np.complex128]
@@ -89,17 +89,29 @@ class BandOperator(ClosedForms):
     """
 
     K: Coefficient
+    S: Coefficient = 0.0
 
     def __post_init__(self) -> None:
         k = check_nonnegative("K", self.K)
         object.__setattr__(self, "K", float(k) if k.ndim == 0 else k)
+        t = as_float_array("S", self.S)
+        reject_first("S", t, ~np.isfinite(t), "finite")
+        broadcast_checked(K=k, S=t)  # mismatched shapes are named, not NumPy's error
+        object.__setattr__(self, "S", float(t) if t.ndim == 0 else t)
+        _check_stable(self.K, self.S)
 
     # ------------------------------------------------------------------ the two polynomials
 
     @property
     def even(self) -> tuple[Coefficient, ...]:
-        """Coefficients of ``E(u)``, lowest power first; Eq. (12) gives ``K + u^2``."""
-        return (self.K, 0.0, 1.0)
+        """Coefficients of ``E(u)``, lowest power first: ``K + S u + u^2``.
+
+        Eq. (12) of the report has ``S = 0``; the band linearised about its inflated state
+        carries the hoop tension ``T = p_i b a`` and gains ``S u`` with the tension group
+        ``S = T a^2/(E I) = 12 p_i a^3/(E h^3)`` (a membrane prestress ``T`` adds
+        ``-T/a^2 (w'' + w)`` to the ring's radial equation, i.e. ``S (n^2 - 1)`` per mode).
+        """
+        return (self.K, self.S, 1.0)
 
     @property
     def odd(self) -> tuple[Coefficient, ...]:
@@ -445,3 +457,52 @@ def _read_only(array: NDArray[Any]) -> NDArray[Any]:
     """``array``, made read-only (it is cached and shared by every caller)."""
     array.flags.writeable = False
     return array
+
+
+def stability_margin(K: ArrayLike, S: ArrayLike) -> FloatArray:
+    """Least symbol ``(n^2 - 1)^2 + S (n^2 - 1) + K`` over the modes ``n = 0, 2, 3, ...``.
+
+    The rigid translation ``n = 1`` has the symbol ``K`` whatever ``S``; every other mode must
+    stay stiff: a margin ``<= 0`` is a band that buckles (an external pressure, ``S < 0``, buckles
+    mode ``n`` at ``S = -(u^2 + K)/u``: the free ring in ``n = 2`` at ``S = -3``, Levy's
+    ``3 E I/a^3``) or whose breathing mode ``n = 0`` has lost its stiffness (``S >= 1 + K``).
+
+    Parameters
+    ----------
+    K : array_like
+        Foundation ratio [-].
+    S : array_like
+        Tension group ``T a^2/(E I)`` [-].
+
+    Returns
+    -------
+    ndarray
+        The least symbol over ``n != 1`` [-].
+
+    Examples
+    --------
+    >>> float(stability_margin(0.0, -3.0))  # the free ring at its buckling pressure
+    0.0
+    >>> float(stability_margin(336.0, 0.0))  # n = 2: 9 + 336
+    337.0
+    """
+    k, t = np.broadcast_arrays(np.asarray(K, dtype=float), np.asarray(S, dtype=float))
+    # the quadratic in u is least at u = -S/2: the modes on either side of it, and n = 0, 2
+    n_star = np.sqrt(np.maximum(-0.5 * t + 1.0, 4.0))
+    candidates = [np.zeros_like(t), np.full_like(t, 2.0), np.floor(n_star), np.ceil(n_star)]
+    u = [n * n - 1.0 for n in candidates]
+    return np.min([v * v + t * v + k for v in u], axis=0)
+
+
+def _check_stable(K: Coefficient, S: Coefficient) -> None:
+    margin = stability_margin(K, S)
+    reject_first(
+        "S",
+        np.broadcast_to(np.asarray(S, dtype=float), margin.shape),
+        margin <= 0.0,
+        lambda i: (
+            "such that every mode but the rigid translation stays stiff: "
+            "(n^2-1)^2 + S (n^2-1) + K > 0 for n = 0, 2, 3, ... (a band past buckling, or "
+            "without breathing stiffness, has no static state)"
+        ),
+    )
