@@ -26,6 +26,8 @@ __all__ = [
     "add_surface_options",
     "as_option",
     "count",
+    "damping",
+    "density",
     "given_options",
     "in_user_units",
     "length",
@@ -33,6 +35,7 @@ __all__ = [
     "option_name",
     "pressure",
     "profile_errors",
+    "speed",
     "surface_from",
 ]
 
@@ -161,6 +164,57 @@ def number(name: str) -> Callable[[str], float]:
         ``argparse.ArgumentTypeError`` for bad text.
     """
     return _quantity("dimensionless", name)
+
+
+def density(name: str) -> Callable[[str], float]:
+    """Option type: a density (``1100kg/m**3``; bare numbers in kg/m^3).
+
+    Parameters
+    ----------
+    name : str
+        Option name (``"--density"``), used in the error message.
+
+    Returns
+    -------
+    callable
+        Converter from the option's text to the density [kg/m^3]; raises
+        ``argparse.ArgumentTypeError`` for bad text.
+    """
+    return _quantity("density", name)
+
+
+def speed(name: str) -> Callable[[str], float]:
+    """Option type: a speed (``40km/h``, ``11m/s``; bare numbers in m/s).
+
+    Parameters
+    ----------
+    name : str
+        Option name (``"--speed"``), used in the error message.
+
+    Returns
+    -------
+    callable
+        Converter from the option's text to the speed [m/s]; raises
+        ``argparse.ArgumentTypeError`` for bad text.
+    """
+    return _quantity("speed", name)
+
+
+def damping(name: str) -> Callable[[str], float]:
+    """Option type: a damping coefficient, pressure per unit rate (``2e3Pa*s``; bare: Pa s).
+
+    Parameters
+    ----------
+    name : str
+        Option name (``"--damping"``), used in the error message.
+
+    Returns
+    -------
+    callable
+        Converter from the option's text to the damping [Pa s]; raises
+        ``argparse.ArgumentTypeError`` for bad text.
+    """
+    return _quantity("damping", name)
 
 
 def count(name: str) -> Callable[[str], int]:
@@ -444,7 +498,15 @@ class _Shown(str):
 
 
 #: SI unit of the values of each option type, named in error messages.
-_SI_UNITS = {"length": "m", "pressure": "Pa", "force": "N", "stiffness": "N/m"}
+_SI_UNITS = {
+    "length": "m",
+    "pressure": "Pa",
+    "force": "N",
+    "stiffness": "N/m",
+    "density": "kg/m^3",
+    "speed": "m/s",
+    "damping": "Pa s",
+}
 
 
 def given_options(tokens: Sequence[str]) -> dict[str, str | None]:

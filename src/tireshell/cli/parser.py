@@ -10,6 +10,7 @@ from .commands import (
     contact,
     figures,
     load_deflection,
+    modes,
     patch,
     reproduce,
     stress,
@@ -26,6 +27,7 @@ COMMANDS: dict[str, ModuleType] = {
     "stress": stress,
     "contact": contact,
     "load-deflection": load_deflection,
+    "modes": modes,
     "figures": figures,
     "reproduce": reproduce,
 }

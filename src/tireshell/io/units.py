@@ -40,6 +40,9 @@ KINDS: dict[str, tuple[str, str]] = {
     "force": ("[length] * [mass] / [time] ** 2", "1200lbf, 5.3kN or 5300N"),
     "stiffness": ("[mass] / [time] ** 2", "1500lbf/in or 260kN/m"),
     "dimensionless": ("", "336, 0.06 or 6%"),
+    "density": ("[mass] / [length] ** 3", "1100kg/m**3 or 1.1g/cm**3"),
+    "speed": ("[length] / [time]", "40km/h, 25mph or 11m/s"),
+    "damping": ("[mass] / [length] / [time]", "2e3Pa*s or 2kPa*s"),
 }
 
 
