@@ -113,3 +113,32 @@ def test_bad_input_is_one_line_naming_the_option(capsys, extra, option):
     assert status(["modes", *BAND, *extra]) == 2
     err = capsys.readouterr().err.strip()
     assert option in err and "Traceback" not in err and len(err.splitlines()) == 1
+
+
+ROTATING = [
+    *BAND, "--foundation-modulus", "600kPa", "--tangential-foundation-modulus", "150kPa",
+    "--model", "rotating", "--max-order", "12",
+]  # fmt: skip
+
+
+def test_rotating_waves_and_the_standing_wave(capsys):
+    still = run_json(capsys, *ROTATING[:-4], "--model", "inextensible", "--max-order", "12")
+    full = run_json(capsys, *ROTATING, "--speed", "30m/s")
+    assert full["critical_speed_m_s"] is None and full["critical_order"] is None
+    # the rigid translation is not changed by the spin in the road frame
+    assert full["modes"][1]["forward_Hz"] == pytest.approx(still["modes"][1]["frequency_Hz"])
+    assert full["modes"][1]["backward_Hz"] == pytest.approx(still["modes"][1]["frequency_Hz"])
+    none = run_json(capsys, *ROTATING, "--speed", "30m/s", "--tension-fraction", "0")
+    v, n = none["critical_speed_m_s"], none["critical_order"]
+    assert n >= 2
+    # at the standing-wave speed the backward wave of that order stands still in the road frame
+    at = run_json(capsys, *ROTATING, "--speed", repr(v), "--tension-fraction", "0")
+    assert abs(at["modes"][n]["backward_Hz"]) < 1e-6 * at["modes"][n]["forward_Hz"]
+    assert all(m["backward_Hz"] > 0 for m in at["modes"][2:] if m["n"] != n)
+
+
+def test_rotating_needs_a_speed_and_a_fraction_in_range(capsys):
+    assert status(["modes", *ROTATING]) == 2
+    assert "--speed" in capsys.readouterr().err
+    assert status(["modes", *ROTATING, "--speed", "1", "--tension-fraction", "1.5"]) == 2
+    assert "--tension-fraction" in capsys.readouterr().err

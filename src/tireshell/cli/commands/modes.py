@@ -8,18 +8,34 @@ from typing import Any
 
 import numpy as np
 
+from ...band.groups import time_scale
 from ...common.errors import ParameterError
-from ...dynamics.modes import MODELS, damping_ratio, natural_frequencies
+from ...dynamics.modes import MODELS, band_groups, damping_ratio, natural_frequencies
+from ...dynamics.rotating import rotating_critical_parameter, rotating_waves
 from ...dynamics.speed import StandingWave, critical_speed
 from ..contact_options import check_plot_targets
-from ..options import Parser, add_K, add_radius, count, damping, density, length, pressure, speed
+from ..options import (
+    Parser,
+    add_K,
+    add_radius,
+    count,
+    damping,
+    density,
+    length,
+    number,
+    pressure,
+    speed,
+)
 from ..output import Output, Row, Text
 
 __all__ = ["ALIASES", "HELP", "configure", "run"]
 
 HELP = "Natural frequencies of the band (axle fixed) and its standing-wave speed"
 
-ALIASES = {"tangential_modulus": "--tangential-foundation-modulus"}
+ALIASES = {
+    "tangential_modulus": "--tangential-foundation-modulus",
+    "fraction": "--tension-fraction",
+}
 
 
 def configure(p: Parser) -> None:
@@ -50,7 +66,18 @@ def configure(p: Parser) -> None:
     p.add_argument("--pressure", type=pressure("--pressure"), default=0.0, help="inflation p_i")
     p.add_argument("--damping", type=damping("--damping"), default=0.0, help="foundation c")
     p.add_argument("--speed", type=speed("--speed"), help="rolling speed V, against V_crit")
-    p.add_argument("--model", choices=MODELS, default="report", help="inertia model")
+    p.add_argument(
+        "--model",
+        choices=(*MODELS, "rotating"),
+        default="report",
+        help="inertia model; rotating: the inextensible band spinning at --speed",
+    )
+    p.add_argument(
+        "--tension-fraction",
+        type=number("--tension-fraction"),
+        default=1.0,
+        help="rotating model: share of the centrifugal force carried as hoop tension, 0..1",
+    )
     p.add_argument("--max-order", type=count("--max-order"), default=10, help="modes 0..N")
     p.add_argument("--plot", help="write frequency against n; .png, .svg, .pdf")
 
@@ -89,19 +116,61 @@ def run(args: argparse.Namespace) -> Output:
         )
     if args.speed is not None and args.speed < 0:
         raise ParameterError("--speed", args.speed, ">= 0")
+    if args.model == "rotating" and args.speed is None:
+        raise ParameterError("--speed", None, "given with --model rotating (the spin)")
     band = _band(args)
+    inertia = "inextensible" if args.model == "rotating" else args.model
     n = np.arange(args.max_order + 1)
-    f = natural_frequencies(n, model=args.model, **band)
+    f = natural_frequencies(n, model=inertia, **band)
     tau = 2 * np.pi * f * args.radius * np.sqrt(args.density / args.modulus)
     zeta = damping_ratio(
         n, thickness=args.thickness, modulus=args.modulus, density=args.density,
-        damping=args.damping, omega=tau, model=args.model,
+        damping=args.damping, omega=tau, model=inertia,
     )  # fmt: skip
-    wave = critical_speed(model=args.model, **band)
+    spinning = _spinning(args, band, n) if args.model == "rotating" else None
+    wave = critical_speed(model=inertia, **band) if spinning is None else spinning[2]
     payload = _payload(args, n, f, zeta, wave)
-    plots = [] if args.plot is None else [_plot(args, n, f)]
+    if spinning is not None:
+        for mode, forward, backward in zip(payload["modes"], *spinning[:2], strict=True):
+            mode["forward_Hz"], mode["backward_Hz"] = float(forward), float(backward)
+    plots = [] if args.plot is None else [_plot(args, n, f, spinning)]
     payload["plots"] = [str(p) for p in plots]
     return Output(payload, _title(args), _rows(payload))
+
+
+def _spinning(
+    args: argparse.Namespace, band: dict[str, Any], n: Any
+) -> tuple[Any, Any, StandingWave | None]:
+    """Road-frame forward and backward frequencies [Hz] and the standing wave (or None)."""
+    a2, K, S, K_t = band_groups(
+        band["radius"],
+        band["thickness"],
+        band["modulus"],
+        band["foundation_modulus"],
+        band["K"],
+        band["pressure"],
+        band["tangential_modulus"],
+    )
+    alpha = float(np.sqrt(a2))
+    sigma = args.speed * np.sqrt(args.density / args.modulus) / alpha
+    hz = alpha / (2 * np.pi * float(time_scale(args.radius, args.modulus, args.density)))
+    try:
+        forward, backward = rotating_waves(n, K, S, K_t, spin=sigma, fraction=args.tension_fraction)
+    except ParameterError as exc:
+        if exc.name != "spin":
+            raise
+        raise ParameterError(
+            "--speed", args.speed, "below the speed at which a mode diverges in the ring frame"
+        ) from None
+    value, order = rotating_critical_parameter(K, S, K_t, fraction=args.tension_fraction)
+    if not np.isfinite(value):
+        return forward * hz, backward * hz, None
+    v = float(np.sqrt(args.modulus / args.density) * alpha * np.sqrt(value))
+    return (
+        forward * hz,
+        backward * hz,
+        StandingWave(np.asarray(v), np.asarray(order), np.asarray(2 * np.pi * args.radius / order)),
+    )
 
 
 def _band(args: argparse.Namespace) -> dict[str, Any]:
@@ -118,23 +187,23 @@ def _band(args: argparse.Namespace) -> dict[str, Any]:
 
 
 def _payload(
-    args: argparse.Namespace, n: Any, f: Any, zeta: Any, wave: StandingWave
+    args: argparse.Namespace, n: Any, f: Any, zeta: Any, wave: StandingWave | None
 ) -> dict[str, Any]:
-    order = int(wave.order)
+    order = None if wave is None else int(wave.order)
     payload: dict[str, Any] = {
         "model": args.model,
         "modes": [
             {"n": int(i), "frequency_Hz": float(fi), "damping_ratio": _finite(z)}
             for i, fi, z in zip(n, f, zeta, strict=True)
         ],
-        "critical_speed_m_s": float(wave.speed),
+        "critical_speed_m_s": None if wave is None else float(wave.speed),
         "critical_order": order,
-        "critical_wavelength_m": None if order == 0 else float(wave.wavelength),
+        "critical_wavelength_m": None if wave is None or order == 0 else float(wave.wavelength),
         "band_mass_kg": float(2 * np.pi * args.radius * args.width * args.thickness * args.density),
     }
     if args.speed is not None:
         payload["speed_m_s"] = args.speed
-        payload["below_critical"] = bool(args.speed < wave.speed)
+        payload["below_critical"] = wave is None or bool(args.speed < wave.speed)
     return payload
 
 
@@ -144,11 +213,14 @@ def _finite(value: Any) -> float | None:
     return x if np.isfinite(x) else None
 
 
-def _plot(args: argparse.Namespace, n: Any, f: Any) -> Path:
+def _plot(args: argparse.Namespace, n: Any, f: Any, spinning: Any) -> Path:
     from ...plots.base import save_figure
     from ...plots.modes import frequency_figure
 
-    return save_figure(frequency_figure(n, {args.model: f}), args.plot, "--plot")
+    lines = {args.model: f} if spinning is None else {
+        "not spinning": f, "forward (road frame)": spinning[0], "backward": spinning[1]
+    }  # fmt: skip
+    return save_figure(frequency_figure(n, lines), args.plot, "--plot")
 
 
 def _damped(ratio: float | None) -> str:
@@ -157,20 +229,32 @@ def _damped(ratio: float | None) -> str:
     return f", damping ratio {ratio:.3g}" if ratio > 0 else ""
 
 
+def _waves(mode: dict[str, Any]) -> str:
+    if "forward_Hz" not in mode:
+        return ""
+    return f"; spinning: forward {mode['forward_Hz']:.4g} Hz, backward {mode['backward_Hz']:.4g} Hz"
+
+
 def _title(args: argparse.Namespace) -> str:
     return f"Natural frequencies, {args.model} model, axle fixed (modes 0..{args.max_order})"
 
 
 def _rows(payload: dict[str, Any]) -> list[Row | Text | str]:
     rows: list[Row | Text | str] = [
-        Text(f"n = {m['n']}", f"{m['frequency_Hz']:.4g} Hz{_damped(m['damping_ratio'])}")
+        Text(f"n = {m['n']}", f"{m['frequency_Hz']:.4g} Hz{_damped(m['damping_ratio'])}{_waves(m)}")
         for m in payload["modes"]
     ]
     order = payload["critical_order"]
-    kind = "uniform divergence, n = 0" if order == 0 else f"order n = {order}"
-    rows.append(Text("standing-wave speed", f"{payload['critical_speed_m_s']:.4g} m/s ({kind})"))
+    if order is None:
+        rows.append(Text("standing-wave speed", "none (the centrifugal tension keeps up)"))
+    else:
+        kind = "uniform divergence, n = 0" if order == 0 else f"order n = {order}"
+        speed = payload["critical_speed_m_s"]
+        rows.append(Text("standing-wave speed", f"{speed:.4g} m/s ({kind})"))
     rows.append(Row("wavelength", "critical_wavelength_m"))
     if "speed_m_s" in payload:
         side = "below" if payload["below_critical"] else "at or above"
+        if payload["critical_order"] is None:
+            side = "without a"
         rows.append(Text("speed", f"{payload['speed_m_s']:.4g} m/s, {side} the critical speed"))
     return rows
