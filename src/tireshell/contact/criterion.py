@@ -242,8 +242,11 @@ def _bounded_pressure(problem: ContactProblem, theta: FloatArray) -> FloatArray:
 
 
 def _is_report_flat_road(problem: ContactProblem) -> bool:
-    """Flat road and the operator of Eq. (12): the quintic of the report applies."""
-    return isinstance(problem.surface, FlatRoad) and type(problem.operator) is BandOperator
+    """Flat road and the operator of Eq. (12) (no tension): the quintic of the report applies.
+
+    With a tension group ``S`` the criterion is found from the jet of ``g`` like on a drum."""
+    op = problem.operator
+    return isinstance(problem.surface, FlatRoad) and type(op) is BandOperator and op.S == 0.0
 
 
 def _check_smooth(problem: ContactProblem) -> None:

@@ -58,6 +58,8 @@ class LoadDeflectionCurve:
         Contact regime at each deflection.
     radius, K : float
         Band radius [m] and foundation ratio [-].
+    S : float
+        Tension group of the inflated band [-] (0 in the report).
     """
 
     deflection: FloatArray
@@ -67,6 +69,7 @@ class LoadDeflectionCurve:
     regime: list[str]
     radius: float
     K: float
+    S: float = 0.0
 
     def load(self, load_scale: float) -> FloatArray:
         """Vertical force [N] for the load scale ``b E h^3/(12 a^2)`` [N].
@@ -109,8 +112,9 @@ class LoadDeflectionCurve:
         Returns
         -------
         dict
-            ``radius_m``, ``K``, ``points``, the lists ``deflection_m``, ``load_parameter``
-            [-], ``stiffness_parameter_per_m`` [1/m], ``patch_length_m``, ``regime``; and
+            ``radius_m``, ``K``, ``tension_group_S``, ``points``, the lists ``deflection_m``,
+            ``load_parameter`` [-], ``stiffness_parameter_per_m`` [1/m], ``patch_length_m``,
+            ``regime``; and
             ``load_scale_N``, ``load_N``, ``stiffness_N_per_m`` (None without
             ``load_scale``).
         """
@@ -121,6 +125,7 @@ class LoadDeflectionCurve:
         return {
             "radius_m": self.radius,
             "K": self.K,
+            "tension_group_S": self.S,
             "points": int(self.deflection.size),
             "deflection_m": self.deflection.tolist(),
             "load_parameter": self.load_parameter.tolist(),
@@ -144,6 +149,7 @@ def load_deflection(
     method: Method = "exact",
     nodes: int | None = None,
     progress: Callable[[float], None] | None = None,
+    S: float = 0.0,
 ) -> LoadDeflectionCurve:
     """Load-deflection curve: the contact problem solved at each deflection.
 
@@ -163,6 +169,9 @@ def load_deflection(
         :data:`~tireshell.contact.limits.MAX_CURVE_WORK` grid nodes in all (points x nodes).
     progress : callable, optional
         Called with the fraction of the deflections done (0 to 1) after each one.
+    S : float, optional
+        Tension group of the inflated band [-]
+        (:func:`~tireshell.contact.solve.contact_problem`); default 0, the report's model.
 
     Returns
     -------
@@ -184,12 +193,12 @@ def load_deflection(
     h = _deflections(deflections, a)
     check_method(method)
     check_progress(progress)
-    road = contact_problem(a, float(h[-1]), k, surface).surface  # checked at the deepest
+    road = contact_problem(a, float(h[-1]), k, surface, S=S).surface  # checked at the deepest
     if method == "discrete" or (method == "exact" and not road.symmetric_smooth):
         check_curve_work(h.size, DEFAULT_NODES if nodes is None else nodes)
     solutions = []
     for x in h:
-        solutions.append(solve_contact(a, float(x), k, surface, method=method, nodes=nodes))
+        solutions.append(solve_contact(a, float(x), k, surface, method=method, nodes=nodes, S=S))
         if progress is not None:
             progress(len(solutions) / h.size)
     loads = np.array([s.load_parameter for s in solutions])
@@ -202,6 +211,7 @@ def load_deflection(
         regime=[s.regime for s in solutions],
         radius=a,
         K=k,
+        S=float(S),
     )
 
 

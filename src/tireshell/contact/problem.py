@@ -46,6 +46,11 @@ class ContactProblem:
         """Foundation ratio ``K`` (Eq. 17) [-]."""
         return float(self.operator.K)
 
+    @property
+    def S(self) -> float:
+        """Tension group ``T a^2/(E I)`` of the inflated band [-] (0 in the report)."""
+        return float(self.operator.S)
+
     def gap(self, theta: FloatArray) -> FloatArray:
         """Gap function ``g(theta)`` of the surface [-] (``-inf`` where it is out of reach).
 

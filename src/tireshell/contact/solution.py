@@ -285,7 +285,8 @@ class ContactSolution:
         Returns
         -------
         dict
-            The problem (``radius_m``, ``deflection_m``, ``K``), ``method``, ``regime``, the
+            The problem (``radius_m``, ``deflection_m``, ``K``, ``tension_group_S``),
+            ``method``, ``regime``, the
             zones as angles [rad] and road positions [m], ``half_angle_rad`` (None for
             several zones), ``patch_length_m`` and ``geometric_length_m``, the dimensionless
             loads and peak pressure [-] (``edge_line_load_parameter`` None unless a single
@@ -304,6 +305,7 @@ class ContactSolution:
             "radius_m": self.radius,
             "deflection_m": self.deflection,
             "K": self.K,
+            "tension_group_S": self.problem.S,
             "regime": self.regime,
             "zones_rad": [[s, e] for s, e in self.zones],
             "zones_road_m": [[s, e] for s, e in self.zones_road],

@@ -3,12 +3,13 @@
 On the whole circumference (periodic in ``theta``, axle fixed, frictionless, radial band
 displacement as in the report)
 
-    L[zeta] = zeta'''' + 2 zeta'' + (1 + K) zeta = q,
+    L[zeta] = zeta'''' + (2 - S) zeta'' + (1 - S + K) zeta = q,
     zeta - g >= 0,   q >= 0,   q (zeta - g) = 0,
 
-with ``g`` the gap function of the surface (:mod:`tireshell.contact.surfaces`) and
-``q = pbar/alpha^2`` the contact pressure, positive inward, which may contain concentrated line
-loads.  Three methods:
+(``S = 0`` in the report; ``S`` the tension group of the inflated band otherwise, see
+:class:`~tireshell.band.operator.BandOperator`) with ``g`` the gap function of the surface
+(:mod:`tireshell.contact.surfaces`) and ``q = pbar/alpha^2`` the contact pressure, positive
+inward, which may contain concentrated line loads.  Three methods:
 
 ``method="exact"``
     For symmetric smooth surfaces (flat road, drum) the semi-analytic solution
@@ -59,7 +60,12 @@ METHODS = ("exact", "discrete", "report")
 
 
 def contact_problem(
-    radius: float, deflection: float, K: float, surface: Surface | None = None
+    radius: float,
+    deflection: float,
+    K: float,
+    surface: Surface | None = None,
+    *,
+    S: float = 0.0,
 ) -> ContactProblem:
     """The contact problem of a band of ``radius`` pressed ``deflection`` onto ``surface``.
 
@@ -75,6 +81,10 @@ def contact_problem(
         (:data:`~tireshell.contact.limits.K_MIN`, ``K_MAX``).
     surface : Surface, optional
         The rigid surface; default the flat road.
+    S : float, optional
+        Tension group ``T a^2/(E I) = 12 p_i a^3/(E h^3)`` of the inflated band [-]
+        (:class:`~tireshell.band.operator.BandOperator`); default 0, the report's Eq. (12).
+        Refused where the band would buckle (:func:`~tireshell.band.operator.stability_margin`).
 
     Returns
     -------
@@ -97,7 +107,7 @@ def contact_problem(
     k = check_contact_K(K)
     road = check_surface(surface)
     road.validate(a, h)
-    return ContactProblem(road, a, h, BandOperator(k))
+    return ContactProblem(road, a, h, BandOperator(k, S))
 
 
 def solve_contact(
@@ -109,6 +119,7 @@ def solve_contact(
     method: Method = "exact",
     nodes: int | None = None,
     progress: Callable[[float], None] | None = None,
+    S: float = 0.0,
 ) -> ContactSolution:
     """Solve the unilateral contact of the band with ``surface`` (Eq. 12).
 
@@ -133,6 +144,8 @@ def solve_contact(
     progress : callable, optional
         Called with the fraction of the work done (0 to 1) as the solve proceeds (after each
         grid of the coarse-to-fine cascade, and with 1.0 at the end).
+    S : float, optional
+        Tension group of the inflated band [-] (see :func:`contact_problem`); default 0.
 
     Returns
     -------
@@ -156,7 +169,7 @@ def solve_contact(
     >>> bool(abs(disc.load_parameter / sol.load_parameter - 1) < 1e-3)
     True
     """
-    problem = contact_problem(radius, deflection, K, surface)
+    problem = contact_problem(radius, deflection, K, surface, S=S)
     check_method(method)
     check_progress(progress)
     n = check_nodes(DEFAULT_NODES if nodes is None else nodes)

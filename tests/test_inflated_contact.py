@@ -1,0 +1,134 @@
+"""The inflated band in the static solvers (issue 8, point 1): contact with the tension group S.
+
+``zeta'''' + (2 - S) zeta'' + (1 - S + K) zeta = q`` with ``S = 12 p_i a^3/(E h^3)``.  Checked
+against things that can fail: the semi-analytic solution against the discretised one, the
+point-contact load against the Green's function summed mode by mode, the limit ``S -> 0``
+against the report's band, the operator applied spectrally to the band against the Fourier
+coefficients of the pressure found, and the contact conditions.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from tireshell.common.errors import ParameterError
+from tireshell.contact.loaddeflection import load_deflection
+from tireshell.contact.solve import solve_contact
+from tireshell.contact.surfaces import Drum
+
+A, H, K = 0.3665, 0.0254, 336.0
+
+
+def mode_sum_green_at_zero(K, S, modes=200_000):
+    """``G(0) = (1/2 pi) sum_n 1/((n^2-1)^2 + S (n^2-1) + K)`` over all integers ``n``."""
+    n = np.arange(1, modes, dtype=float)
+    u = n * n - 1.0
+    return (1.0 / (1.0 - S + K) + 2.0 * np.sum(1.0 / (u * u + S * u + K))) / (2.0 * np.pi)
+
+
+@pytest.mark.parametrize("S", [-2.0, 20.0, 100.0])
+@pytest.mark.parametrize("surface", [None, Drum(1.0)], ids=["flat", "drum"])
+def test_semianalytic_and_discrete_agree_with_tension(S, surface):
+    exact = solve_contact(A, H, K, surface, S=S)
+    disc = solve_contact(A, H, K, surface, S=S, method="discrete", nodes=8192)
+    assert exact.method == "exact"
+    assert exact.regime == disc.regime
+    assert disc.load_parameter == pytest.approx(exact.load_parameter, rel=2e-5)
+    assert disc.half_angle == pytest.approx(exact.half_angle, abs=2 * 2 * np.pi / 8192)
+
+
+@pytest.mark.parametrize("S", [0.0, 30.0, -10.0])
+def test_point_load_is_gap_over_mode_sum_green(S):
+    h = 0.002  # below the patch threshold: a single line load at theta = 0
+    sol = solve_contact(A, h, K, S=S)
+    assert sol.regime == "point"
+    assert sol.load_parameter == pytest.approx((h / A) / mode_sum_green_at_zero(K, S), rel=1e-9)
+
+
+@pytest.mark.parametrize("method", ["exact", "discrete", "report"])
+def test_zero_tension_is_the_report_band(method):
+    today = solve_contact(A, H, K, method=method)
+    for S in (1e-9, -1e-9):
+        near = solve_contact(A, H, K, method=method, S=S)
+        assert near.load_parameter == pytest.approx(today.load_parameter, rel=1e-6)
+        assert near.half_angle == pytest.approx(today.half_angle, rel=1e-5, abs=1e-9)
+
+
+def test_tension_stiffens_the_band():
+    """Hoop tension resists the flattening (every mode n >= 2 stiffer): at a fixed deflection
+    the load grows with S and the patch shortens; an external pressure (S < 0) softens."""
+    s_values = [-5.0, 0.0, 10.0, 50.0]
+    sols = [solve_contact(A, H, K, S=S) for S in s_values]
+    loads = [s.load_parameter for s in sols]
+    assert np.all(np.diff(loads) > 0.0)
+    patch = [s.half_angle for s in sols if s.regime == "patch"]
+    assert np.all(np.diff(patch) < 0.0)
+    # the same sign as the point-contact stiffness 1/G(0) from the mode sum
+    stiffness = [1.0 / mode_sum_green_at_zero(K, S) for S in s_values]
+    assert np.all(np.diff(stiffness) > 0.0)
+
+
+def _fourier_of_pressure(sol, modes):
+    """``q_hat(n) = (1/2 pi) int q cos(n theta)``, line loads included (q is symmetric)."""
+    t, q = sol.pressure_theta, sol.pressure
+    out = np.zeros(modes.size)
+    if t.size > 1:
+        out += np.trapezoid(q[None, :] * np.cos(modes[:, None] * t[None, :]), t, axis=1)
+    for p in sol.line_loads:
+        out += p.magnitude * np.cos(modes * p.theta)
+    return out / (2.0 * np.pi)
+
+
+@pytest.mark.parametrize("S", [-3.0, 25.0])
+@pytest.mark.parametrize("surface", [None, Drum(1.0)], ids=["flat", "drum"])
+def test_contact_with_tension_satisfies_the_conditions(S, surface):
+    """The operator applied spectrally to ``zeta`` is the pressure found (mode by mode), which
+    is compressive, and the band never enters the surface."""
+    sol = solve_contact(A, H, K, surface, S=S)
+    theta, zeta = sol.theta, sol.zeta
+    gap = sol.problem.gap(theta)
+    assert np.all(zeta >= np.where(np.isfinite(gap), gap, -np.inf) - 1e-12)
+    assert np.min(sol.pressure, initial=0.0) >= 0.0
+    assert all(p.magnitude >= 0.0 for p in sol.line_loads)
+    # zeta samples start at -pi: shift the phase to theta = 0
+    modes = np.arange(0, 40, dtype=float)
+    coefficients = np.fft.rfft(zeta)[: modes.size] / zeta.size
+    zeta_hat = (coefficients * np.exp(-1j * modes * theta[0])).real
+    applied = sol.problem.operator.symbol(modes) * zeta_hat
+    expected = _fourier_of_pressure(sol, modes)
+    np.testing.assert_allclose(applied, expected, atol=1e-5 * np.max(np.abs(expected)))
+    # away from the contact the band is free: zeta > g
+    off = (np.abs(theta) > 1.5 * max(sol.half_angle, 0.01)) & np.isfinite(gap)
+    assert np.all(zeta[off] > gap[off])
+
+
+def test_load_deflection_with_tension():
+    h = [0.005, 0.01, 0.02]
+    curve = load_deflection(A, h, K, S=15.0)
+    each = [solve_contact(A, x, K, S=15.0).load_parameter for x in h]
+    np.testing.assert_allclose(curve.load_parameter, each, rtol=1e-12)
+    assert curve.to_dict()["tension_group_S"] == 15.0
+    assert np.all(curve.load_parameter > load_deflection(A, h, K).load_parameter)
+
+
+def test_buckled_band_is_refused():
+    # a soft foundation (K = 1): Levy's n = 2 buckles first, at S = -(9 + K)/3
+    with pytest.raises(ParameterError, match=r"S = -3\.33"):
+        solve_contact(A, H, 1.0, S=-10.0 / 3.0)
+    solve_contact(A, H, 1.0, S=-10.0 / 3.0 + 0.05, method="discrete")  # short of it: solved
+    # a stiff one (K = 336) buckles in n = 4 (u = 15) at S = -(225 + K)/15 = -37.4, long
+    # before Levy's n = 2 (S = -115)
+    with pytest.raises(ParameterError, match="S"):
+        solve_contact(A, H, K, S=-(225.0 + K) / 15.0)
+    assert solve_contact(A, H, K, S=-37.0).load_parameter > 0.0
+    # tension past 1 + K leaves the breathing mode n = 0 without stiffness
+    with pytest.raises(ParameterError, match="S"):
+        load_deflection(A, [0.01], K, S=1.0 + K)
+    with pytest.raises(ParameterError, match="S"):
+        load_deflection(A, [0.01], K, S=float("nan"))
+
+
+def test_json_names_the_tension_group():
+    assert solve_contact(A, H, K, S=7.0).to_dict()["tension_group_S"] == 7.0
+    assert solve_contact(A, H, K).to_dict()["tension_group_S"] == 0.0
