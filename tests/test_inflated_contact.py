@@ -16,6 +16,7 @@ from tireshell.common.errors import ParameterError
 from tireshell.contact.loaddeflection import load_deflection
 from tireshell.contact.solve import solve_contact
 from tireshell.contact.surfaces import Drum
+from tireshell.report.criterion import min_deflection_ratio, report_patch_end
 
 A, H, K = 0.3665, 0.0254, 336.0
 
@@ -132,3 +133,80 @@ def test_buckled_band_is_refused():
 def test_json_names_the_tension_group():
     assert solve_contact(A, H, K, S=7.0).to_dict()["tension_group_S"] == 7.0
     assert solve_contact(A, H, K).to_dict()["tension_group_S"] == 0.0
+
+
+# ---------------------------------------------------------------- the report criterion, Eq. (16)
+
+
+def brute_force_patch_end(ratio, K, S, points=400_001):
+    """First zero of ``q = L[zeta]`` on the shape (13), scanned on a fine grid of ``theta``
+    (the whole intersection ``theta0`` when ``q`` stays positive on it)."""
+    theta0 = np.arccos(1.0 - ratio)
+    t = np.linspace(0.0, theta0, points)
+    zeta = 1.0 - (1.0 - ratio) / np.cos(t)
+    sec = 1.0 / np.cos(t)
+    # d^2/dtheta^2 sec = sec (2 sec^2 - 1), d^4 sec = sec (24 sec^4 - 20 sec^2 + 1)
+    d2 = -(1.0 - ratio) * sec * (2.0 * sec**2 - 1.0)
+    d4 = -(1.0 - ratio) * sec * (24.0 * sec**4 - 20.0 * sec**2 + 1.0)
+    q = d4 + (2.0 - S) * d2 + (1.0 - S + K) * zeta
+    down = np.flatnonzero(q <= 0.0)
+    return (t[down[0]] if down.size else theta0), q, t
+
+
+@pytest.mark.parametrize(
+    ("ratio", "K", "S"),
+    [
+        (0.07, 336.0, 0.0),
+        (0.07, 336.0, 20.0),
+        (0.05, 336.0, -30.0),
+        (0.15, 336.0, -30.0),
+        (0.02, 50.0, 10.0),
+        (0.3, 336.0, 31.0),
+        (0.01, 336.0, 20.0),
+        (0.1, 5.0, 3.0),
+    ],
+)
+def test_report_patch_end_with_tension_is_the_first_zero(ratio, K, S):
+    end = report_patch_end(ratio, K, S)
+    brute, q, t = brute_force_patch_end(ratio, K, S)
+    step = t[1] - t[0]
+    assert end.half_angle == pytest.approx(brute, abs=step)
+    assert bool(end.has_patch) == (q[0] > 0.0)
+    # the pressure of the solution is the holding pressure of the shape (13) on the patch
+    inside = t < 0.9 * end.half_angle
+    np.testing.assert_allclose(
+        end.pressure(t[inside][::1000]), q[inside][::1000], rtol=1e-7, atol=1e-9 * np.max(q)
+    )
+
+
+def test_report_threshold_with_tension():
+    """``H_min/a = (7 - S)/(8 + K - 2 S)``: a patch just above, none just below; none needed
+    for ``S >= 7``."""
+    for K, S in [(336.0, 0.0), (336.0, 5.0), (336.0, -20.0), (20.0, 2.0)]:
+        h_min = min_deflection_ratio(K, S)
+        assert h_min == pytest.approx((7.0 - S) / (8.0 + K - 2.0 * S), rel=1e-14)
+        assert report_patch_end(h_min * (1 + 1e-9), K, S).has_patch
+        assert not report_patch_end(h_min * (1 - 1e-9), K, S).has_patch
+    assert min_deflection_ratio(336.0, 10.0) == 0.0
+    assert report_patch_end(1e-6, 336.0, 10.0).has_patch
+
+
+def test_report_criterion_refuses_a_tension_without_unique_root():
+    with pytest.raises(ParameterError, match=r"S = 32(\.0)? .*min\(32, 12 \+ K/6\) = 32"):
+        report_patch_end(0.05, 336.0, 32.0)
+    with pytest.raises(ParameterError, match=r"min\(32, 12 \+ K/6\) = 20"):
+        report_patch_end(0.05, 48.0, 20.0)
+    with pytest.raises(ParameterError, match="S"):  # and a buckled band first of all
+        report_patch_end(0.05, 336.0, -40.0)
+
+
+@pytest.mark.parametrize("S", [-20.0, 20.0, 45.0])
+def test_contact_report_method_with_tension(S):
+    """On the flat road the contact's report method is Eq. (16): by the quintic while its root
+    is unique, by the first zero of ``L[g]`` beyond (S = 45 > 32)."""
+    ratio = H / A
+    sol = solve_contact(A, H, K, method="report", S=S)
+    brute, _, t = brute_force_patch_end(ratio, K, S)
+    assert sol.half_angle == pytest.approx(brute, abs=2 * (t[1] - t[0]))
+    if S < 32.0:
+        assert sol.half_angle == pytest.approx(report_patch_end(ratio, K, S).half_angle, rel=1e-12)

@@ -164,7 +164,9 @@ def report_half_angle(problem: ContactProblem) -> float:
     if problem.deflection == 0.0:
         return 0.0
     if _is_report_flat_road(problem):
-        return float(report_patch_end(problem.deflection / problem.radius, problem.K).half_angle)
+        return float(
+            report_patch_end(problem.deflection / problem.radius, problem.K, problem.S).half_angle
+        )
     _check_visible_crossing(problem)
     edge = intersection_half_angle(problem.surface, problem.radius, problem.deflection)
     t = np.linspace(0.0, edge, _SCAN_POINTS)
@@ -242,11 +244,15 @@ def _bounded_pressure(problem: ContactProblem, theta: FloatArray) -> FloatArray:
 
 
 def _is_report_flat_road(problem: ContactProblem) -> bool:
-    """Flat road and the operator of Eq. (12) (no tension): the quintic of the report applies.
+    """Flat road and the operator of Eq. (12): the quintic of the report applies.
 
-    With a tension group ``S`` the criterion is found from the jet of ``g`` like on a drum."""
+    With a tension group ``S`` while its root is unique (``S < min(32, 12 + K/6)``,
+    :func:`~tireshell.report.criterion.check_quintic_tension`); beyond, the criterion is found
+    from the jet of ``g``, as on a drum."""
     op = problem.operator
-    return isinstance(problem.surface, FlatRoad) and type(op) is BandOperator and op.S == 0.0
+    if not (isinstance(problem.surface, FlatRoad) and type(op) is BandOperator):
+        return False
+    return op.S < min(32.0, 12.0 + op.K / 6.0)
 
 
 def _check_smooth(problem: ContactProblem) -> None:
@@ -351,7 +357,7 @@ def _criterion_pressure(problem: ContactProblem) -> Callable[[FloatArray], Float
     set to zero.
     """
     if _is_report_flat_road(problem):
-        end = report_patch_end(problem.deflection / problem.radius, problem.K)
+        end = report_patch_end(problem.deflection / problem.radius, problem.K, problem.S)
         return lambda t: np.asarray(end.pressure(t), dtype=float)
     return lambda t: np.maximum(holding_pressure(problem, t), 0.0)
 

@@ -28,6 +28,22 @@ converges monotonically.  The threshold deflection below which Eq. (16) has no r
 below it ``q`` is negative everywhere on the shape (13) (even at the centre), the criterion
 predicts no patch, and the band touches the road at one point.
 
+**The inflated band.**  With the tension group ``S``
+(:class:`~tireshell.band.operator.BandOperator`, ``E(u) = K + S u + u^2``) the same steps
+give ``M(s) = 24 s^5 - (16 + 2 S) s^3 + K s``,
+``E(-1) = 1 - S + K`` and
+
+    Q(v) = (72 + K - 6 S) v + (192 - 6 S) v^2 + (224 - 2 S) v^3 + 120 v^4 + 24 v^5
+         = ((8 + K - 2 S) r - (7 - S)) / (1 - r),
+
+so the root stays unique (and Newton's method monotone) while every coefficient is positive,
+``S < min(32, 12 + K/6)``; larger ``S`` is refused (:func:`check_quintic_tension`).  The
+threshold becomes ``H_min/a = (7 - S)/(8 + K - 2 S)`` (0 for ``S >= 7``).  For ``S > 7`` the
+pressure at the edge of the intersection, ``1 - S + (16 + 2 S) sec^2(theta0) - 24 sec^4(theta0)``,
+can be positive: Eq. (16) then has no root inside the intersection, and the criterion's patch is
+the whole intersection (``half_angle = theta0``, with the pressure :attr:`PatchEnd.end_pressure`
+left at its end).
+
 References
 ----------
 .. [1] "An Analog for the Static Loading of a Pneumatic Tire", Section IV, Eqs. (12)-(16).
@@ -62,6 +78,7 @@ __all__ = [
     "PatchEnd",
     "check_K",
     "check_deflection_ratio",
+    "check_quintic_tension",
     "flat_road_polynomial",
     "interior_pressure",
     "min_deflection",
@@ -123,6 +140,54 @@ def check_deflection_ratio(ratio: ArrayLike) -> FloatArray:
     return check_range("deflection_ratio", ratio, 0.0, 1.0, high_open=True)
 
 
+def check_quintic_tension(K: ArrayLike, S: ArrayLike) -> BandOperator:
+    """The band operator for Eq. (16) with the tension group ``S``, its quintic root unique.
+
+    The coefficients of ``Q(v)`` (module docstring) are ``72 + K - 6 S``, ``192 - 6 S``,
+    ``224 - 2 S``, 120 and 24: all positive, and the root of Eq. (16) unique, exactly while
+    ``S < min(32, 12 + K/6)``.
+
+    Parameters
+    ----------
+    K : array_like
+        Foundation ratio (Eq. 17) [-].
+    S : array_like
+        Tension group ``12 p_i a^3/(E h^3)`` [-], broadcast against ``K``.
+
+    Returns
+    -------
+    BandOperator
+        ``BandOperator(K, S)``, checked also to be stable.
+
+    Raises
+    ------
+    ParameterError
+        If ``S`` is not finite, buckles the band, or reaches ``min(32, 12 + K/6)``.
+
+    Examples
+    --------
+    >>> check_quintic_tension(336.0, 20.0).derivative_coefficients
+    (317.0, 0.0, -18.0, 0.0, 1.0)
+    """
+    k = check_K(K)
+    t = np.asarray(S, dtype=float) if np.ndim(S) else S
+    op = BandOperator(k, t)
+    tension, bound = np.broadcast_arrays(
+        np.asarray(op.S, dtype=float), np.minimum(32.0, 12.0 + k / 6.0)
+    )
+    reject_first(
+        "S",
+        tension,
+        ~(tension < bound),
+        lambda i: (
+            f"< min(32, 12 + K/6) = {float(bound.ravel()[i]):g} for the report criterion Eq. (16) "
+            "(beyond it the quintic in sec(theta) loses its positive coefficients and its root "
+            "need not be unique; method exact or discrete solves the contact)"
+        ),
+    )
+    return op
+
+
 def interior_pressure(theta0: ArrayLike, K: ArrayLike, theta: ArrayLike) -> float | FloatArray:
     """Pressure holding the band flat, ``q = pbar/alpha^2``: Eq. (12) on the shape (13).
 
@@ -158,16 +223,19 @@ def interior_pressure(theta0: ArrayLike, K: ArrayLike, theta: ArrayLike) -> floa
     return scalar_or_array(BandOperator(k).apply_to_jet(jet))
 
 
-def min_deflection_ratio(K: ArrayLike) -> float | FloatArray:
+def min_deflection_ratio(K: ArrayLike, S: ArrayLike = 0.0) -> float | FloatArray:
     """Deflection ratio below which Eq. (16) has no root: ``H_min/a = 7/(K + 8)``.
 
     At ``H = H_min`` the pressure (12) needed at the patch centre is zero; below it the
-    pressure is negative everywhere on the shape (13).
+    pressure is negative everywhere on the shape (13).  With the tension group ``S``,
+    ``(7 - S)/(8 + K - 2 S)``, and 0 for ``S >= 7`` (module docstring).
 
     Parameters
     ----------
     K : array_like
         Foundation ratio (Eq. 17) [-].
+    S : array_like, optional
+        Tension group (:func:`check_quintic_tension`) [-]; default 0, the report's band.
 
     Returns
     -------
@@ -179,10 +247,12 @@ def min_deflection_ratio(K: ArrayLike) -> float | FloatArray:
     >>> min_deflection_ratio(336.0)
     0.020348837209302327
     """
-    op = BandOperator(check_K(K))
-    constant, m = flat_road_polynomial(op)
-    at_one = np.asarray(sum(m), dtype=float)  # M(1)
-    return scalar_or_array((at_one - constant) / at_one)
+    constant, m = flat_road_polynomial(check_quintic_tension(K, S))
+    at_one = np.asarray(sum(m), dtype=float)  # M(1), > 0 wherever M(1) - E(-1) = 7 - S > 0
+    excess_at_zero = np.asarray(at_one - constant, dtype=float)
+    with np.errstate(all="ignore"):
+        ratio = np.where(excess_at_zero > 0.0, excess_at_zero / at_one, 0.0)
+    return scalar_or_array(ratio)
 
 
 def min_deflection(radius: ArrayLike, K: ArrayLike) -> float | FloatArray:
@@ -230,6 +300,12 @@ class PatchEnd:
         Angle of the patch end from the patch centre [rad]; 0 where ``has_patch`` is False.
     has_patch : bool or ndarray
         Whether Eq. (16) has a root, i.e. ``H/a > 7/(K + 8)``.
+    S : float or ndarray
+        Tension group of the inflated band [-] (0 in the report).
+    end_pressure : float or ndarray
+        Pressure left at the patch end [-]: 0 where Eq. (16) holds there, positive where the
+        criterion's pressure stays positive on the whole intersection (``S > 7`` only) and
+        ``half_angle = theta0``.
     """
 
     deflection_ratio: float | FloatArray
@@ -237,11 +313,13 @@ class PatchEnd:
     theta0: float | FloatArray
     half_angle: float | FloatArray
     has_patch: bool | BoolArray
+    S: float | FloatArray = 0.0
+    end_pressure: float | FloatArray = 0.0
 
     @property
     def min_deflection_ratio(self) -> float | FloatArray:
         """Threshold ``H_min/a = 7/(K + 8)`` below which there is no root [-]."""
-        return min_deflection_ratio(self.K)
+        return min_deflection_ratio(self.K, self.S)
 
     def patch_length(self, radius: ArrayLike) -> float | FloatArray:
         """Patch length on the road, ``2 a cos(theta0) tan(half_angle)`` [m].
@@ -307,20 +385,23 @@ class PatchEnd:
         >>> bool(np.isclose(end.pressure(t), interior_pressure(end.theta0, 336.0, t)))
         True
         """
-        t, r, k, half = broadcast_checked(
+        t, r, k, tension, half, rest = broadcast_checked(
             theta=check_theta(theta),
             deflection_ratio=self.deflection_ratio,
             K=self.K,
+            S=self.S,
             half_angle=self.half_angle,
+            end_pressure=self.end_pressure,
         )
         v_end, v = _sec_minus_one(half), _sec_minus_one(t)
-        _, m = flat_road_polynomial(BandOperator(k))
+        _, m = flat_road_polynomial(BandOperator(k, tension))
         coefficients = taylor_at_one(m)
         total = np.zeros(t.shape)
         for j in range(1, len(coefficients)):
             powers = sum(v_end**i * v ** (j - 1 - i) for i in range(j))
             total += coefficients[j] * powers
-        return scalar_or_array((1.0 - r) * np.maximum(v_end - v, 0.0) * total)
+        on_patch = np.where((v <= v_end) & (half > 0.0), rest, 0.0)
+        return scalar_or_array((1.0 - r) * np.maximum(v_end - v, 0.0) * total + on_patch)
 
     def to_dict(self, radius: float) -> dict[str, object]:
         """SI JSON of the solution for a band of ``radius`` [m] (unit-suffixed keys).
@@ -335,8 +416,8 @@ class PatchEnd:
         Returns
         -------
         dict
-            ``radius_m``, ``deflection_m``, ``K``, ``theta0_rad``, ``half_angle_rad``,
-            ``patch_length_m``, ``geometric_length_m``, ``has_patch`` and
+            ``radius_m``, ``deflection_m``, ``K``, ``tension_group_S``, ``theta0_rad``,
+            ``half_angle_rad``, ``patch_length_m``, ``geometric_length_m``, ``has_patch`` and
             ``min_deflection_m`` (the threshold deflection ``7 a/(K + 8)``).
         """
         a = check_scalar_positive("radius", radius)
@@ -348,6 +429,7 @@ class PatchEnd:
             "radius_m": a,
             "deflection_m": float(np.asarray(self.deflection_ratio)) * a,
             "K": float(np.asarray(self.K)),
+            "tension_group_S": float(np.asarray(self.S)),
             "theta0_rad": float(np.asarray(self.theta0)),
             "half_angle_rad": float(np.asarray(self.half_angle)),
             "patch_length_m": float(np.asarray(self.patch_length(a))),
@@ -357,7 +439,7 @@ class PatchEnd:
         }
 
 
-def report_patch_end(deflection_ratio: ArrayLike, K: ArrayLike) -> PatchEnd:
+def report_patch_end(deflection_ratio: ArrayLike, K: ArrayLike, S: ArrayLike = 0.0) -> PatchEnd:
     """Patch end on the flat road by the report's criterion, Eq. (16), vectorised.
 
     Solves ``q(theta) = 0`` (Eq. 16) for ``theta`` in ``(0, theta0)`` as the quintic in
@@ -370,6 +452,9 @@ def report_patch_end(deflection_ratio: ArrayLike, K: ArrayLike) -> PatchEnd:
         ``H/a`` [-], ``0 <= H/a < 1``.
     K : array_like
         Foundation ratio ``kbar/alpha^2`` (Eq. 17) [-], broadcast against ``deflection_ratio``.
+    S : array_like, optional
+        Tension group ``12 p_i a^3/(E h^3)`` of the inflated band [-], broadcast likewise,
+        ``S < min(32, 12 + K/6)`` (:func:`check_quintic_tension`); default 0, the report's.
 
     Returns
     -------
@@ -385,19 +470,19 @@ def report_patch_end(deflection_ratio: ArrayLike, K: ArrayLike) -> PatchEnd:
     False
     """
     r0 = check_deflection_ratio(deflection_ratio)
-    k0 = check_K(K)
-    r, k = broadcast_checked(deflection_ratio=r0, K=k0)
-    op = BandOperator(k0)  # K as given (a scalar stays one): the kernels below broadcast
+    op = check_quintic_tension(K, S)  # K as given (a scalar stays one): the kernels broadcast
+    r, k, tension = broadcast_checked(deflection_ratio=r0, K=op.K, S=op.S)
     excess = threshold_excess(r, op)
-    has_patch = excess > 0.0
+    has_patch = (excess > 0.0) & (r > 0.0)
     v = np.zeros(r.shape)
+    coefficients = taylor_at_one(flat_road_polynomial(op)[1])
     if np.any(has_patch):
-        _, m = flat_road_polynomial(op)
         q = [
             row if np.ndim(row) == 0 else np.broadcast_to(row, r.shape)[has_patch]
-            for row in taylor_at_one(m)
+            for row in coefficients
         ]
         v[has_patch] = solve_quintic(excess[has_patch] / (1.0 - r[has_patch]), q)
+    v, rest = _within_intersection(v, r, excess, coefficients)
     # sec(theta) = 1 + v  =>  sin^2(theta/2) = v / (2 (1 + v)), well conditioned at small theta
     half_angle = 2.0 * np.arcsin(np.sqrt(v / (2.0 * (1.0 + v))))
     theta0 = 2.0 * np.arcsin(np.sqrt(r / 2.0))
@@ -407,11 +492,29 @@ def report_patch_end(deflection_ratio: ArrayLike, K: ArrayLike) -> PatchEnd:
         theta0=scalar_or_array(theta0),
         half_angle=scalar_or_array(half_angle),
         has_patch=bool(has_patch) if has_patch.ndim == 0 else has_patch,
+        S=scalar_or_array(tension),
+        end_pressure=scalar_or_array(rest),
     )
 
 
+def _within_intersection(
+    v: FloatArray, r: FloatArray, excess: FloatArray, coefficients: list[object]
+) -> tuple[FloatArray, FloatArray]:
+    """The root ``v`` capped at the edge of the intersection, ``sec(theta0) - 1 = r/(1 - r)``,
+    and the pressure ``excess - (1 - r) Q(v_edge)`` left at a capped end (0 elsewhere).
+
+    Only a tension ``S > 7`` puts the root beyond the edge (module docstring)."""
+    edge = r / (1.0 - r)
+    capped = v > edge
+    if not np.any(capped):
+        return v, np.zeros(v.shape)
+    q_edge = sum(np.asarray(c) * edge**j for j, c in enumerate(coefficients) if j)
+    rest = np.where(capped, np.maximum(excess - (1.0 - r) * q_edge, 0.0), 0.0)
+    return np.minimum(v, edge), rest
+
+
 def report_patch_length(
-    radius: ArrayLike, deflection: ArrayLike, K: ArrayLike
+    radius: ArrayLike, deflection: ArrayLike, K: ArrayLike, S: ArrayLike = 0.0
 ) -> float | FloatArray:
     """Patch length on the flat road by Eq. (16), ``2 a cos(theta0) tan(theta_end)``.
 
@@ -425,6 +528,8 @@ def report_patch_length(
         Tire deflection ``H`` [m], ``0 <= H < a``.
     K : array_like
         Foundation ratio (Eq. 17) [-].
+    S : array_like, optional
+        Tension group (:func:`report_patch_end`) [-]; default 0.
 
     Returns
     -------
@@ -443,4 +548,4 @@ def report_patch_length(
         K=k,
     )
     h = check_deflection("deflection", h0, a)
-    return report_patch_end(h / a, k).patch_length(a)
+    return report_patch_end(h / a, k, S).patch_length(a)
