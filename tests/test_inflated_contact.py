@@ -13,10 +13,12 @@ import numpy as np
 import pytest
 
 from tireshell.common.errors import ParameterError
+from tireshell.contact.calibration import exact_patch_length, fit_K_exact, fit_load_scale
 from tireshell.contact.loaddeflection import load_deflection
 from tireshell.contact.solve import solve_contact
 from tireshell.contact.surfaces import Drum
-from tireshell.report.criterion import min_deflection_ratio, report_patch_end
+from tireshell.report.calibration import calibrate_K, fit_K
+from tireshell.report.criterion import min_deflection_ratio, report_patch_end, report_patch_length
 
 A, H, K = 0.3665, 0.0254, 336.0
 
@@ -210,3 +212,50 @@ def test_contact_report_method_with_tension(S):
     assert sol.half_angle == pytest.approx(brute, abs=2 * (t[1] - t[0]))
     if S < 32.0:
         assert sol.half_angle == pytest.approx(report_patch_end(ratio, K, S).half_angle, rel=1e-12)
+
+
+# ---------------------------------------------------------------- calibration with S given
+
+
+@pytest.mark.parametrize("S", [5.0, -20.0])
+def test_fit_K_recovers_K_with_the_tension_given(S):
+    h = np.array([0.05, 0.07, 0.09])
+    lengths = report_patch_length(0.35, h, 300.0, S)
+    assert calibrate_K(0.35, h, lengths, S) == pytest.approx(300.0, rel=1e-10)
+    fit = fit_K(0.35, h, lengths, S=S)
+    assert fit.K == pytest.approx(300.0, rel=1e-8)
+    assert fit.to_dict()["tension_group_S"] == S
+    # ignoring the tension misreads the same footprints
+    assert abs(fit_K(0.35, h, lengths).K - 300.0) > 1.0
+
+
+def test_fit_K_exact_and_load_scale_with_the_tension_given():
+    S = 12.0
+    h = np.array([0.02, 0.03, 0.04])
+    lengths = [exact_patch_length(0.35, x, 400.0, None, S) for x in h]
+    fit = fit_K_exact(0.35, h, lengths, S=S)
+    assert fit.K == pytest.approx(400.0, rel=1e-6)
+    assert fit.to_dict()["tension_group_S"] == S
+    loads = 250.0 * load_deflection(0.35, h, 400.0, S=S).load_parameter
+    given = fit_load_scale(0.35, h, loads, K=400.0, S=S)
+    assert given.load_scale == pytest.approx(250.0, rel=1e-9)
+    both = fit_load_scale(
+        0.35,
+        np.array([0.01, 0.02, 0.03, 0.04]),
+        250.0 * load_deflection(0.35, [0.01, 0.02, 0.03, 0.04], 400.0, S=S).load_parameter,
+        S=S,
+    )
+    assert both.K == pytest.approx(400.0, rel=1e-4)
+    assert both.load_scale == pytest.approx(250.0, rel=1e-5)
+    assert both.to_dict()["tension_group_S"] == S
+
+
+def test_calibration_refuses_a_buckling_or_nonfinite_tension():
+    h = np.array([0.05, 0.07])
+    lengths = report_patch_length(0.35, h, 300.0)
+    with pytest.raises(ParameterError, match="S"):
+        fit_K(0.35, h, lengths, S=float("nan"))
+    with pytest.raises(ParameterError, match="S"):
+        fit_K_exact(0.35, h, lengths, S=float("inf"))
+    with pytest.raises(ParameterError, match="S"):
+        calibrate_K(0.35, h, lengths, S=40.0)  # no K leaves Eq. (16) a unique root

@@ -45,7 +45,13 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..common.checks import as_float_array, broadcast_checked, check_nonnegative, reject_first
+from ..common.checks import (
+    as_float_array,
+    broadcast_checked,
+    check_nonnegative,
+    check_single,
+    reject_first,
+)
 from ..common.errors import ParameterError
 from .closed_forms import ClosedForms
 from .polynomials import (
@@ -58,7 +64,7 @@ from .polynomials import (
     polynomial_in,
 )
 
-__all__ = ["BandOperator", "periodic_convolve", "stability_margin"]
+__all__ = ["BandOperator", "check_tension_group", "periodic_convolve", "stability_margin"]
 
 FloatArray = NDArray[np.float64]
 ComplexArray = NDArray[np.complex128]
@@ -492,6 +498,34 @@ def stability_margin(K: ArrayLike, S: ArrayLike) -> FloatArray:
     candidates = [np.zeros_like(t), np.full_like(t, 2.0), np.floor(n_star), np.ceil(n_star)]
     u = [n * n - 1.0 for n in candidates]
     return np.min([v * v + t * v + k for v in u], axis=0)
+
+
+def check_tension_group(S: object) -> float:
+    """A single finite tension group ``S = 12 p_i a^3/(E h^3)`` [-], as a float.
+
+    Its range depends on ``K`` (:func:`stability_margin`), checked with the operator.
+
+    Parameters
+    ----------
+    S : object
+        The tension group as given.
+
+    Returns
+    -------
+    float
+        ``S`` [-].
+
+    Raises
+    ------
+    ParameterError
+        If ``S`` is not a single finite number.
+
+    Examples
+    --------
+    >>> check_tension_group(12)
+    12.0
+    """
+    return check_single("S", S, as_float_array("S", S))  # type: ignore[arg-type]
 
 
 def _check_stable(K: Coefficient, S: Coefficient) -> None:

@@ -23,6 +23,7 @@ from numpy.typing import ArrayLike, NDArray
 from scipy import optimize
 
 from ..band.groups import product_of_powers
+from ..band.operator import check_tension_group, stability_margin
 from ..common.checks import (
     check_deflection,
     check_nonnegative,
@@ -52,7 +53,7 @@ FloatArray = NDArray[np.float64]
 
 
 def exact_patch_length(
-    radius: float, deflection: float, K: float, surface: Surface | None = None
+    radius: float, deflection: float, K: float, surface: Surface | None = None, S: float = 0.0
 ) -> float:
     """Patch length of the exact contact solution (semi-analytic on smooth surfaces).
 
@@ -66,6 +67,9 @@ def exact_patch_length(
         Foundation ratio (Eq. 17) [-].
     surface : Surface, optional
         Default the flat road.
+    S : float, optional
+        Tension group of the inflated band [-] (:func:`~tireshell.contact.solve.solve_contact`);
+        default 0.
 
     Returns
     -------
@@ -77,11 +81,22 @@ def exact_patch_length(
     >>> round(exact_patch_length(0.3665, 0.0254, 336.0) / 0.0254, 2)
     1.5
     """
-    return solve_contact(radius, deflection, K, check_surface(surface)).patch_length
+    return solve_contact(radius, deflection, K, check_surface(surface), S=S).patch_length
+
+
+def _least_K(S: float) -> float:
+    """Least ``K`` searched for a band of tension ``S``: 1e-3, or just above the least ``K``
+    with which it is stable, ``-min_n((n^2-1)^2 + S (n^2-1))`` over ``n != 1``."""
+    t = check_tension_group(S)
+    return max(1e-3, -float(stability_margin(0.0, t)) * (1.0 + 1e-6) + 1e-9)
 
 
 def calibrate_K_exact(
-    radius: float, deflection: float, patch_length: float, surface: Surface | None = None
+    radius: float,
+    deflection: float,
+    patch_length: float,
+    surface: Surface | None = None,
+    S: float = 0.0,
 ) -> float:
     """``K`` for which the exact contact patch has the measured length (one pair).
 
@@ -97,6 +112,8 @@ def calibrate_K_exact(
         Measured patch length ``L`` [m].
     surface : Surface, optional
         Default the flat road.
+    S : float, optional
+        Tension group of the inflated band, known [-]; default 0.
 
     Returns
     -------
@@ -113,18 +130,19 @@ def calibrate_K_exact(
     h = float(check_deflection("deflection", check_scalar_positive("deflection", deflection), a))
     length = check_scalar_positive("patch_length", patch_length)
     road = check_surface(surface)
+    floor = _least_K(S)
 
     def mismatch(log_k: float) -> float:
-        return exact_patch_length(a, h, float(np.exp(log_k)), road) - length
+        return exact_patch_length(a, h, float(np.exp(log_k)), road, S) - length
 
-    lo, hi = np.log(1e-2), np.log(K_MAX)
+    lo, hi = np.log(max(1e-2, floor)), np.log(K_MAX)
     low, high = mismatch(lo), mismatch(hi)
     if low >= 0.0 or high <= 0.0:
         raise ParameterError(
             "patch_length",
             length,
             f"in ({low + length:.6g}, {high + length:.6g}), the exact patch lengths at "
-            "K = 0.01 and K = 1e12",
+            f"K = {np.exp(lo):.4g} and K = 1e12",
         )
     return float(np.exp(optimize.brentq(mismatch, lo, hi, xtol=1e-12)))
 
@@ -139,6 +157,7 @@ def fit_K_exact(
     deflections: ArrayLike,
     patch_lengths: ArrayLike,
     surface: Surface | None = None,
+    S: float = 0.0,
 ) -> ExactKFit:
     """Least-squares ``K`` from measured (deflection, patch length) pairs, exact contact.
 
@@ -153,6 +172,9 @@ def fit_K_exact(
         Measurements [m], at least two pairs.
     surface : Surface, optional
         Default the flat road.
+    S : float, optional
+        Tension group of the inflated band, known [-]; default 0.  ``K`` is searched where
+        the band with ``S`` is stable.
 
     Returns
     -------
@@ -171,9 +193,10 @@ def fit_K_exact(
     _check_pairs(h, length, "patch_lengths")
     reject_first("deflections", h, h == 0, "> 0 (no deflection, no footprint: nothing on K)")
     road = check_surface(surface)
+    floor = _least_K(S)
 
     def model(log_k: float) -> FloatArray:
-        return np.array([exact_patch_length(a, x, float(np.exp(log_k)), road) for x in h])
+        return np.array([exact_patch_length(a, x, float(np.exp(log_k)), road, S) for x in h])
 
     # start from the median single-pair calibration: a fixed start can sit where every pair is
     # a point contact, with zero patch length and no gradient
@@ -182,20 +205,21 @@ def fit_K_exact(
         if y == 0.0:
             continue  # a point contact: explained by every K small enough
         try:
-            singles.append(np.log(calibrate_K_exact(a, float(x), float(y), road)))
+            singles.append(np.log(calibrate_K_exact(a, float(x), float(y), road, S)))
         except ParameterError as exc:  # no K in the range gives that exact patch
             raise ParameterError("patch_lengths", float(y), exc.valid, f"element {i}") from None
     if not singles:
         raise ParameterError(
             "patch_lengths", "all zero", "some > 0: point contacts only bound K, not identify it"
         )
-    fit = _scalar_least_squares(model, length, start=float(np.median(singles)))
+    fit = _scalar_least_squares(model, length, start=float(np.median(singles)), floor=floor)
     return check_identified(
         ExactKFit(
             K=float(np.exp(fit[0])),
             K_stderr=float(np.exp(fit[0]) * fit[1]),
             rms_residual=fit[2],
             n_points=int(h.size),
+            S=float(S),
         )
     )
 
@@ -216,6 +240,8 @@ class LoadScaleFit:
         Standard error of ``K`` (0 when ``K`` was given).
     rms_residual : float
         Root-mean-square load residual [N].
+    S : float
+        Tension group of the inflated band, given [-] (0 in the report).
     """
 
     load_scale: float
@@ -223,6 +249,7 @@ class LoadScaleFit:
     K: float
     K_stderr: float
     rms_residual: float
+    S: float = 0.0
 
     def to_dict(self) -> dict[str, object]:
         """SI JSON of the fit (unit-suffixed keys).
@@ -231,11 +258,12 @@ class LoadScaleFit:
         -------
         dict
             ``K`` and ``K_stderr`` [-], ``load_scale_N`` and ``load_scale_stderr_N`` [N],
-            ``rms_residual_N`` [N].
+            ``rms_residual_N`` [N], ``tension_group_S`` [-].
         """
         return {
             "K": self.K,
             "K_stderr": self.K_stderr,
+            "tension_group_S": self.S,
             "load_scale_N": self.load_scale,
             "load_scale_stderr_N": self.load_scale_stderr,
             "rms_residual_N": self.rms_residual,
@@ -304,6 +332,7 @@ def fit_load_scale(
     *,
     K: float | None = None,
     surface: Surface | None = None,
+    S: float = 0.0,
 ) -> LoadScaleFit:
     """Load scale ``S`` (and ``K`` if not given) from measured load against deflection.
 
@@ -322,6 +351,10 @@ def fit_load_scale(
         Foundation ratio; fitted when omitted (needs three or more points).
     surface : Surface, optional
         Default the flat road.
+    S : float, optional
+        Tension group ``12 p_i a^3/(E h^3)`` of the inflated band, known [-] (not the load
+        scale); default 0.  Note that the load scale fixes ``E h^3``, so ``S`` given with it
+        stands for a known inflation pressure only through that ``E h^3``.
 
     Returns
     -------
@@ -341,16 +374,17 @@ def fit_load_scale(
     _check_pairs(h, w, "loads")
     _check_loads(h, w)
     road = check_surface(surface)
+    floor = _least_K(S)
     unique, back = np.unique(h, return_inverse=True)  # measurements may repeat or be unsorted
 
     def shape(k: float) -> FloatArray:
-        return load_deflection(a, unique, k, road).load_parameter[back]
+        return load_deflection(a, unique, k, road, S=S).load_parameter[back]
 
     if K is not None:
         k = check_contact_K(K)
         f = shape(k)
         s, s_err, rms = _linear_scale(f, w)
-        return LoadScaleFit(s, s_err, k, 0.0, rms)
+        return LoadScaleFit(s, s_err, k, 0.0, rms, float(S))
     if unique.size < 3:
         raise ParameterError(
             "deflections",
@@ -362,9 +396,10 @@ def fit_load_scale(
         f = shape(float(np.exp(log_k)))
         return _linear_scale(f, w)[0] * f
 
-    log_k, _, _ = _scalar_least_squares(residual, w, start=np.log(300.0), dof_extra=1)
+    start = np.log(max(300.0, 2.0 * floor))
+    log_k, _, _ = _scalar_least_squares(residual, w, start=start, dof_extra=1, floor=floor)
     k = float(np.exp(log_k))
-    curve = load_deflection(a, unique, k, road)
+    curve = load_deflection(a, unique, k, road, S=S)
     if all(x == "point" for x in curve.regime):
         # F = (H/a)/G(0; K) is then linear in H: only S/G(0) can be found, not S and K
         raise ParameterError(
@@ -388,7 +423,9 @@ def fit_load_scale(
             "spanning enough deflections to identify both (or give K)",
         )
     cov = sigma2 * np.linalg.inv(normal)
-    fit = LoadScaleFit(s, float(np.sqrt(cov[0, 0])), k, float(k * np.sqrt(cov[1, 1])), rms)
+    fit = LoadScaleFit(
+        s, float(np.sqrt(cov[0, 0])), k, float(k * np.sqrt(cov[1, 1])), rms, float(S)
+    )
     if not fit.K_stderr <= fit.K:
         raise ParameterError(
             "loads",
@@ -456,17 +493,18 @@ def _linear_scale(f: FloatArray, w: FloatArray) -> tuple[float, float, float]:
 
 
 def _scalar_least_squares(
-    model: object, data: FloatArray, start: float, dof_extra: int = 0
+    model: object, data: FloatArray, start: float, dof_extra: int = 0, floor: float = 1e-3
 ) -> tuple[float, float, float]:
-    """Fit one parameter ``x`` of ``model(x) ~ data``: value, standard error, rms residual."""
+    """Fit one parameter ``x = log K`` of ``model(x) ~ data``, ``K`` in ``[floor, K_MAX]``:
+    value, standard error, rms residual."""
 
     def residual(x: FloatArray) -> FloatArray:
         return model(float(x[0])) - data  # type: ignore[operator]
 
     sol = optimize.least_squares(
         residual,
-        [start],
-        bounds=([np.log(1e-3)], [np.log(K_MAX)]),
+        [max(start, np.log(floor) + 1e-9)],
+        bounds=([np.log(floor)], [np.log(K_MAX)]),
         diff_step=1e-6,
         xtol=1e-12,
         ftol=1e-12,

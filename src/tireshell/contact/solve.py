@@ -35,7 +35,7 @@ from typing import Literal
 
 import numpy as np
 
-from ..band.operator import BandOperator
+from ..band.operator import BandOperator, check_tension_group
 from ..common.errors import ParameterError
 from .criterion import solve_report
 from .discrete import solve_discrete
@@ -107,7 +107,7 @@ def contact_problem(
     k = check_contact_K(K)
     road = check_surface(surface)
     road.validate(a, h)
-    return ContactProblem(road, a, h, BandOperator(k, S))
+    return ContactProblem(road, a, h, BandOperator(k, check_tension_group(S)))
 
 
 def solve_contact(

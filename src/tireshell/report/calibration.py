@@ -31,7 +31,7 @@ from numpy.typing import ArrayLike, NDArray
 from scipy import optimize
 
 from ..band.geometry import geometric_length
-from ..band.operator import BandOperator
+from ..band.operator import BandOperator, check_tension_group, stability_margin
 from ..band.polynomials import horner
 from ..common.checks import (
     broadcast_checked,
@@ -44,7 +44,7 @@ from ..common.checks import (
     scalar_or_array,
 )
 from ..common.errors import ParameterError
-from .criterion import K_MAX, check_K, report_patch_end
+from .criterion import K_MAX, check_K, check_quintic_tension, report_patch_end
 from .quintic import flat_road_polynomial, taylor_at_one
 
 __all__ = [
@@ -70,17 +70,25 @@ def _derivative(coefficients: list[Any]) -> list[Any]:
     return [j * c for j, c in enumerate(coefficients)][1:]  # type: ignore[operator]
 
 
-def _in_v(K: object) -> tuple[Any, list[Any]]:
-    """``E(-1)`` and the coefficients of ``M(1 + v)`` for the band operator of ``K``."""
-    constant, m = flat_road_polynomial(BandOperator(K))
+def _in_v(K: Any, S: float = 0.0) -> tuple[Any, list[Any]]:
+    """``E(-1)`` and the coefficients of ``M(1 + v)`` for the band operator of ``K`` and ``S``."""
+    constant, m = flat_road_polynomial(BandOperator(K, S))
     return constant, taylor_at_one(m)
 
 
 @cache
-def _at_zero() -> tuple[float, tuple[float, ...]]:
-    """:func:`_in_v` at ``K = 0``, computed once (a tuple: callers cannot change it)."""
+def _at_zero(S: float = 0.0) -> tuple[float, tuple[float, ...]]:
+    """:func:`_in_v` at ``K = 0`` and tension ``S``, once per ``S`` (a tuple: callers cannot
+    change it).  Linear in the coefficients of ``E``: the ``S = 0`` part plus ``S`` times that
+    of a unit tension (taken at ``K = 1``, where the unit-tension band is stable)."""
     constant, m = _in_v(0.0)
-    return float(constant), tuple(float(c) for c in m)
+    if S == 0.0:
+        return float(constant), tuple(float(c) for c in m)
+    c1, m1 = _in_v(1.0, 1.0)
+    c0, m0 = _in_v(1.0)
+    return float(constant + S * (c1 - c0)), tuple(
+        float(a + S * (b - c)) for a, b, c in zip(m, m1, m0, strict=True)
+    )
 
 
 @cache
@@ -95,7 +103,7 @@ def _K_part() -> tuple[float, tuple[float, ...]]:
 
 
 def calibrate_K(
-    radius: ArrayLike, deflection: ArrayLike, patch_length: ArrayLike
+    radius: ArrayLike, deflection: ArrayLike, patch_length: ArrayLike, S: float = 0.0
 ) -> float | FloatArray:
     """``K`` that makes Eq. (16) reproduce one measured (deflection, patch length) pair.
 
@@ -107,6 +115,8 @@ def calibrate_K(
         Measured deflection ``H`` [m], ``0 < H < a``.
     patch_length : array_like
         Measured contact patch length ``L`` [m], ``0 <= L < 2 sqrt(H (2a - H))``.
+    S : float, optional
+        Tension group ``12 p_i a^3/(E h^3)`` of the inflated band, known [-]; default 0.
 
     Returns
     -------
@@ -142,7 +152,8 @@ def calibrate_K(
     r = h / a
     c0 = 1.0 - r
     v = _sec_minus_one(0.5 * (length / a) / c0)  # (not 2 a: it overflows near the largest a)
-    constant, m = _at_zero()
+    tension = _check_tension(S)
+    constant, m = _at_zero(tension)
     dconstant, dm = _K_part()
     numerator = c0 * horner(m, v) - constant
     # dE(-1)/dK - c0 dM(s)/dK (= r - c0 v for Eq. 12), formed without cancellation
@@ -160,7 +171,22 @@ def calibrate_K(
             f"shorter than the chord by enough that K <= {K_MAX:g} (chord {chord.ravel()[i]:g})"
         ),
     )
-    return scalar_or_array(numerator / denominator)
+    k = numerator / denominator
+    if tension != 0.0:
+        check_quintic_tension(k, tension)  # the K found must leave Eq. (16) its unique root
+    return scalar_or_array(k)
+
+
+def _check_tension(S: object) -> float:
+    """A single finite tension group ``S < 32`` [-]: beyond, Eq. (16) has a unique root for no
+    ``K`` (:func:`~tireshell.report.criterion.check_quintic_tension`); the range that depends
+    on ``K`` is checked on the ``K`` found."""
+    t = check_tension_group(S)
+    if not t < 32.0:
+        raise ParameterError(
+            "S", t, "< 32 for the report criterion Eq. (16) (its root is unique only there)"
+        )
+    return t
 
 
 @dataclass(frozen=True)
@@ -177,12 +203,15 @@ class KFit:
         Root-mean-square patch-length residual [m].
     n_points : int
         Number of (deflection, patch length) pairs used.
+    S : float
+        Tension group of the inflated band, given [-] (0 in the report).
     """
 
     K: float
     K_stderr: float
     rms_residual: float
     n_points: int
+    S: float = 0.0
 
     def to_dict(self) -> dict[str, object]:
         """SI JSON of the fit (unit-suffixed keys).
@@ -190,11 +219,13 @@ class KFit:
         Returns
         -------
         dict
-            ``K`` and ``K_stderr`` [-], ``rms_residual_m`` [m] and ``n_points``.
+            ``K`` and ``K_stderr`` [-], ``tension_group_S`` [-], ``rms_residual_m`` [m] and
+            ``n_points``.
         """
         return {
             "K": self.K,
             "K_stderr": self.K_stderr,
+            "tension_group_S": self.S,
             "rms_residual_m": self.rms_residual,
             "n_points": self.n_points,
         }
@@ -203,15 +234,15 @@ class KFit:
 _Fit = TypeVar("_Fit", bound=KFit)
 
 
-def _length_and_slope(h: FloatArray, a: float, K: float) -> tuple[FloatArray, FloatArray]:
+def _length_and_slope(h: FloatArray, a: float, K: float, S: float) -> tuple[FloatArray, FloatArray]:
     """Eq. (16) patch length and its derivative ``dL/dK`` (implicit differentiation)."""
-    end = report_patch_end(h / a, K)
+    end = report_patch_end(h / a, K, S)
     half = np.asarray(end.half_angle)
     r = h / a
     c0 = 1.0 - r
     v = 1.0 / np.cos(half) - 1.0
     length = np.asarray(end.patch_length(a))
-    _, q = _in_v(K)
+    _, q = _in_v(K, S)
     dconstant, dm = _K_part()
     # implicit differentiation of Q(v) = (r M(1) - (M(1) - E(-1)))/c0 with respect to K
     drhs = (r * dm[0] - (dm[0] - dconstant)) / c0
@@ -226,7 +257,7 @@ def _length_and_slope(h: FloatArray, a: float, K: float) -> tuple[FloatArray, Fl
 MAX_FIT_POINTS = 10_000
 
 
-def fit_K(radius: float, deflections: ArrayLike, patch_lengths: ArrayLike) -> KFit:
+def fit_K(radius: float, deflections: ArrayLike, patch_lengths: ArrayLike, S: float = 0.0) -> KFit:
     """Least-squares ``K`` from measured (deflection, patch length) pairs, with standard error.
 
     Minimises the sum of squared patch-length residuals of Eq. (16).  Data no ``K`` can
@@ -243,6 +274,10 @@ def fit_K(radius: float, deflections: ArrayLike, patch_lengths: ArrayLike) -> KF
         Measured deflections ``H`` [m] (at least two).
     patch_lengths : array_like
         Measured patch lengths ``L`` [m], same length.
+    S : float, optional
+        Tension group ``12 p_i a^3/(E h^3)`` of the inflated band, known [-]; default 0.  The
+        fit keeps ``K`` where the band with ``S`` is stable and Eq. (16) has a unique root
+        (:func:`~tireshell.report.criterion.check_quintic_tension`).
 
     Returns
     -------
@@ -284,15 +319,18 @@ def fit_K(radius: float, deflections: ArrayLike, patch_lengths: ArrayLike) -> KF
     if h.size > MAX_FIT_POINTS:
         raise ParameterError("deflections", f"{h.size} points", f"at most {MAX_FIT_POINTS}")
     reject_first("deflections", h, h == 0, "> 0 (no deflection, no footprint: nothing on K)")
-    _each_explicable(a, h, length)
+    tension = _check_tension(S)
+    _each_explicable(a, h, length, tension)
+    # Eq. (16) has a patch where (8 + K - 2 S) H/a > 7 - S
+    threshold = (7.0 - tension) * a / float(h.max()) - 8.0 + 2.0 * tension
     if not np.any(length > 0.0):
         raise ParameterError(
             "patch_lengths",
             "all zero",
-            f"some > 0: zero patches only bound K (K <= {7.0 * a / float(h.max()) - 8.0:.6g}, "
+            f"some > 0: zero patches only bound K (K <= {threshold:.6g}, "
             "the Eq. (16) threshold), they do not identify it",
         )
-    start = _starting_K(a, h, length)
+    start = _starting_K(a, h, length, tension)
     last: dict[float, tuple[FloatArray, FloatArray]] = {}
 
     def at(log_K: float) -> tuple[FloatArray, FloatArray]:
@@ -300,7 +338,7 @@ def fit_K(radius: float, deflections: ArrayLike, patch_lengths: ArrayLike) -> KF
         asks for the Jacobian where it has just asked for the residuals)."""
         if log_K not in last:
             last.clear()
-            last[log_K] = _length_and_slope(h, a, float(np.exp(log_K)))
+            last[log_K] = _length_and_slope(h, a, float(np.exp(log_K)), tension)
         return last[log_K]
 
     def residuals(x: FloatArray) -> FloatArray:
@@ -313,7 +351,7 @@ def fit_K(radius: float, deflections: ArrayLike, patch_lengths: ArrayLike) -> KF
     # Fit log K: keeps K positive and the problem well scaled over decades of K.
     # below K = 7a/H_max - 8 no pair has a patch (Eq. 16 threshold): a flat, useless region in
     # which the solver could stop, so the search starts above it
-    k_low = max(7.0 * a / float(h.max()) - 8.0, np.exp(-20.0))
+    k_low = max(threshold, _least_K(tension), np.exp(-20.0))
     low = np.log(k_low) + 1e-9
     sol = optimize.least_squares(
         residuals,
@@ -341,11 +379,22 @@ def fit_K(radius: float, deflections: ArrayLike, patch_lengths: ArrayLike) -> KF
             K_stderr=float(np.sqrt(sigma2 / information)),
             rms_residual=float(np.sqrt(np.mean(res**2))),
             n_points=int(h.size),
+            S=tension,
         )
     )
 
 
-def _each_explicable(a: float, h: FloatArray, length: FloatArray) -> None:
+def _least_K(S: float) -> float:
+    """Least ``K`` with which the band of tension ``S`` is stable and Eq. (16) has a unique
+    root: ``K > -min_n((n^2-1)^2 + S (n^2-1))`` (the stability margin is ``K`` plus it) and
+    ``K > 6 S - 72`` (:func:`~tireshell.report.criterion.check_quintic_tension`); for
+    ``S >= 32`` no ``K`` serves (refused by the criterion)."""
+    if S == 0.0:
+        return 0.0
+    return max(-float(stability_margin(0.0, S)), 6.0 * S - 72.0) * (1.0 + 1e-9) + 1e-9
+
+
+def _each_explicable(a: float, h: FloatArray, length: FloatArray, S: float = 0.0) -> None:
     """Every pair must be one that some ``K`` in ``(0, K_MAX]`` reproduces (Eq. 16).
 
     The patch grows with ``K`` from the threshold towards the chord, so a pair is explicable
@@ -353,7 +402,7 @@ def _each_explicable(a: float, h: FloatArray, length: FloatArray) -> None:
     threshold's ``K``); its errors name the pair by its element.
     """
     try:
-        calibrate_K(a, h, length)
+        calibrate_K(a, h, length, S)
     except ParameterError as exc:  # named as fit_K's arguments
         plural = {"deflection": "deflections", "patch_length": "patch_lengths"}
         raise exc.renamed(plural.get(exc.name, exc.name)) from None
@@ -397,12 +446,12 @@ def check_identified(fit: _Fit) -> _Fit:
     return fit
 
 
-def _starting_K(a: float, h: FloatArray, length: FloatArray) -> float:
+def _starting_K(a: float, h: FloatArray, length: FloatArray, S: float = 0.0) -> float:
     """Median of the single-pair calibrations that are valid; 300 when none is."""
     values = []
     for hi, li in zip(h, length, strict=True):
         try:
-            values.append(float(calibrate_K(a, hi, li)))
+            values.append(float(calibrate_K(a, hi, li, S)))
         except ParameterError:
             continue
     return float(np.median(values)) if values else 300.0
