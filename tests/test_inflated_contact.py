@@ -9,9 +9,12 @@ coefficients of the pressure found, and the contact conditions.
 
 from __future__ import annotations
 
+import json
+
 import numpy as np
 import pytest
 
+from tireshell.cli import main
 from tireshell.common.errors import ParameterError
 from tireshell.contact.calibration import exact_patch_length, fit_K_exact, fit_load_scale
 from tireshell.contact.loaddeflection import load_deflection
@@ -259,3 +262,189 @@ def test_calibration_refuses_a_buckling_or_nonfinite_tension():
         fit_K_exact(0.35, h, lengths, S=float("inf"))
     with pytest.raises(ParameterError, match="S"):
         calibrate_K(0.35, h, lengths, S=40.0)  # no K leaves Eq. (16) a unique root
+
+
+# ---------------------------------------------------------------- the command line
+
+CLI_BASE = ["--radius", "0.3665", "--deflection", "0.0254", "--K", "336"]
+
+
+def _status(argv):
+    try:
+        return main(argv)
+    except SystemExit as exc:
+        return int(exc.code or 0)
+
+
+def _json(capsys, *argv):
+    code = main([*argv, "--json"])
+    out, err = capsys.readouterr()
+    assert code == 0, err
+    return json.loads(out)
+
+
+def test_cli_contact_with_a_tension_group(capsys):
+    out = _json(capsys, "contact", *CLI_BASE, "--tension-group", "20")
+    assert out["tension_group_S"] == 20.0
+    assert out["load_parameter"] == pytest.approx(
+        solve_contact(A, H, K, S=20.0).load_parameter, rel=1e-12
+    )
+    assert _json(capsys, "contact", *CLI_BASE)["tension_group_S"] == 0.0
+
+
+def test_cli_pressure_gives_the_tension_group(capsys):
+    """S = 12 p_i a^3/(E h^3), with the units the options take."""
+    p_i, h, E = 200e3, 5e-3, 10e9
+    out = _json(
+        capsys,
+        "contact",
+        *CLI_BASE,
+        "--pressure",
+        "200kPa",
+        "--thickness",
+        "5mm",
+        "--modulus",
+        "10GPa",
+    )
+    S = 12.0 * p_i * 0.3665**3 / (E * h**3)
+    assert out["tension_group_S"] == pytest.approx(S, rel=1e-12)
+    assert out["load_parameter"] == pytest.approx(
+        solve_contact(A, H, K, S=S).load_parameter, rel=1e-12
+    )
+    # with --width the forces come too, from the same E h^3
+    out = _json(
+        capsys,
+        "contact",
+        *CLI_BASE,
+        "--pressure",
+        "200kPa",
+        "--thickness",
+        "5mm",
+        "--modulus",
+        "10GPa",
+        "--width",
+        "0.15",
+    )
+    assert out["load_N"] == pytest.approx(
+        0.15 * E * h**3 / (12 * 0.3665**2) * out["load_parameter"], rel=1e-12
+    )
+
+
+@pytest.mark.parametrize(
+    ("extra", "named"),
+    [
+        (["--tension-group", "-40"], "--tension-group"),  # n = 4 buckles at S = -37.4
+        (["--tension-group", "337"], "--tension-group"),  # no breathing stiffness
+        (["--pressure", "200kPa", "--thickness", "2mm", "--modulus", "1GPa"], "--pressure"),
+        (["--pressure", "200kPa"], "--thickness"),
+        (["--pressure", "200kPa", "--thickness", "5mm"], "--modulus"),
+        (["--pressure", "-1kPa", "--thickness", "5mm", "--modulus", "1GPa"], "--pressure"),
+        (
+            [
+                "--pressure",
+                "1kPa",
+                "--tension-group",
+                "2",
+                "--thickness",
+                "5mm",
+                "--modulus",
+                "1GPa",
+            ],
+            "--pressure",
+        ),
+        (["--tension-group", "40", "--method", "report"], None),  # the jet scan: answered
+    ],
+)
+def test_cli_inflation_errors_name_the_option(capsys, extra, named):
+    code = _status(["contact", *CLI_BASE, *extra])
+    err = capsys.readouterr().err
+    if named is None:
+        assert code == 0, err
+        return
+    assert code == 2
+    assert err.count("\n") == 1 and "Traceback" not in err
+    assert f"error: {named} = " in err
+
+
+def test_cli_load_deflection_and_calibrate_with_tension(capsys, tmp_path):
+    out = _json(
+        capsys,
+        "load-deflection",
+        "--radius",
+        "0.3665",
+        "--K",
+        "336",
+        "--deflections",
+        "0.01",
+        "0.02",
+        "--tension-group",
+        "15",
+        "--out",
+        str(tmp_path / "c.csv"),
+    )
+    assert out["tension_group_S"] == 15.0
+    np.testing.assert_allclose(
+        out["load_parameter"], load_deflection(A, [0.01, 0.02], K, S=15.0).load_parameter
+    )
+    assert (
+        _status(
+            [
+                "load-deflection",
+                "--radius",
+                "0.3665",
+                "--K",
+                "336",
+                "--deflections",
+                "0.01",
+                "0.02",
+                "--tension-group",
+                "15",
+                "--out",
+                str(tmp_path / "d.csv"),
+                "--patch-plot",
+                str(tmp_path / "p.png"),
+            ]
+        )
+        == 2
+    )
+    assert "--patch-plot" in capsys.readouterr().err
+    length = float(report_patch_length(0.35, 0.05, 300.0, 5.0))
+    cal = _json(
+        capsys,
+        "calibrate",
+        "--radius",
+        "0.35",
+        "--deflection",
+        "0.05",
+        "--patch-length",
+        repr(length),
+        "--tension-group",
+        "5",
+    )
+    assert cal["K"] == pytest.approx(300.0, rel=1e-9) and cal["tension_group_S"] == 5.0
+    assert (
+        _status(
+            [
+                "calibrate",
+                "--radius",
+                "0.35",
+                "--deflection",
+                "0.05",
+                "--patch-length",
+                repr(length),
+                "--tension-group",
+                "40",
+            ]
+        )
+        == 2
+    )
+    assert "error: --tension-group = 40" in capsys.readouterr().err
+    data = tmp_path / "data.csv"
+    h = np.array([0.05, 0.07, 0.09])
+    lengths = report_patch_length(0.35, h, 300.0, 5.0)
+    rows = "".join(f"{float(x)!r},{float(y)!r}\n" for x, y in zip(h, lengths, strict=True))
+    data.write_text("deflection [m],patch_length [m]\n" + rows)
+    fit = _json(
+        capsys, "calibrate", "--radius", "0.35", "--data", str(data), "--tension-group", "5"
+    )
+    assert fit["K"] == pytest.approx(300.0, rel=1e-8) and fit["tension_group_S"] == 5.0

@@ -1,4 +1,4 @@
-"""Options and helpers of the contact commands (``contact``, ``load-deflection``)."""
+"""Options and helpers of the contact commands (``contact``, ``load-deflection``, ``calibrate``)."""
 
 from __future__ import annotations
 
@@ -6,7 +6,9 @@ import argparse
 from collections.abc import Iterator
 from contextlib import contextmanager
 
+from ..band.groups import product_of_powers
 from ..band.parameters import load_scale
+from ..common.checks import check_positive
 from ..common.errors import ParameterError
 from ..contact.solution import ContactSolverError
 from .options import (
@@ -17,17 +19,22 @@ from .options import (
     add_surface_options,
     count,
     length,
+    number,
     option_name,
+    pressure,
     profile_errors,
 )
 
 __all__ = [
     "CommandError",
     "add_contact_options",
+    "add_inflation_options",
     "check_plot_targets",
+    "inflation_errors",
     "load_scale_from",
     "solver_errors",
     "solver_failed",
+    "tension_group_from",
 ]
 
 
@@ -129,7 +136,7 @@ def load_scale_from(args: argparse.Namespace) -> float | None:
     -------
     float or None
         Load scale [N] that turns a load parameter into a force, or None when no band option
-        is given.
+        is given (or only ``--thickness`` and ``--modulus``, with ``--pressure``).
 
     Raises
     ------
@@ -139,6 +146,9 @@ def load_scale_from(args: argparse.Namespace) -> float | None:
     dims = (args.width, args.thickness, args.modulus, args.foundation_modulus)
     if all(v is None for v in dims):
         return None
+    if getattr(args, "pressure", None) is not None and args.width is None:
+        if args.foundation_modulus is None:
+            return None  # --thickness and --modulus given for S = 12 p_i a^3/(E h^3) alone
     try:
         return load_scale(
             args.radius,
@@ -192,3 +202,118 @@ def check_plot_targets(*targets: tuple[str, str | None]) -> None:
             raise ParameterError(
                 wanted[0][0], wanted[0][1], f"matplotlib installed ({exc})"
             ) from None
+
+
+def add_inflation_options(p: Parser, with_dimensions: bool = False) -> None:
+    """``--tension-group S`` or ``--pressure p_i``: the inflated band (default uninflated).
+
+    Parameters
+    ----------
+    p : Parser
+        The command's subparser, modified in place.
+    with_dimensions : bool
+        If True, also add ``--thickness`` and ``--modulus`` (commands without the band
+        options), which ``--pressure`` needs.
+    """
+    p.add_argument(
+        "--tension-group",
+        type=number("--tension-group"),
+        help="tension group S = 12 p_i a^3/(E h^3) of the inflated band (default 0, the "
+        "report's model; negative for an external pressure)",
+    )
+    p.add_argument(
+        "--pressure",
+        type=pressure("--pressure"),
+        help="inflation pressure p_i, for S = 12 p_i a^3/(E h^3) (needs --thickness and "
+        "--modulus); instead of --tension-group",
+    )
+    if with_dimensions:
+        p.add_argument("--thickness", type=length("--thickness"), help="band thickness h")
+        p.add_argument("--modulus", type=pressure("--modulus"), help="Young's modulus E")
+
+
+def tension_group_from(args: argparse.Namespace) -> float:
+    """The tension group ``S`` [-] from ``--tension-group``, or from ``--pressure``.
+
+    ``S = T a^2/(E I) = 12 p_i a^3/(E h^3)`` with the hoop tension ``T = p_i b a`` and
+    ``I = b h^3/12`` (:class:`~tireshell.band.operator.BandOperator`).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options: ``tension_group`` [-], ``pressure`` [Pa], ``radius``,
+        ``thickness`` [m] and ``modulus`` [Pa] (each possibly None).
+
+    Returns
+    -------
+    float
+        ``S`` [-]; 0 when neither option is given.
+
+    Raises
+    ------
+    ParameterError
+        If both options are given, the pressure is negative, or ``--pressure`` lacks
+        ``--thickness`` or ``--modulus``.
+    """
+    given, p_i = args.tension_group, args.pressure
+    if p_i is None:
+        return 0.0 if given is None else float(given)
+    if given is not None:
+        raise ParameterError("--pressure", p_i, "given instead of --tension-group, not with it")
+    if not p_i >= 0.0:
+        raise ParameterError(
+            "--pressure", p_i, ">= 0 (an external pressure is a negative --tension-group)"
+        )
+    for option, value in (("--thickness", args.thickness), ("--modulus", args.modulus)):
+        if value is None:
+            raise ParameterError(option, None, "given with --pressure: S = 12 p_i a^3/(E h^3)")
+        check_positive(option, value)
+    if p_i == 0.0:
+        return 0.0
+    return float(
+        product_of_powers(
+            "S = 12 p_i a^3/(E h^3)",
+            12.0,
+            pressure=(p_i, 1.0),
+            radius=(args.radius, 3.0),
+            modulus=(args.modulus, -1.0),
+            thickness=(args.thickness, -3.0),
+        )
+    )
+
+
+@contextmanager
+def inflation_errors(args: argparse.Namespace, S: float) -> Iterator[None]:
+    """Name the option that set ``S`` in the errors about it raised inside the block.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options (``pressure``, ``tension_group``).
+    S : float
+        The tension group from :func:`tension_group_from` [-].
+
+    Yields
+    ------
+    None
+        The block runs inside.
+
+    Raises
+    ------
+    ParameterError
+        An error about ``S`` (a band that buckles, a criterion without a unique root) as one
+        about ``--pressure`` (its value, and ``S`` in the range) or ``--tension-group``.
+    """
+    try:
+        yield
+    except ParameterError as exc:
+        if exc.name != "S":
+            raise
+        if args.pressure is None:
+            raise exc.renamed("--tension-group") from None
+        raise ParameterError(
+            "--pressure",
+            args.pressure,
+            f"such that S = 12 p_i a^3/(E h^3) (here {S:.6g}) is {exc.valid}",
+            exc.where,
+        ) from None

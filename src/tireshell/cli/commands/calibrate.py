@@ -12,6 +12,7 @@ from ...common.errors import ParameterError
 from ...contact.calibration import calibrate_K_exact, fit_K_exact
 from ...io.tables import read_table_lines
 from ...report.calibration import calibrate_K, fit_K
+from ..contact_options import add_inflation_options, inflation_errors, tension_group_from
 from ..options import Parser, add_radius, length
 from ..output import Output, Row, format_value
 
@@ -81,6 +82,7 @@ def configure(p: Parser) -> None:
         default="report",
         help="report: the Eq. (16) criterion (default); exact: the exact contact solution",
     )
+    add_inflation_options(p, with_dimensions=True)
 
 
 def run(args: argparse.Namespace) -> Output:
@@ -90,7 +92,8 @@ def run(args: argparse.Namespace) -> Output:
     ----------
     args : argparse.Namespace
         The parsed options: ``radius``, ``deflection``, ``patch_length`` [m], ``data`` (a CSV
-        path or None) and ``method`` (``"report"`` or ``"exact"``).
+        path or None), ``method`` (``"report"`` or ``"exact"``) and ``tension_group`` [-] or
+        ``pressure``, ``thickness``, ``modulus`` (the inflated band, S given).
 
     Returns
     -------
@@ -105,7 +108,8 @@ def run(args: argparse.Namespace) -> Output:
         input is out of range.
     """
     exact = args.method == "exact"
-    label = "exact contact" if exact else "Eq. 16"
+    tension = tension_group_from(args)
+    label = ("exact contact" if exact else "Eq. 16") + (f", S = {tension:g}" if tension else "")
     if args.data is not None:
         if args.deflection is not None or args.patch_length is not None:
             raise ParameterError("--data", args.data, "used without --deflection/--patch-length")
@@ -114,7 +118,8 @@ def run(args: argparse.Namespace) -> Output:
         )
         fitter = fit_K_exact if exact else fit_K
         try:
-            fit = fitter(args.radius, cols["deflection"], cols["patch_length"])
+            with inflation_errors(args, tension):
+                fit = fitter(args.radius, cols["deflection"], cols["patch_length"], S=tension)
         except ParameterError as exc:
             raise at_line(exc, args.data, _COLUMNS, lines) from None
         payload = {"method": args.method, "radius_m": args.radius, **fit.to_dict()}
@@ -135,13 +140,15 @@ def run(args: argparse.Namespace) -> Output:
             "--deflection/--patch-length", None, "both given, or --data FILE.csv instead"
         )
     single = calibrate_K_exact if exact else calibrate_K
-    K = float(single(args.radius, args.deflection, args.patch_length))
+    with inflation_errors(args, tension):
+        K = float(single(args.radius, args.deflection, args.patch_length, S=tension))
     payload = {
         "method": args.method,
         "radius_m": args.radius,
         "deflection_m": args.deflection,
         "patch_length_m": args.patch_length,
         "K": K,
+        "tension_group_S": tension,
     }
     return Output(
         payload,

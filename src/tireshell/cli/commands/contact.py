@@ -9,9 +9,12 @@ from ...contact.solve import solve_contact
 from ...plots.contact import describe_surface, solver_name
 from ..contact_options import (
     add_contact_options,
+    add_inflation_options,
     check_plot_targets,
+    inflation_errors,
     load_scale_from,
     solver_errors,
+    tension_group_from,
 )
 from ..options import Parser, number, surface_from
 from ..output import Output, Row, Text
@@ -32,6 +35,7 @@ def configure(p: Parser) -> None:
         The command's subparser, modified in place.
     """
     add_contact_options(p, with_deflection=True)
+    add_inflation_options(p)
     p.add_argument("--plot", help="write a figure (pressure and deformed band); .png, .svg, .pdf")
     p.add_argument(
         "--exaggeration",
@@ -48,8 +52,8 @@ def run(args: argparse.Namespace) -> Output:
     ----------
     args : argparse.Namespace
         The parsed options: ``radius``, ``deflection`` [m], ``K`` [-], the surface and band
-        options, ``method``, ``nodes``, ``plot`` (a figure path or None) and
-        ``exaggeration`` [-].
+        options, ``tension_group`` [-] or ``pressure`` [Pa], ``method``, ``nodes``, ``plot``
+        (a figure path or None) and ``exaggeration`` [-].
 
     Returns
     -------
@@ -69,7 +73,12 @@ def run(args: argparse.Namespace) -> Output:
     check_positive("exaggeration", args.exaggeration)
     surface, info = surface_from(args)
     scale = load_scale_from(args)
-    with solver_errors(args.profile), progress_bar("contact") as update:
+    tension = tension_group_from(args)
+    with (
+        inflation_errors(args, tension),
+        solver_errors(args.profile),
+        progress_bar("contact") as update,
+    ):
         sol = solve_contact(
             args.radius,
             args.deflection,
@@ -78,12 +87,14 @@ def run(args: argparse.Namespace) -> Output:
             method=args.method,
             nodes=args.nodes,
             progress=update,
+            S=tension,
         )
     payload = sol.to_dict(scale)
     payload.update(method=args.method, solver=_solver(sol.method), surface=info, plot=args.plot)
     rows: list[Row | Text | str] = [
         Row("radius", "radius_m"),
         Row("deflection", "deflection_m"),
+        *([Row("tension group S", "tension_group_S")] if tension else []),
         Text(
             "regime",
             sol.regime + (f" ({len(sol.zones)} zones)" if sol.regime == "multiple" else ""),

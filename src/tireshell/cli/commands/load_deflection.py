@@ -18,9 +18,12 @@ from ...io.tables import write_table
 from ...plots.contact import describe_surface
 from ..contact_options import (
     add_contact_options,
+    add_inflation_options,
     check_plot_targets,
+    inflation_errors,
     load_scale_from,
     solver_errors,
+    tension_group_from,
 )
 from ..options import Parser, count, length, surface_from
 from ..output import Output, format_value
@@ -48,6 +51,7 @@ def configure(p: Parser) -> None:
         The command's subparser, modified in place.
     """
     add_contact_options(p, with_deflection=False)
+    add_inflation_options(p)
     group = p.add_mutually_exclusive_group(required=True)
     group.add_argument(
         "--max-deflection",
@@ -100,7 +104,8 @@ def run(args: argparse.Namespace) -> Output:
     ----------
     args : argparse.Namespace
         The parsed options: ``radius`` [m], ``K`` [-], the surface and band options,
-        ``method``, ``nodes``, ``max_deflection`` [m] with ``points``, or ``deflections``
+        ``tension_group`` [-] or ``pressure`` [Pa], ``method``, ``nodes``,
+        ``max_deflection`` [m] with ``points``, or ``deflections``
         [m], ``out`` (a CSV path), ``plot`` and ``patch_plot`` (figure paths or None).
 
     Returns
@@ -124,8 +129,20 @@ def run(args: argparse.Namespace) -> Output:
     check_target(args.out, "--out")
     surface, info = surface_from(args)
     scale = load_scale_from(args)
+    tension = tension_group_from(args)
+    if tension != 0.0 and args.patch_plot is not None:
+        raise ParameterError(
+            "--patch-plot",
+            args.patch_plot,
+            "given without --pressure/--tension-group (its comparison curves are the "
+            "report's uninflated band)",
+        )
     h = _deflections(args)
-    with solver_errors(args.profile), progress_bar("load-deflection") as update:
+    with (
+        inflation_errors(args, tension),
+        solver_errors(args.profile),
+        progress_bar("load-deflection") as update,
+    ):
         try:
             curve = load_deflection(
                 args.radius,
@@ -135,6 +152,7 @@ def run(args: argparse.Namespace) -> Output:
                 method=args.method,
                 nodes=args.nodes,
                 progress=update,
+                S=tension,
             )
         except ParameterError as exc:  # the deflections came from --max-deflection
             if exc.name == "deflections" and args.max_deflection is not None:
@@ -223,7 +241,8 @@ def _table(
     def title() -> str:
         return (
             f"Load against deflection on a {describe_surface(surface)} ({args.method}), "
-            f"K = {args.K:g}, radius {format_value('radius_m', curve.radius)}"
+            f"K = {args.K:g}{f', S = {curve.S:g}' if curve.S else ''}, "
+            f"radius {format_value('radius_m', curve.radius)}"
         )
 
     load_head = "load [N]" if scale is not None else "F [-]"
