@@ -17,6 +17,7 @@ import pytest
 from tireshell.cli import main
 from tireshell.common.errors import ParameterError
 from tireshell.contact.calibration import exact_patch_length, fit_K_exact, fit_load_scale
+from tireshell.contact.limits import layer_K
 from tireshell.contact.loaddeflection import load_deflection
 from tireshell.contact.solve import solve_contact
 from tireshell.contact.surfaces import Drum
@@ -448,3 +449,17 @@ def test_cli_load_deflection_and_calibrate_with_tension(capsys, tmp_path):
         capsys, "calibrate", "--radius", "0.35", "--data", str(data), "--tension-group", "5"
     )
     assert fit["K"] == pytest.approx(300.0, rel=1e-8) and fit["tension_group_S"] == 5.0
+
+
+@pytest.mark.parametrize(("K", "S"), [(336.0, 100.0), (336.0, 20.0), (336.0, -37.0), (1e4, 9e3)])
+def test_boundary_layer_of_the_inflated_band(K, S):
+    """The grid check counts the fastest free decay: the largest root of
+    ``r^4 + (2 - S) r^2 + (1 - S + K)`` (``exp(r theta)`` in the free band), to the fourth."""
+    roots = np.roots([1.0, 0.0, 2.0 - S, 0.0, 1.0 - S + K])
+    assert layer_K(K, S) == pytest.approx(max(K, float(np.max(np.abs(roots))) ** 4), rel=1e-9)
+
+
+def test_coarse_grid_refused_for_a_thin_tension_layer():
+    solve_contact(A, H, K, method="discrete", nodes=256)  # enough for K = 336 alone
+    with pytest.raises(ParameterError, match=r"nodes = 256 .*S = 100"):
+        solve_contact(A, H, K, method="discrete", nodes=256, S=100.0)

@@ -317,7 +317,7 @@ def solve_report(problem: ContactProblem, nodes: int) -> ContactSolution:
 def _touching(problem: ContactProblem, nodes: int) -> ContactSolution:
     """The band touching a surface nowhere held by the criterion: the exact (discretised)
     contact, which below the threshold is made of point contacts."""
-    check_resolution(nodes, problem.K)
+    check_resolution(nodes, problem.K, problem.S)
     sol = solve_discrete(problem, nodes)
     note = "below the criterion's threshold: the band touches at points (exact contact)"
     return sol.replaced(method="report", note=note)

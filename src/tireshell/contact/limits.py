@@ -30,6 +30,7 @@ __all__ = [
     "check_contact_deflection",
     "check_curve_work",
     "check_resolution",
+    "layer_K",
     "nodes_for",
 ]
 
@@ -185,7 +186,7 @@ def nodes_for(K: float) -> float:
     return 2.0 * np.pi * LAYER_NODES * K**0.25
 
 
-def check_resolution(nodes: int, K: float) -> None:
+def check_resolution(nodes: int, K: float, S: float = 0.0) -> None:
     """Refuse a grid too coarse for the boundary layer of the band (:data:`LAYER_NODES`).
 
     Parameters
@@ -194,21 +195,60 @@ def check_resolution(nodes: int, K: float) -> None:
         Grid size (already a valid size).
     K : float
         Foundation ratio [-].
+    S : float, optional
+        Tension group of the inflated band [-]: a tension large against ``sqrt K`` thins the
+        boundary layer (:func:`layer_K`); default 0.
 
     Raises
     ------
     ParameterError
-        Naming ``nodes`` and the least grid for this ``K``.
+        Naming ``nodes`` and the least grid for this ``K`` (and ``S``).
 
     Examples
     --------
     >>> check_resolution(4096, 336.0)
     """
-    need = nodes_for(K)
+    need = nodes_for(layer_K(K, S))
     if nodes < need:
+        band = f"K = {K:g}" if S == 0.0 else f"K = {K:g}, S = {S:g}"
         raise ParameterError(
             "nodes",
             nodes,
-            f">= {math.ceil(need)} for K = {K:g} (2 pi x {LAYER_NODES:g} K^(1/4): "
+            f">= {math.ceil(need)} for {band} (2 pi x {LAYER_NODES:g} K^(1/4): "
             f"{LAYER_NODES:g} intervals across the boundary layer K^(-1/4))",
         )
+
+
+def layer_K(K: float, S: float) -> float:
+    """The ``K`` whose boundary layer is as thin as that of the band with tension ``S``.
+
+    The free band decays as ``exp(r theta)`` with ``r^2 = -1 - u`` and ``u^2 + S u + K = 0``;
+    the fastest root has ``|r|^4 = |1 + u|^2``, which is ``1 - S + K`` for complex ``u``
+    (``S^2 < 4 K``) and ``(1 + u)^2`` at the larger ``|u|`` otherwise.  ``K`` itself at
+    ``S = 0`` (the report's band, ``|r|^4 = 1 + K``, is counted as ``K``), the larger of the
+    two otherwise.
+
+    Parameters
+    ----------
+    K : float
+        Foundation ratio [-].
+    S : float
+        Tension group [-].
+
+    Returns
+    -------
+    float
+        The equivalent ``K`` for :func:`nodes_for` [-].
+
+    Examples
+    --------
+    >>> layer_K(336.0, 0.0), round(layer_K(336.0, 100.0), 2)
+    (336.0, 9123.84)
+    """
+    if S == 0.0:
+        return K
+    disc = S * S - 4.0 * K
+    if disc < 0.0:
+        return max(K, 1.0 - S + K)
+    u = 0.5 * (-S - math.copysign(math.sqrt(disc), S))
+    return max(K, (1.0 + u) ** 2)

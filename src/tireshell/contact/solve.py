@@ -180,12 +180,12 @@ def solve_contact(
         except ContactSolverError as exc:
             # a regime the closed form does not cover (e.g. two separate contacts on a soft
             # foundation): the discretised solution handles any contact set
-            check_resolution(n, problem.K)
+            check_resolution(n, problem.K, problem.S)
             sol = solve_discrete(problem, n, progress).replaced(note=str(exc))
     elif method == "report":
         sol = solve_report(problem, n)
     else:
-        check_resolution(n, problem.K)
+        check_resolution(n, problem.K, problem.S)
         sol = solve_discrete(problem, n, progress)
     if progress is not None:
         progress(1.0)
