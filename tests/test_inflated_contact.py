@@ -22,7 +22,12 @@ from tireshell.contact.loaddeflection import load_deflection
 from tireshell.contact.solve import solve_contact
 from tireshell.contact.surfaces import Drum
 from tireshell.report.calibration import calibrate_K, fit_K
-from tireshell.report.criterion import min_deflection_ratio, report_patch_end, report_patch_length
+from tireshell.report.criterion import (
+    interior_pressure,
+    min_deflection_ratio,
+    report_patch_end,
+    report_patch_length,
+)
 
 A, H, K = 0.3665, 0.0254, 336.0
 
@@ -179,6 +184,9 @@ def test_report_patch_end_with_tension_is_the_first_zero(ratio, K, S):
     assert end.half_angle == pytest.approx(brute, abs=step)
     assert bool(end.has_patch) == (q[0] > 0.0)
     # the pressure of the solution is the holding pressure of the shape (13) on the patch
+    np.testing.assert_allclose(
+        interior_pressure(end.theta0, K, t[::50000], S), q[::50000], rtol=1e-9, atol=1e-9
+    )
     inside = t < 0.9 * end.half_angle
     np.testing.assert_allclose(
         end.pressure(t[inside][::1000]), q[inside][::1000], rtol=1e-7, atol=1e-9 * np.max(q)

@@ -61,6 +61,7 @@ from numpy.typing import ArrayLike, NDArray
 from ..band.geometry import check_theta, check_theta0, shape_derivatives
 from ..band.operator import BandOperator
 from ..common.checks import (
+    as_float_array,
     broadcast_checked,
     check_deflection,
     check_nonnegative,
@@ -188,7 +189,9 @@ def check_quintic_tension(K: ArrayLike, S: ArrayLike) -> BandOperator:
     return op
 
 
-def interior_pressure(theta0: ArrayLike, K: ArrayLike, theta: ArrayLike) -> float | FloatArray:
+def interior_pressure(
+    theta0: ArrayLike, K: ArrayLike, theta: ArrayLike, S: ArrayLike = 0.0
+) -> float | FloatArray:
     """Pressure holding the band flat, ``q = pbar/alpha^2``: Eq. (12) on the shape (13).
 
     ``q = L[zeta]`` with ``zeta`` of Eq. (13) and its derivatives (15); positive inward.  Its
@@ -202,6 +205,9 @@ def interior_pressure(theta0: ArrayLike, K: ArrayLike, theta: ArrayLike) -> floa
         Foundation ratio ``kbar/alpha^2`` (Eq. 17) [-].
     theta : array_like
         Angle from the patch centre [rad], ``|theta| < pi/2``.
+    S : array_like, optional
+        Tension group of the inflated band [-]
+        (:class:`~tireshell.band.operator.BandOperator`); default 0.
 
     Returns
     -------
@@ -216,11 +222,14 @@ def interior_pressure(theta0: ArrayLike, K: ArrayLike, theta: ArrayLike) -> floa
     >>> bool(np.isclose(interior_pressure(t0, 336.0, 0.0), 337 * (1 - np.cos(t0)) - 7 * np.cos(t0)))
     True
     """
-    t0, k, t = broadcast_checked(
-        theta0=check_theta0(theta0), K=check_K(K), theta=check_theta(theta)
+    t0, k, t, tension = broadcast_checked(
+        theta0=check_theta0(theta0),
+        K=check_K(K),
+        theta=check_theta(theta),
+        S=as_float_array("S", S),
     )
     jet = shape_derivatives(2.0 * np.sin(0.5 * t0) ** 2, t, 4)  # 1 - cos(theta0) = H/a
-    return scalar_or_array(BandOperator(k).apply_to_jet(jet))
+    return scalar_or_array(BandOperator(k, tension).apply_to_jet(jet))
 
 
 def min_deflection_ratio(K: ArrayLike, S: ArrayLike = 0.0) -> float | FloatArray:
