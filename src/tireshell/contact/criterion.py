@@ -164,7 +164,9 @@ def report_half_angle(problem: ContactProblem) -> float:
     if problem.deflection == 0.0:
         return 0.0
     if _is_report_flat_road(problem):
-        return float(report_patch_end(problem.deflection / problem.radius, problem.K).half_angle)
+        return float(
+            report_patch_end(problem.deflection / problem.radius, problem.K, problem.S).half_angle
+        )
     _check_visible_crossing(problem)
     edge = intersection_half_angle(problem.surface, problem.radius, problem.deflection)
     t = np.linspace(0.0, edge, _SCAN_POINTS)
@@ -242,8 +244,15 @@ def _bounded_pressure(problem: ContactProblem, theta: FloatArray) -> FloatArray:
 
 
 def _is_report_flat_road(problem: ContactProblem) -> bool:
-    """Flat road and the operator of Eq. (12): the quintic of the report applies."""
-    return isinstance(problem.surface, FlatRoad) and type(problem.operator) is BandOperator
+    """Flat road and the operator of Eq. (12): the quintic of the report applies.
+
+    With a tension group ``S`` while its root is unique (``S < min(32, 12 + K/6)``,
+    :func:`~tireshell.report.criterion.check_quintic_tension`); beyond, the criterion is found
+    from the jet of ``g``, as on a drum."""
+    op = problem.operator
+    if not (isinstance(problem.surface, FlatRoad) and type(op) is BandOperator):
+        return False
+    return op.S < min(32.0, 12.0 + op.K / 6.0)
 
 
 def _check_smooth(problem: ContactProblem) -> None:
@@ -308,7 +317,7 @@ def solve_report(problem: ContactProblem, nodes: int) -> ContactSolution:
 def _touching(problem: ContactProblem, nodes: int) -> ContactSolution:
     """The band touching a surface nowhere held by the criterion: the exact (discretised)
     contact, which below the threshold is made of point contacts."""
-    check_resolution(nodes, problem.K)
+    check_resolution(nodes, problem.K, problem.S)
     sol = solve_discrete(problem, nodes)
     note = "below the criterion's threshold: the band touches at points (exact contact)"
     return sol.replaced(method="report", note=note)
@@ -348,7 +357,7 @@ def _criterion_pressure(problem: ContactProblem) -> Callable[[FloatArray], Float
     set to zero.
     """
     if _is_report_flat_road(problem):
-        end = report_patch_end(problem.deflection / problem.radius, problem.K)
+        end = report_patch_end(problem.deflection / problem.radius, problem.K, problem.S)
         return lambda t: np.asarray(end.pressure(t), dtype=float)
     return lambda t: np.maximum(holding_pressure(problem, t), 0.0)
 
