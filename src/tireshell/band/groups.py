@@ -21,6 +21,7 @@ from numpy.typing import ArrayLike, NDArray
 from ..common.checks import (
     as_float_array,
     broadcast_checked,
+    check_nonnegative,
     check_positive,
     check_representable,
     check_scalar_positive,
@@ -36,6 +37,7 @@ __all__ = [
     "load_scale",
     "pbar",
     "product_of_powers",
+    "tension_group",
     "time_scale",
 ]
 
@@ -400,3 +402,40 @@ def check_thin(a: FloatArray, h: FloatArray) -> None:
         hb = np.broadcast_to(h, bad.shape)[bad].ravel()[0]
         ab = np.broadcast_to(a, bad.shape)[bad].ravel()[0]
         raise ParameterError("thickness", float(hb), f"< radius = {float(ab):g}")
+
+
+def tension_group(
+    radius: ArrayLike, thickness: ArrayLike, modulus: ArrayLike, pressure: ArrayLike
+) -> FloatArray:
+    """The tension group of the inflated band, ``S = T a^2/(E I) = 12 p_i a^3/(E h^3)`` [-].
+
+    The hoop tension is ``T = p_i b a`` and ``I = b h^3/12`` (issue 8, point 1).
+
+    Parameters
+    ----------
+    radius, thickness : array_like
+        Band radius ``a`` and thickness ``h`` [m].
+    modulus : array_like
+        Young's modulus ``E`` [Pa].
+    pressure : array_like
+        Inflation pressure ``p_i`` [Pa], ``>= 0``.
+
+    Returns
+    -------
+    ndarray
+        ``S`` [-].
+
+    Examples
+    --------
+    >>> round(float(tension_group(0.3, 0.01, 1.0e8, 2.0e5)), 9)
+    648.0
+    """
+    p = check_nonnegative("pressure", pressure)
+    return product_of_powers(
+        "S = 12 p_i a^3/(E h^3)",
+        12.0,
+        pressure=(p, 1),
+        radius=(check_positive("radius", radius), 3),
+        modulus=(check_positive("modulus", modulus), -1),
+        thickness=(check_positive("thickness", thickness), -3),
+    )

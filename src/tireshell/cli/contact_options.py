@@ -6,7 +6,7 @@ import argparse
 from collections.abc import Iterator
 from contextlib import contextmanager
 
-from ..band.groups import product_of_powers
+from ..band.groups import tension_group
 from ..band.parameters import load_scale
 from ..common.checks import check_positive
 from ..common.errors import ParameterError
@@ -270,16 +270,7 @@ def tension_group_from(args: argparse.Namespace) -> float:
         check_positive(option, value)
     if p_i == 0.0:
         return 0.0
-    return float(
-        product_of_powers(
-            "S = 12 p_i a^3/(E h^3)",
-            12.0,
-            pressure=(p_i, 1.0),
-            radius=(args.radius, 3.0),
-            modulus=(args.modulus, -1.0),
-            thickness=(args.thickness, -3.0),
-        )
-    )
+    return float(tension_group(args.radius, args.thickness, args.modulus, p_i))
 
 
 @contextmanager

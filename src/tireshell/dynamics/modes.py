@@ -46,7 +46,13 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from ..band.groups import alpha_squared, foundation_ratio, product_of_powers, time_scale
+from ..band.groups import (
+    alpha_squared,
+    foundation_ratio,
+    product_of_powers,
+    tension_group,
+    time_scale,
+)
 from ..band.operator import BandOperator
 from ..common.checks import as_float_array, check_nonnegative, check_positive, reject_first
 from ..common.errors import ParameterError
@@ -58,7 +64,6 @@ __all__ = [
     "modal_stiffness",
     "natural_frequencies",
     "radial_share",
-    "tension_group",
 ]
 
 FloatArray = NDArray[np.float64]
@@ -106,43 +111,6 @@ def check_orders(n: ArrayLike) -> FloatArray:
     m = as_float_array("n", n)
     reject_first("n", m, (m < 0) | (m != np.round(m)), "a non-negative integer")
     return m
-
-
-def tension_group(
-    radius: ArrayLike, thickness: ArrayLike, modulus: ArrayLike, pressure: ArrayLike
-) -> FloatArray:
-    """The tension group of the inflated band, ``S = T a^2/(E I) = 12 p_i a^3/(E h^3)`` [-].
-
-    The hoop tension is ``T = p_i b a`` and ``I = b h^3/12`` (issue 8, point 1).
-
-    Parameters
-    ----------
-    radius, thickness : array_like
-        Band radius ``a`` and thickness ``h`` [m].
-    modulus : array_like
-        Young's modulus ``E`` [Pa].
-    pressure : array_like
-        Inflation pressure ``p_i`` [Pa], ``>= 0``.
-
-    Returns
-    -------
-    ndarray
-        ``S`` [-].
-
-    Examples
-    --------
-    >>> round(float(tension_group(0.3, 0.01, 1.0e8, 2.0e5)), 9)
-    648.0
-    """
-    p = check_nonnegative("pressure", pressure)
-    return product_of_powers(
-        "S = 12 p_i a^3/(E h^3)",
-        12.0,
-        pressure=(p, 1),
-        radius=(check_positive("radius", radius), 3),
-        modulus=(check_positive("modulus", modulus), -1),
-        thickness=(check_positive("thickness", thickness), -3),
-    )
 
 
 def modal_stiffness(
