@@ -142,3 +142,16 @@ def test_rotating_needs_a_speed_and_a_fraction_in_range(capsys):
     assert "--speed" in capsys.readouterr().err
     assert status(["modes", *ROTATING, "--speed", "1", "--tension-fraction", "1.5"]) == 2
     assert "--tension-fraction" in capsys.readouterr().err
+
+
+def test_a_pressure_that_leaves_no_stiff_mode_is_named_as_the_option(capsys):
+    from tireshell.cli import main
+
+    argv = [
+        "modes", "--radius", "316mm", "--thickness", "10mm", "--width", "190mm",
+        "--modulus", "150MPa", "--density", "1100", "--foundation-modulus", "600kPa",
+        "--pressure", "1e30psi",
+    ]  # fmt: skip
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and err.startswith("tireshell modes: error: --pressure")

@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import argparse
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
@@ -121,7 +123,8 @@ def run(args: argparse.Namespace) -> Output:
     band = _band(args)
     inertia = "inextensible" if args.model == "rotating" else args.model
     n = np.arange(args.max_order + 1)
-    f = natural_frequencies(n, model=inertia, **band)
+    with _pressure_errors(args):
+        f = natural_frequencies(n, model=inertia, **band)
     tau = 2 * np.pi * f * args.radius * np.sqrt(args.density / args.modulus)
     zeta = damping_ratio(
         n, thickness=args.thickness, modulus=args.modulus, density=args.density,
@@ -171,6 +174,21 @@ def _spinning(
         backward * hz,
         StandingWave(np.asarray(v), np.asarray(order), np.asarray(2 * np.pi * args.radius / order)),
     )
+
+
+@contextmanager
+def _pressure_errors(args: argparse.Namespace) -> Iterator[None]:
+    """An error about the tension group ``S`` is one about ``--pressure``, which set it."""
+    try:
+        yield
+    except ParameterError as exc:
+        if exc.name != "S" or args.pressure is None:
+            raise
+        raise ParameterError(
+            "--pressure",
+            args.pressure,
+            f"such that S = 12 p_i a^3/(E h^3) (here {float(exc.value):.6g}) is {exc.valid}",
+        ) from None
 
 
 def _band(args: argparse.Namespace) -> dict[str, Any]:
