@@ -444,8 +444,6 @@ def profile_errors(path: str | None) -> Iterator[None]:
     except ParameterError as exc:
         if path is None or exc.name.startswith("-"):
             raise
-        if exc.name == "data file":  # the file itself: its value is the path
-            raise exc.renamed("--profile") from None
         if exc.name == str(path) or exc.name.startswith(f"{path}:"):
             raise exc.renamed(f"--profile {exc.name}") from None
         if exc.name.startswith("profile"):
