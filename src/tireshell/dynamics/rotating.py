@@ -41,10 +41,12 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from ..band.groups import time_scale
 from ..common.checks import as_float_array, check_nonnegative, check_range, reject_first
-from .modes import check_orders, modal_stiffness
+from .modes import band_groups, check_orders, modal_stiffness
+from .speed import StandingWave
 
-__all__ = ["rotating_critical_parameter", "rotating_waves"]
+__all__ = ["rotating_critical_parameter", "rotating_frequencies", "rotating_waves"]
 
 FloatArray = NDArray[np.float64]
 
@@ -148,3 +150,80 @@ def rotating_critical_parameter(
     i = np.argmin(values, axis=-1)
     best = np.take_along_axis(values, i[..., None], axis=-1)[..., 0]
     return best, np.where(np.isfinite(best), n[i], 0.0)
+
+
+def rotating_frequencies(
+    n: ArrayLike,
+    *,
+    radius: float,
+    thickness: float,
+    modulus: float,
+    density: float,
+    speed: float,
+    fraction: float = 1.0,
+    foundation_modulus: float | None = None,
+    K: float | None = None,
+    pressure: float = 0.0,
+    tangential_modulus: float = 0.0,
+) -> tuple[FloatArray, FloatArray, StandingWave | None]:
+    """Road-frame wave frequencies [Hz] of the band rolling at ``speed``, and its standing wave.
+
+    The dimensional form of :func:`rotating_waves` and :func:`rotating_critical_parameter`:
+    the spin parameter is ``sigma = V sqrt(rho/E)/alpha``, frequencies are ``alpha/(2 pi t0)``
+    per unit of the report's time (``t0`` of :func:`~tireshell.band.groups.time_scale`), and
+    the standing-wave speed is ``V = sqrt(E/rho) alpha sqrt(sigma^2)``.
+
+    Parameters
+    ----------
+    n : array_like
+        Mode orders, non-negative integers [-].
+    radius, thickness : float
+        Band radius ``a`` and thickness ``h`` [m].
+    modulus : float
+        Young's modulus ``E`` [Pa].
+    density : float
+        Band density ``rho`` [kg/m^3].
+    speed : float
+        Rolling speed ``V`` [m/s].
+    fraction : float
+        Share of the centrifugal force carried by the band as hoop tension, 0 to 1 [-].
+    foundation_modulus, K : float, optional
+        Foundation modulus ``k`` [Pa] or the ratio ``K`` [-] (one of them).
+    pressure : float
+        Inflation pressure ``p_i`` [Pa].
+    tangential_modulus : float
+        Tangential foundation modulus ``k_t`` [Pa].
+
+    Returns
+    -------
+    forward, backward : ndarray
+        Frequencies of the forward and backward waves [Hz].
+    wave : StandingWave or None
+        The lowest standing wave (speed [m/s], order, wavelength [m]), None when there is none.
+
+    Raises
+    ------
+    ParameterError
+        If an input is out of range, or a mode diverges in the ring frame (named ``spin``).
+
+    Examples
+    --------
+    >>> fwd, bwd, wave = rotating_frequencies(
+    ...     [2], radius=0.316, thickness=0.01, modulus=1.5e8, density=1100.0, speed=10.0,
+    ...     foundation_modulus=6e5, tangential_modulus=1.5e5)
+    >>> bool(fwd[0] > 0 and bwd[0] > 0), wave is None
+    (True, True)
+    """
+    a2, k, s, kt = band_groups(
+        radius, thickness, modulus, foundation_modulus, K, pressure, tangential_modulus
+    )
+    alpha = float(np.sqrt(a2))
+    sigma = speed * np.sqrt(density / modulus) / alpha
+    hz = alpha / (2 * np.pi * float(time_scale(radius, modulus, density)))
+    forward, backward = rotating_waves(n, k, s, kt, spin=sigma, fraction=fraction)
+    value, order = rotating_critical_parameter(k, s, kt, fraction=fraction)
+    if not np.isfinite(value):
+        return forward * hz, backward * hz, None
+    v = float(np.sqrt(modulus / density) * alpha * np.sqrt(value))
+    wave = StandingWave(np.asarray(v), np.asarray(order), np.asarray(2 * np.pi * radius / order))
+    return forward * hz, backward * hz, wave

@@ -10,10 +10,9 @@ from typing import Any
 
 import numpy as np
 
-from ...band.groups import time_scale
 from ...common.errors import ParameterError
-from ...dynamics.modes import MODELS, band_groups, damping_ratio, natural_frequencies
-from ...dynamics.rotating import rotating_critical_parameter, rotating_waves
+from ...dynamics.modes import MODELS, damping_ratio, natural_frequencies
+from ...dynamics.rotating import rotating_frequencies
 from ...dynamics.speed import StandingWave, critical_speed
 from ..contact_options import check_plot_targets
 from ..options import (
@@ -145,35 +144,14 @@ def _spinning(
     args: argparse.Namespace, band: dict[str, Any], n: Any
 ) -> tuple[Any, Any, StandingWave | None]:
     """Road-frame forward and backward frequencies [Hz] and the standing wave (or None)."""
-    a2, K, S, K_t = band_groups(
-        band["radius"],
-        band["thickness"],
-        band["modulus"],
-        band["foundation_modulus"],
-        band["K"],
-        band["pressure"],
-        band["tangential_modulus"],
-    )
-    alpha = float(np.sqrt(a2))
-    sigma = args.speed * np.sqrt(args.density / args.modulus) / alpha
-    hz = alpha / (2 * np.pi * float(time_scale(args.radius, args.modulus, args.density)))
     try:
-        forward, backward = rotating_waves(n, K, S, K_t, spin=sigma, fraction=args.tension_fraction)
+        return rotating_frequencies(n, speed=args.speed, fraction=args.tension_fraction, **band)
     except ParameterError as exc:
         if exc.name != "spin":
             raise
         raise ParameterError(
             "--speed", args.speed, "below the speed at which a mode diverges in the ring frame"
         ) from None
-    value, order = rotating_critical_parameter(K, S, K_t, fraction=args.tension_fraction)
-    if not np.isfinite(value):
-        return forward * hz, backward * hz, None
-    v = float(np.sqrt(args.modulus / args.density) * alpha * np.sqrt(value))
-    return (
-        forward * hz,
-        backward * hz,
-        StandingWave(np.asarray(v), np.asarray(order), np.asarray(2 * np.pi * args.radius / order)),
-    )
 
 
 @contextmanager
