@@ -32,11 +32,13 @@ from ..common.errors import ParameterError
 __all__ = [
     "alpha_squared",
     "check_thin",
+    "damping_group",
     "foundation_ratio",
     "kbar",
     "load_scale",
     "pbar",
     "product_of_powers",
+    "speed_group",
     "tension_group",
     "time_scale",
 ]
@@ -436,6 +438,90 @@ def tension_group(
         12.0,
         pressure=(p, 1),
         radius=(check_positive("radius", radius), 3),
+        modulus=(check_positive("modulus", modulus), -1),
+        thickness=(check_positive("thickness", thickness), -3),
+    )
+
+
+def speed_group(
+    radius: ArrayLike, thickness: ArrayLike, modulus: ArrayLike, density: ArrayLike, speed: ArrayLike
+) -> FloatArray:
+    """Speed group of the rolling band, ``M = wbar^2/alpha^2 = 12 rho V^2 a^2/(E h^2)`` [-].
+
+    ``wbar = V sqrt(rho/E)`` is the spin ``w = V/a`` in the report's time ``tau = t/(a
+    sqrt(rho/E))`` and ``alpha^2 = h^2/(12 a^2)`` (issue 8, point 4).  It scales the convected
+    inertia and the centrifugal pressure of Eq. (9) in steady rolling
+    (:attr:`~tireshell.band.operator.BandOperator.even`).
+
+    Parameters
+    ----------
+    radius, thickness : array_like
+        Band radius ``a`` and thickness ``h`` [m].
+    modulus : array_like
+        Young's modulus ``E`` [Pa].
+    density : array_like
+        Band density ``rho`` [kg/m^3].
+    speed : array_like
+        Rolling speed ``V`` [m/s], ``>= 0``.
+
+    Returns
+    -------
+    ndarray
+        ``M`` [-].
+
+    Examples
+    --------
+    >>> round(float(speed_group(0.3, 0.01, 1.0e8, 1000.0, 10.0)), 9)
+    10.8
+    """
+    return product_of_powers(
+        "M = 12 rho V^2 a^2/(E h^2)",
+        12.0,
+        speed=(check_nonnegative("speed", speed), 2),
+        density=(check_positive("density", density), 1),
+        radius=(check_positive("radius", radius), 2),
+        modulus=(check_positive("modulus", modulus), -1),
+        thickness=(check_positive("thickness", thickness), -2),
+    )
+
+
+def damping_group(
+    radius: ArrayLike, thickness: ArrayLike, modulus: ArrayLike, damping: ArrayLike, speed: ArrayLike
+) -> FloatArray:
+    """Damping group of the rolling band, ``D = cbar wbar/alpha^2 = 12 c V a^2/(E h^3)`` [-].
+
+    The damping pressure ``-c dzeta/dt`` of Eq. (9) in the road frame, ``d/dt -> -w
+    d/dtheta``, is ``c (V/a) zeta'``: in the units of ``q`` (pressures over ``E h^3/(12
+    a^3)``, Eq. 12) the coefficient ``12 c V a^2/(E h^3)``, which is ``cbar wbar/alpha^2`` with
+    ``cbar = c/(h sqrt(rho E))`` (issue 8, point 4; the density cancels).
+
+    Parameters
+    ----------
+    radius, thickness : array_like
+        Band radius ``a`` and thickness ``h`` [m].
+    modulus : array_like
+        Young's modulus ``E`` [Pa].
+    damping : array_like
+        Foundation damping ``c`` [Pa s], ``>= 0``.
+    speed : array_like
+        Rolling speed ``V`` [m/s], ``>= 0``.
+
+    Returns
+    -------
+    ndarray
+        ``D`` [-].
+
+    Examples
+    --------
+    >>> round(float(damping_group(0.3, 0.01, 1.0e8, 1000.0, 10.0)), 9)
+    108.0
+    """
+    return product_of_powers(
+        "D = 12 c V a^2/(E h^3)",
+        12.0,
+        damping=(check_nonnegative("damping", damping), 1),
+        speed=(check_nonnegative("speed", speed), 1),
+        radius=(check_positive("radius", radius), 2),
         modulus=(check_positive("modulus", modulus), -1),
         thickness=(check_positive("thickness", thickness), -3),
     )

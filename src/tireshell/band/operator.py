@@ -64,7 +64,13 @@ from .polynomials import (
     polynomial_in,
 )
 
-__all__ = ["BandOperator", "check_tension_group", "periodic_convolve", "stability_margin"]
+__all__ = [
+    "BandOperator",
+    "check_tension_group",
+    "periodic_convolve",
+    "stability_margin",
+    "stiffness_margin",
+]
 
 FloatArray = NDArray[np.float64]
 ComplexArray = NDArray[np.complex128]
@@ -81,6 +87,15 @@ class BandOperator(ClosedForms):
         Foundation ratio ``kbar/alpha^2`` (Eq. 17) [-], ``>= 0``.  An array gives one operator
         per element for the vectorised kernels (:meth:`symbol`, :meth:`derivative_coefficients`,
         :meth:`apply_to_jet`); the grid methods need a single ``K``.
+    S : float or array_like, optional
+        Tension group ``T a^2/(E I) = 12 p_i a^3/(E h^3)`` of the inflated band [-]
+        (:attr:`even`); default 0, the report's Eq. (12).
+    M : float, optional
+        Speed group of steady rolling, ``wbar^2/alpha^2`` with ``wbar = V sqrt(rho/E)`` [-]
+        (:attr:`even`); default 0, the band at rest.
+    D : float, optional
+        Damping group of steady rolling, ``cbar wbar/alpha^2`` with ``cbar = c/(h sqrt(rho
+        E))`` [-] (:attr:`odd`); default 0.
 
     Examples
     --------
@@ -96,6 +111,8 @@ class BandOperator(ClosedForms):
 
     K: Coefficient
     S: Coefficient = 0.0
+    M: float = 0.0
+    D: float = 0.0
 
     def __post_init__(self) -> None:
         k = check_nonnegative("K", self.K)
@@ -105,29 +122,85 @@ class BandOperator(ClosedForms):
         broadcast_checked(K=k, S=t)  # mismatched shapes are named, not NumPy's error
         object.__setattr__(self, "S", float(t) if t.ndim == 0 else t)
         _check_stable(self.K, self.S)
+        if self.M != 0.0 or self.D != 0.0:
+            self._check_rolling()
+
+    def _check_rolling(self) -> None:
+        """The rolling terms: single finite numbers, ``M >= 0``, and every mode still stiff."""
+        m = check_single("M", self.M, check_nonnegative("M", self.M))
+        d = check_single("D", self.D, as_float_array("D", self.D))
+        reject_first("D", np.asarray(d), ~np.isfinite(np.asarray(d)), "finite")
+        object.__setattr__(self, "M", float(m))
+        object.__setattr__(self, "D", float(d))
+        if np.ndim(self.K) or np.ndim(self.S):
+            raise ParameterError("K", self.K, "a single number for a rolling band")
+        margin = float(np.min(stiffness_margin(self.even)))
+        if margin <= 0.0:
+            raise ParameterError(
+                "M",
+                self.M,
+                "below the standing-wave value, where a mode of the steady symbol "
+                f"E(n^2 - 1) loses its stiffness (least value here {margin:.6g})",
+            )
 
     # ------------------------------------------------------------------ the two polynomials
 
     @property
     def even(self) -> tuple[Coefficient, ...]:
-        """Coefficients of ``E(u)``, lowest power first: ``K + S u + u^2``.
+        """Coefficients of ``E(u)``, lowest power first: ``K + S u + u^2 - M (u + 2)``.
 
-        Eq. (12) of the report has ``S = 0``; the band linearised about its inflated state
+        Eq. (12) of the report has ``S = M = 0``; the band linearised about its inflated state
         carries the hoop tension ``T = p_i b a`` and gains ``S u`` with the tension group
         ``S = T a^2/(E I) = 12 p_i a^3/(E h^3)`` (a membrane prestress ``T`` adds
         ``-T/a^2 (w'' + w)`` to the ring's radial equation, i.e. ``S (n^2 - 1)`` per mode).
+
+        Steady rolling at ``V = w a`` (Eq. 9 in the road frame, ``d/dt -> d/dt - w d/dtheta``,
+        issue 8 point 4): the convected radial inertia ``zeta_tautau/alpha^2 -> (wbar^2/alpha^2)
+        zeta''`` (symbol ``-M n^2``) and the centrifugal pressure ``rho h a w^2 (1 - zeta)``,
+        whose ``-zeta`` part softens every mode by ``M``: together ``-M (n^2 + 1) = -M (u + 2)``.
+        (Its constant part, a uniform outward pressure, grows the band; see
+        :meth:`centrifugal_growth`.)
         """
-        return (self.K, self.S, 1.0)
+        if self.M == 0.0:
+            return (self.K, self.S, 1.0)
+        return (self.K - 2.0 * self.M, self.S - self.M, 1.0)
 
     @property
     def odd(self) -> tuple[Coefficient, ...]:
-        """Coefficients of ``O(u)`` (symbol ``E(u) + i n O(u)``); none for Eq. (12)."""
-        return ()
+        """Coefficients of ``O(u)`` (symbol ``E(u) + i n O(u)``): ``-D`` when rolling damped.
+
+        Eq. (12) has none.  Steady rolling (Eq. 9 in the road frame, ``d/dt -> d/dt -
+        w d/dtheta``) turns the damping pressure ``-c dzeta/dt`` into ``c w zeta'``: the odd
+        term ``-D zeta'`` of ``L``, symbol ``-i D n``.
+        """
+        return () if self.D == 0.0 else (-self.D,)
 
     @property
     def is_symmetric(self) -> bool:
         """True when ``L`` has even derivatives only (real symbol, symmetric solutions)."""
         return not any(np.any(np.asarray(c) != 0.0) for c in self.odd)
+
+    def centrifugal_growth(self) -> float:
+        """Uniform radial displacement ``zeta_0`` of the band rolling at the speed group ``M``.
+
+        The constant part of the centrifugal pressure ``rho h a w^2 (1 - zeta)`` is a uniform
+        outward pressure, ``-M`` in the units of ``q`` (Eq. 12); the breathing mode ``n = 0``
+        (symbol ``E(-1) = 1 + K - S - M``) carries it: ``zeta_0 = -M/(1 + K - S - M)``,
+        negative (outward).  Deflections are measured against the band at rest, so the gap a
+        rolling band must close is ``g - zeta_0``.
+
+        Returns
+        -------
+        float
+            ``zeta_0`` [-]; 0 at rest.
+
+        Examples
+        --------
+        >>> BandOperator(9.0, M=1.0).centrifugal_growth()
+        -0.1111111111111111
+        """
+        op = self.scalar()
+        return -op.M / float(horner(op.even, -1.0)) if op.M else 0.0
 
     # ------------------------------------------------------------------ derivative form
 
@@ -498,6 +571,35 @@ def stability_margin(K: ArrayLike, S: ArrayLike) -> FloatArray:
     candidates = [np.zeros_like(t), np.full_like(t, 2.0), np.floor(n_star), np.ceil(n_star)]
     u = [n * n - 1.0 for n in candidates]
     return np.min([v * v + t * v + k for v in u], axis=0)
+
+
+def stiffness_margin(even: tuple[Coefficient, ...]) -> FloatArray:
+    """Least value of a quadratic ``E(u) = e0 + e1 u + u^2`` over every mode ``u = n^2 - 1``.
+
+    Over ``n = 0, 1, 2, ...`` (the rigid translation ``n = 1`` included): the quadratic is
+    least at ``u = -e1/2``, so the modes on either side of it and ``n = 0, 1`` are enough.
+
+    Parameters
+    ----------
+    even : tuple
+        ``(e0, e1, 1)``, the coefficients of :attr:`BandOperator.even` [-].
+
+    Returns
+    -------
+    ndarray
+        ``min_n E(n^2 - 1)`` [-].
+
+    Examples
+    --------
+    >>> float(stiffness_margin((336.0, 0.0, 1.0)))  # n = 1: K
+    336.0
+    >>> float(stiffness_margin((336.0 - 40.0, -20.0, 1.0)))  # M = 20: n = 3, 64 - 160 + 296
+    200.0
+    """
+    e0, e1 = (np.asarray(c, dtype=float) for c in even[:2])
+    n_star = np.sqrt(np.maximum(1.0 - 0.5 * e1, 0.0))
+    candidates = [np.zeros_like(e1), np.ones_like(e1), np.floor(n_star), np.ceil(n_star)]
+    return np.min([(n * n - 1.0) ** 2 + e1 * (n * n - 1.0) + e0 for n in candidates], axis=0)
 
 
 def check_tension_group(S: object) -> float:

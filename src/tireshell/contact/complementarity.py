@@ -31,6 +31,7 @@ from scipy.optimize import nnls
 
 from ..band.operator import BandOperator
 from .face import band_on_contact_set, compliance_block, compliance_column
+from .lemke import lemke
 from .solution import ContactSolverError
 
 __all__ = [
@@ -38,6 +39,7 @@ __all__ = [
     "Check",
     "LcpResult",
     "check_contact_set",
+    "dense_forces",
     "empty_result",
     "first_touch",
     "nnls_forces",
@@ -230,8 +232,40 @@ def nnls_forces(compliance: FloatArray, gap: FloatArray) -> FloatArray:
     return forces
 
 
+def dense_forces(compliance: FloatArray, gap: FloatArray, symmetric: bool) -> FloatArray:
+    """The forces of the dense LCP ``w = C f - gap >= 0, f >= 0, f . w = 0``.
+
+    NNLS (:func:`nnls_forces`) for the symmetric compliance of the band at rest; Lemke's
+    method (:func:`~tireshell.contact.lemke.lemke`) for the positive definite, non-symmetric
+    compliance of the damped rolling band.
+
+    Parameters
+    ----------
+    compliance : ndarray
+        ``C`` of the candidates [-].
+    gap : ndarray
+        Their gaps [-].
+    symmetric : bool
+        Whether ``C`` is symmetric (the operator has no odd terms).
+
+    Returns
+    -------
+    ndarray
+        The non-negative forces [-].
+
+    Examples
+    --------
+    >>> c = np.array([[2.0, 1.0], [0.0, 2.0]])
+    >>> dense_forces(c, np.array([1.0, -1.0]), symmetric=False).tolist()
+    [0.5, 0.0]
+    """
+    if symmetric:
+        return nnls_forces(compliance, gap)
+    return lemke(compliance, -gap)
+
+
 def solve_lcp_nnls(g: FloatArray, operator: BandOperator) -> LcpResult:
-    """The same problem by Lawson and Hanson's NNLS on the candidate nodes (robust, dense).
+    """The same problem solved densely on the candidate nodes: NNLS, or Lemke when rolling.
 
     With ``C_cc = R'R`` (Cholesky), ``min 1/2 f'Cf - g'f, f >= 0`` is the non-negative least
     squares problem ``min |R f - R^{-T} g|``.  Candidates are the nodes where the undeformed band
@@ -242,7 +276,7 @@ def solve_lcp_nnls(g: FloatArray, operator: BandOperator) -> LcpResult:
     g : ndarray
         Gap function at the nodes.
     operator : BandOperator
-        The band operator (symmetric).
+        The band operator (symmetric for NNLS; :func:`dense_forces`).
 
     Returns
     -------
@@ -260,7 +294,8 @@ def solve_lcp_nnls(g: FloatArray, operator: BandOperator) -> LcpResult:
     candidates = np.flatnonzero(finite & (g > -reach))
     for attempt in range(1, 6):
         force = np.zeros(nodes)
-        force[candidates] = nnls_forces(compliance_block(column, candidates), g[candidates])
+        block = compliance_block(column, candidates)
+        force[candidates] = dense_forces(block, g[candidates], operator.is_symmetric)
         zeta = operator.fd_solve(force / h)
         w = zeta - g
         outside = finite & (w < -GAP_TOLERANCE * reach)

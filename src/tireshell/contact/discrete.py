@@ -104,7 +104,8 @@ def solve_discrete(
         problem,
         "discrete",
         theta=theta,
-        zeta=result.deflection,
+        # against the band at rest: the load's deflection plus the centrifugal growth
+        zeta=result.deflection + problem.operator.centrifugal_growth(),
         zones=zones,
         line_loads=line_loads,
         pressure_theta=np.concatenate(q_theta) if q_theta else np.zeros(0),

@@ -64,9 +64,14 @@ class ContactProblem:
         -------
         ndarray
             ``g = 1 - s/a`` [-], shaped like ``theta``: the least ``zeta = w/a`` the band can
-            have there (:meth:`Surface.gap_values`, without checks).
+            have there (:meth:`Surface.gap_values`, without checks), less the uniform
+            centrifugal growth of a rolling band
+            (:meth:`~tireshell.band.operator.BandOperator.centrifugal_growth`), which the
+            contact pressure need not close.
         """
-        return self.surface.gap_values(self.radius, self.deflection, theta)
+        gap = self.surface.gap_values(self.radius, self.deflection, theta)
+        growth = self.operator.centrifugal_growth()
+        return gap - growth if growth else gap
 
     def road_position(self, theta: FloatArray) -> FloatArray:
         """Road position ``x`` [m] where the rays at ``theta`` meet the surface.

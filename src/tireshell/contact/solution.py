@@ -259,6 +259,38 @@ class ContactSolution:
         """Largest distributed pressure ``q`` [-], line loads apart (0 without a patch)."""
         return float(np.max(self.pressure)) if self.pressure.size else 0.0
 
+    @property
+    def load_centroid(self) -> float:
+        """Road position ``x`` [m] of the vertical load's line of action (0 without contact).
+
+        The mean of the road positions of the loads weighted by their vertical components,
+        ``q cos(theta)`` (each zone's pressure by the trapezoidal rule) and ``P cos(theta)``
+        (line loads): forward of the axle (``x > 0``) when the pressure leans forward, as in
+        rolling with damping.
+        """
+        angles, weights = [], []
+        t = self.pressure_theta
+        for start, end in self.zones:
+            inside = (t >= start) & (t <= end)
+            if np.count_nonzero(inside) > 1:
+                ts = t[inside]
+                spans = np.diff(ts)
+                w = np.zeros(ts.size)
+                w[:-1] += 0.5 * spans
+                w[1:] += 0.5 * spans
+                angles.append(ts)
+                weights.append(w * self.pressure[inside] * np.cos(ts))
+        for p in self.line_loads:
+            angles.append(np.array([p.theta]))
+            weights.append(np.array([p.magnitude * np.cos(p.theta)]))
+        if not angles:
+            return 0.0
+        theta, weight = np.concatenate(angles), np.concatenate(weights)
+        total = float(np.sum(weight))
+        if total <= 0.0:
+            return 0.0
+        return float(np.sum(weight * self.problem.road_position(theta)) / total) + 0.0
+
     def load(self, load_scale: float) -> float:
         """Vertical force [N] for ``load_scale = b E h^3/(12 a^2)`` [N].
 

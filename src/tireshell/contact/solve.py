@@ -66,6 +66,8 @@ def contact_problem(
     surface: Surface | None = None,
     *,
     S: float = 0.0,
+    M: float = 0.0,
+    D: float = 0.0,
 ) -> ContactProblem:
     """The contact problem of a band of ``radius`` pressed ``deflection`` onto ``surface``.
 
@@ -85,6 +87,10 @@ def contact_problem(
         Tension group ``T a^2/(E I) = 12 p_i a^3/(E h^3)`` of the inflated band [-]
         (:class:`~tireshell.band.operator.BandOperator`); default 0, the report's Eq. (12).
         Refused where the band would buckle (:func:`~tireshell.band.operator.stability_margin`).
+    M, D : float, optional
+        Speed and damping groups of the band in steady rolling [-]
+        (:class:`~tireshell.band.operator.BandOperator`; built from the dimensional band by
+        :func:`tireshell.dynamics.rolling.rolling_groups`); default 0, the band at rest.
 
     Returns
     -------
@@ -107,7 +113,7 @@ def contact_problem(
     k = check_contact_K(K)
     road = check_surface(surface)
     road.validate(a, h)
-    return ContactProblem(road, a, h, BandOperator(k, check_tension_group(S)))
+    return ContactProblem(road, a, h, BandOperator(k, check_tension_group(S), M, D))
 
 
 def solve_contact(
@@ -120,6 +126,8 @@ def solve_contact(
     nodes: int | None = None,
     progress: Callable[[float], None] | None = None,
     S: float = 0.0,
+    M: float = 0.0,
+    D: float = 0.0,
 ) -> ContactSolution:
     """Solve the unilateral contact of the band with ``surface`` (Eq. 12).
 
@@ -146,6 +154,10 @@ def solve_contact(
         grid of the coarse-to-fine cascade, and with 1.0 at the end).
     S : float, optional
         Tension group of the inflated band [-] (see :func:`contact_problem`); default 0.
+    M, D : float, optional
+        Speed and damping groups of steady rolling [-] (see :func:`contact_problem`); default
+        0.  A rolling band (``M`` or ``D`` not 0) is solved by the discretised method (the
+        closed forms and the report's criterion are for the band at rest).
 
     Returns
     -------
@@ -169,12 +181,15 @@ def solve_contact(
     >>> bool(abs(disc.load_parameter / sol.load_parameter - 1) < 1e-3)
     True
     """
-    problem = contact_problem(radius, deflection, K, surface, S=S)
+    problem = contact_problem(radius, deflection, K, surface, S=S, M=M, D=D)
     check_method(method)
     check_progress(progress)
     n = check_nodes(DEFAULT_NODES if nodes is None else nodes)
+    rolling = problem.operator.M != 0.0 or problem.operator.D != 0.0
+    if rolling and method == "report":
+        raise ParameterError("method", method, "exact or discrete for a rolling band")
     start = time.perf_counter()
-    if method == "exact" and problem.surface.symmetric_smooth:
+    if method == "exact" and problem.surface.symmetric_smooth and not rolling:
         try:
             sol = solve_semianalytic(problem)
         except ContactSolverError as exc:

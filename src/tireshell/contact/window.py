@@ -17,9 +17,9 @@ from ..band.operator import BandOperator
 from .complementarity import (
     LcpResult,
     check_contact_set,
+    dense_forces,
     empty_result,
     first_touch,
-    nnls_forces,
     result_of,
 )
 from .face import candidate_compliance, compliance_block, compliance_column
@@ -62,7 +62,7 @@ def solve_window(
     g : ndarray
         Gap function at the nodes.
     operator : BandOperator
-        The band operator (symmetric: the candidates' compliance is then symmetric).
+        The band operator (its candidates' compliance is symmetric when it is).
     start : ndarray of bool
         An approximate contact set.
     focus : ndarray of bool, optional
@@ -124,5 +124,6 @@ def _window_forces(
         column = compliance_column(nodes, operator)
         free_band = np.zeros(candidates.size)
         compliance = compliance_block(column, candidates)
-    compliance = 0.5 * (compliance + compliance.T)
-    return nnls_forces(compliance, g[candidates] - free_band)
+    if operator.is_symmetric:  # symmetric but for rounding: make it exactly so for NNLS
+        compliance = 0.5 * (compliance + compliance.T)
+    return dense_forces(compliance, g[candidates] - free_band, operator.is_symmetric)

@@ -3,8 +3,6 @@
 from __future__ import annotations
 
 import argparse
-from collections.abc import Iterator
-from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
@@ -15,19 +13,9 @@ from ...dynamics.modes import MODELS, damping_ratio, natural_frequencies
 from ...dynamics.rotating import rotating_frequencies
 from ...dynamics.speed import StandingWave, critical_speed
 from ..contact_options import check_plot_targets
-from ..options import (
-    Parser,
-    add_K,
-    add_radius,
-    count,
-    damping,
-    density,
-    length,
-    number,
-    pressure,
-    speed,
-)
+from ..options import Parser, count, number
 from ..output import Output, Row, Text
+from ..ring_options import add_ring_options, pressure_errors, ring_from
 
 __all__ = ["ALIASES", "HELP", "configure", "run"]
 
@@ -47,26 +35,7 @@ def configure(p: Parser) -> None:
     p : Parser
         The command's subparser, modified in place.
     """
-    add_radius(p)
-    p.add_argument("--thickness", required=True, type=length("--thickness"), help="thickness h")
-    p.add_argument("--width", required=True, type=length("--width"), help="band width b")
-    p.add_argument("--modulus", required=True, type=pressure("--modulus"), help="Young's E")
-    p.add_argument("--density", required=True, type=density("--density"), help="band density")
-    p.add_argument(
-        "--foundation-modulus",
-        type=pressure("--foundation-modulus"),
-        help="radial foundation modulus k [pressure per unit w/a]; or --K",
-    )
-    add_K(p, required=False, help="kbar/alpha^2, Eq. (17), instead of --foundation-modulus")
-    p.add_argument(
-        "--tangential-foundation-modulus",
-        type=pressure("--tangential-foundation-modulus"),
-        default=0.0,
-        help="tangential foundation modulus k_t (inextensible model)",
-    )
-    p.add_argument("--pressure", type=pressure("--pressure"), default=0.0, help="inflation p_i")
-    p.add_argument("--damping", type=damping("--damping"), default=0.0, help="foundation c")
-    p.add_argument("--speed", type=speed("--speed"), help="rolling speed V, against V_crit")
+    add_ring_options(p)
     p.add_argument(
         "--model",
         choices=(*MODELS, "rotating"),
@@ -105,8 +74,6 @@ def run(args: argparse.Namespace) -> Output:
         If an input is out of range.
     """
     check_plot_targets(("--plot", args.plot))
-    if (args.foundation_modulus is None) == (args.K is None):
-        raise ParameterError("--K", args.K, "given, or --foundation-modulus instead (exactly one)")
     if args.max_order < 0 or args.max_order > 100_000:
         raise ParameterError("--max-order", args.max_order, "0 .. 100000")
     if args.model == "report" and args.tangential_foundation_modulus != 0.0:
@@ -119,10 +86,10 @@ def run(args: argparse.Namespace) -> Output:
         raise ParameterError("--speed", args.speed, ">= 0")
     if args.model == "rotating" and args.speed is None:
         raise ParameterError("--speed", None, "given with --model rotating (the spin)")
-    band = _band(args)
+    band = ring_from(args)
     inertia = "inextensible" if args.model == "rotating" else args.model
     n = np.arange(args.max_order + 1)
-    with _pressure_errors(args):
+    with pressure_errors(args):
         f = natural_frequencies(n, model=inertia, **band)
     tau = 2 * np.pi * f * args.radius * np.sqrt(args.density / args.modulus)
     zeta = damping_ratio(
@@ -152,34 +119,6 @@ def _spinning(
         raise ParameterError(
             "--speed", args.speed, "below the speed at which a mode diverges in the ring frame"
         ) from None
-
-
-@contextmanager
-def _pressure_errors(args: argparse.Namespace) -> Iterator[None]:
-    """An error about the tension group ``S`` is one about ``--pressure``, which set it."""
-    try:
-        yield
-    except ParameterError as exc:
-        if exc.name != "S" or args.pressure is None:
-            raise
-        raise ParameterError(
-            "--pressure",
-            args.pressure,
-            f"such that S = 12 p_i a^3/(E h^3) (here {float(exc.value):.6g}) is {exc.valid}",
-        ) from None
-
-
-def _band(args: argparse.Namespace) -> dict[str, Any]:
-    return {
-        "radius": args.radius,
-        "thickness": args.thickness,
-        "modulus": args.modulus,
-        "density": args.density,
-        "foundation_modulus": args.foundation_modulus,
-        "K": args.K,
-        "pressure": args.pressure,
-        "tangential_modulus": args.tangential_foundation_modulus,
-    }
 
 
 def _payload(
