@@ -444,7 +444,11 @@ def tension_group(
 
 
 def speed_group(
-    radius: ArrayLike, thickness: ArrayLike, modulus: ArrayLike, density: ArrayLike, speed: ArrayLike
+    radius: ArrayLike,
+    thickness: ArrayLike,
+    modulus: ArrayLike,
+    density: ArrayLike,
+    speed: ArrayLike,
 ) -> FloatArray:
     """Speed group of the rolling band, ``M = wbar^2/alpha^2 = 12 rho V^2 a^2/(E h^2)`` [-].
 
@@ -486,7 +490,11 @@ def speed_group(
 
 
 def damping_group(
-    radius: ArrayLike, thickness: ArrayLike, modulus: ArrayLike, damping: ArrayLike, speed: ArrayLike
+    radius: ArrayLike,
+    thickness: ArrayLike,
+    modulus: ArrayLike,
+    damping: ArrayLike,
+    speed: ArrayLike,
 ) -> FloatArray:
     """Damping group of the rolling band, ``D = cbar wbar/alpha^2 = 12 c V a^2/(E h^3)`` [-].
 

@@ -84,7 +84,8 @@ def format_value(key: str, value: Any) -> str:
     ----------
     key : str
         Payload key; its suffix names the SI unit of ``value`` (``_m``, ``_Pa``, ``_N_per_m``,
-        ``_N``, ``_rad``, ``_seconds``), no suffix for a dimensionless number.
+        ``_N``, ``_m_s``, ``_W``, ``_rad``, ``_seconds``), no suffix for a dimensionless
+        number.
     value : object
         The value in SI units; anything but a real number is shown with ``str``.
 
@@ -92,7 +93,8 @@ def format_value(key: str, value: Any) -> str:
     -------
     str
         The value as text: lengths in inches and millimetres, pressures in pascals and psi,
-        forces in newtons and pounds-force, times in milliseconds.
+        forces in newtons and pounds-force, speeds in m/s, km/h and mph, powers in watts and
+        horsepower, times in milliseconds.
 
     Examples
     --------
@@ -112,6 +114,11 @@ def format_value(key: str, value: Any) -> str:
         return f"{number:.6g} N/m ({from_si(number, 'lbf/in'):.5g} lbf/in)"
     if key.endswith("_N"):
         return f"{number:.6g} N ({from_si(number, 'lbf'):.5g} lbf)"
+    if key.endswith("_m_s"):
+        kmh, mph = from_si(number, "km/h"), from_si(number, "mph")
+        return f"{number:.5g} m/s ({kmh:.5g} km/h, {mph:.4g} mph)"
+    if key.endswith("_W"):
+        return f"{number:.5g} W ({from_si(number, 'hp'):.4g} hp)"
     if key.endswith("_rad"):
         return f"{number:.6f} rad"
     if key.endswith("_seconds"):

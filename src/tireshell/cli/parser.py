@@ -13,6 +13,7 @@ from .commands import (
     modes,
     patch,
     reproduce,
+    rolling,
     stress,
 )
 from .options import Parser
@@ -28,6 +29,7 @@ COMMANDS: dict[str, ModuleType] = {
     "contact": contact,
     "load-deflection": load_deflection,
     "modes": modes,
+    "rolling": rolling,
     "figures": figures,
     "reproduce": reproduce,
 }
