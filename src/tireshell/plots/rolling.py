@@ -26,9 +26,9 @@ def _draw(ax: Axes, solution: ContactSolution, label: str, color: str, style: st
         x = problem.road_position(t) * MM
         ax.plot(x, q, color=color, linestyle=style, linewidth=1.8, label=label if i == 0 else None)
     for j, load in enumerate(solution.line_loads):
-        x = float(problem.road_position(np.array([load.theta]))[0]) * MM
+        at = float(problem.road_position(np.array([load.theta]))[0]) * MM
         ax.plot(
-            [x, x], [0.0, load.magnitude], color=color, linestyle=style, linewidth=1.2,
+            [at, at], [0.0, load.magnitude], color=color, linestyle=style, linewidth=1.2,
             marker="^", markevery=[1], label=f"{label}: line loads P" if j == 0 else None,
         )  # fmt: skip
 

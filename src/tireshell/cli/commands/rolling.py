@@ -73,7 +73,8 @@ def run(args: argparse.Namespace) -> Output:
     Returns
     -------
     Output
-        ``load_N``, ``horizontal_load_N`` (negative: a resistance), ``rolling_resistance_coefficient``,
+        ``load_N``, ``horizontal_load_N`` (negative: a resistance),
+        ``rolling_resistance_coefficient``,
         ``zones_rad``, ``zones_road_m``, ``pressure_centroid_m``, ``dissipated_power_W``,
         ``pressure_power_W``, ``horizontal_power_W`` (``-F_x V``), ``critical_speed_m_s``,
         ``critical_order``, the groups ``K``, ``tension_group_S``, ``speed_group_M``,
