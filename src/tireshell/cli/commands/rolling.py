@@ -136,6 +136,12 @@ def _surface(args: argparse.Namespace) -> Surface:
     return FlatRoad()
 
 
+def _surface_info(surface: Surface) -> dict[str, Any]:
+    if isinstance(surface, Drum):
+        return {"type": "drum", "drum_radius_m": surface.radius}
+    return {"type": "flat"}
+
+
 def _groups(args: argparse.Namespace, speed: float) -> tuple[float, float]:
     """The speed and damping groups ``M``, ``D`` at ``speed``."""
     a, h, e = args.radius, args.thickness, args.modulus
@@ -178,6 +184,7 @@ def _payload(
         dissipated_power_W=rolling.dissipation * scale * speed,
         pressure_power_W=rolling.pressure_power * scale * speed,
         horizontal_power_W=-sol.horizontal_load_parameter * scale * speed,
+        surface=_surface_info(sol.problem.surface),
         plot=args.plot,
         speed_plot=args.speed_plot,
     )
