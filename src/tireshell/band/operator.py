@@ -122,7 +122,7 @@ class BandOperator(ClosedForms):
         broadcast_checked(K=k, S=t)  # mismatched shapes are named, not NumPy's error
         object.__setattr__(self, "S", float(t) if t.ndim == 0 else t)
         _check_stable(self.K, self.S)
-        if self.M != 0.0 or self.D != 0.0:
+        if not (_is_zero(self.M) and _is_zero(self.D)):
             self._check_rolling()
 
     def _check_rolling(self) -> None:
@@ -530,6 +530,11 @@ class BandOperator(ClosedForms):
         if np.ndim(self.K) != 0:
             raise ParameterError("K", self.K, "a single number for a grid or closed form")
         return self
+
+
+def _is_zero(value: object) -> bool:
+    """True for a plain number equal to 0 (anything else is checked as given)."""
+    return isinstance(value, int | float) and not isinstance(value, bool) and value == 0.0
 
 
 def _read_only(array: NDArray[Any]) -> NDArray[Any]:

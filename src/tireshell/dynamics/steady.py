@@ -136,11 +136,14 @@ def solve_rolling(
 
     Examples
     --------
-    The rigid-ring limit ``f_r -> D/K`` for a foundation stiff against bending:
+    The damped band leans forward and resists the motion; the contact pressure does the work
+    the damper dissipates:
 
-    >>> r = solve_rolling(0.3, 0.003, 1e6, M=0.0, D=1e4, nodes=16384)
-    >>> round(r.rolling_resistance / (1e4 / 1e6), 2)
-    1.0
+    >>> r = solve_rolling(0.3665, 0.0254, 336.0, M=10.0, D=5.0)
+    >>> r.solution.zones[0][1] > -r.solution.zones[0][0], r.rolling_resistance > 0
+    (True, True)
+    >>> bool(abs(r.pressure_power / r.dissipation - 1.0) < 1e-9)
+    True
     """
     sol = solve_contact(
         radius, deflection, K, surface, method=method, nodes=nodes, progress=progress,
