@@ -39,6 +39,7 @@ __all__ = [
     "product_of_powers",
     "tension_group",
     "time_scale",
+    "tread_compliance",
 ]
 
 FloatArray = NDArray[np.float64]
@@ -438,4 +439,49 @@ def tension_group(
         radius=(check_positive("radius", radius), 3),
         modulus=(check_positive("modulus", modulus), -1),
         thickness=(check_positive("thickness", thickness), -3),
+    )
+
+
+def tread_compliance(
+    radius: ArrayLike, thickness: ArrayLike, modulus: ArrayLike, tread_stiffness: ArrayLike
+) -> FloatArray:
+    """The tread compliance group ``c = E h^3/(12 a^4 k_tr)`` of a Winkler tread layer [-].
+
+    Between the band and the road the tread rubber is compressed locally, a Winkler layer of
+    stiffness ``k_tr`` [Pa/m]: a pressure ``p = k_tr delta`` [Pa] for a compression ``delta``
+    [m] (issue 8, point 2).  Where the layer touches the road its compression is the
+    interference of the band with the surface less the band's inward displacement along the
+    ray, ``delta = a (g - zeta)`` (``g = 1 - s/a`` the gap function, ``zeta = w/a``).  In the
+    pressure of Eq. (12), ``q = pbar/alpha^2 = (p a/(E h)) (12 a^2/h^2) = 12 p a^3/(E h^3)``
+    (Eqs. 11, 12, ``alpha^2 = h^2/(12 a^2)``), this reads
+    ``q = 12 a^4 k_tr (g - zeta)/(E h^3)``, i.e. ``zeta + c q = g`` with the group above.  With
+    Eq. (17), ``c K = (k/a)/k_tr``: the foundation's Winkler modulus per metre against the
+    tread's.
+
+    Parameters
+    ----------
+    radius, thickness : array_like
+        Band radius ``a`` and thickness ``h`` [m].
+    modulus : array_like
+        Young's modulus ``E`` of the band [Pa].
+    tread_stiffness : array_like
+        Tread layer stiffness ``k_tr`` [Pa/m] (pressure per metre of compression), ``> 0``.
+
+    Returns
+    -------
+    ndarray
+        ``c`` [-].
+
+    Examples
+    --------
+    >>> round(float(tread_compliance(0.3, 0.01, 1.0e8, 5.0e8)), 15)
+    2.057613169e-06
+    """
+    return product_of_powers(
+        "c = E h^3/(12 a^4 k_tr)",
+        1.0 / 12.0,
+        modulus=(check_positive("modulus", modulus), 1),
+        thickness=(check_positive("thickness", thickness), 3),
+        radius=(check_positive("radius", radius), -4),
+        tread_stiffness=(check_positive("tread_stiffness", tread_stiffness), -1),
     )

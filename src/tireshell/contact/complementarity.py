@@ -10,6 +10,10 @@ or, with the nodal forces ``f = h q`` and the compliance ``C = L_h^{-1}/h`` (app
 the LCP ``w = C f - g >= 0``, ``f >= 0``, ``f . w = 0``: the convex QP
 ``min 1/2 f'Cf - g'f, f >= 0``.
 
+With a tread layer of compliance ``c`` (:class:`~tireshell.contact.problem.ContactProblem`)
+the conditions are ``zeta + c q >= g``, ``q >= 0``, ``q (zeta + c q - g) = 0``: the LCP with
+the compliance ``C + (c/h) I`` (:func:`~tireshell.contact.face.with_tread`).
+
 The forces carry the rounding of the gap amplified by the difference form, about
 ``eps sum|w_j| h max(g)`` a node inside a zone (``eps`` the machine precision, ``w_j`` the
 stencil): a node whose force is negative by less than that stays in contact, and
@@ -30,7 +34,7 @@ from scipy.linalg import LinAlgError, cholesky, solve_triangular
 from scipy.optimize import nnls
 
 from ..band.operator import BandOperator
-from .face import band_on_contact_set, compliance_block, compliance_column
+from .face import band_on_contact_set, compliance_block, compliance_column, with_tread
 from .solution import ContactSolverError
 
 __all__ = [
@@ -62,7 +66,7 @@ class LcpResult(NamedTuple):
     force: FloatArray
     """Nodal forces ``f = h q`` [-], non-negative."""
     gap: FloatArray
-    """``w = zeta - g`` [-]: 0 in contact, ``inf`` where the surface is out of reach."""
+    """``w = zeta + c q - g`` [-]: 0 in contact, ``inf`` where the surface is out of reach."""
     deflection: FloatArray
     """The band ``zeta`` [-]."""
     iterations: int
@@ -71,11 +75,12 @@ class LcpResult(NamedTuple):
     """The solution on the grid of half as many nodes it started from (coarse to fine)."""
 
 
-def pressure_noise(g: FloatArray, operator: BandOperator) -> float:
-    """Rounding of a nodal force inside a zone: ``eps sum|w_j| h max(g)`` [-].
+def pressure_noise(g: FloatArray, operator: BandOperator, *, tread: float = 0.0) -> float:
+    """Rounding of a nodal force inside a zone: ``eps min(sum|w_j|, 1/c) h max(g)`` [-].
 
     The gap is known to the machine precision; the difference form amplifies that rounding by
-    the sum of its weights (about ``16/h^4``).
+    the sum of its weights (about ``16/h^4``).  Through a tread layer of compliance ``c`` the
+    pressure is also ``(g - zeta)/c``, which amplifies it by ``1/c`` only.
 
     Parameters
     ----------
@@ -83,6 +88,8 @@ def pressure_noise(g: FloatArray, operator: BandOperator) -> float:
         Gap function at the nodes.
     operator : BandOperator
         The band operator.
+    tread : float, optional
+        Tread compliance group ``c >= 0`` [-]; default 0.
 
     Returns
     -------
@@ -97,7 +104,10 @@ def pressure_noise(g: FloatArray, operator: BandOperator) -> float:
     """
     h = 2.0 * np.pi / g.size
     reach = max(float(np.max(g)), 0.0)  # the gaps of the nodes that can be in contact
-    return float(np.finfo(float).eps * np.sum(np.abs(operator.stencil(h))) * h * reach)
+    gain = float(np.sum(np.abs(operator.stencil(h))))
+    if tread > 0.0:
+        gain = min(gain, 1.0 / tread)
+    return float(np.finfo(float).eps * gain * h * reach)
 
 
 class Check(NamedTuple):
@@ -110,7 +120,9 @@ class Check(NamedTuple):
     enter: BoolArray
 
 
-def check_contact_set(g: FloatArray, operator: BandOperator, in_set: BoolArray) -> Check:
+def check_contact_set(
+    g: FloatArray, operator: BandOperator, in_set: BoolArray, *, tread: float = 0.0
+) -> Check:
     """Solve on the face ``in_set`` and flag negative forces and penetrations.
 
     Parameters
@@ -121,25 +133,32 @@ def check_contact_set(g: FloatArray, operator: BandOperator, in_set: BoolArray) 
         The band operator.
     in_set : ndarray of bool
         The contact set (at least one node).
+    tread : float, optional
+        Tread compliance group ``c >= 0`` [-]; default 0.
 
     Returns
     -------
     Check
         The forces, band and gaps on that set, with the nodes that should leave (force
-        negative beyond its rounding) and enter (penetrating beyond :data:`GAP_TOLERANCE`).
+        negative beyond its rounding) and enter (penetrating beyond :data:`GAP_TOLERANCE`,
+        or through a tread layer beyond the rounding of ``zeta + c q - g`` on the set).
     """
     nodes = g.size
     h = 2.0 * np.pi / nodes
     finite = np.isfinite(g)
-    zeta, q = band_on_contact_set(in_set, g, operator)
+    zeta, q = band_on_contact_set(in_set, g, operator, tread=tread)
     force = np.where(in_set, h * q, 0.0)
-    w = np.where(finite, zeta - g, np.inf)
+    w = np.where(finite, zeta - g, np.inf)  # off the contact set, where q = 0
     # the rounding of the forces: the residual off the contact set, and that of the gap data
     residual = h * float(np.max(np.abs(q[~in_set]), initial=0.0))
-    noise = _NOISE_FACTOR * max(residual, pressure_noise(g, operator))
+    noise = _NOISE_FACTOR * max(residual, pressure_noise(g, operator, tread=tread))
     tol_f = max(1e-12 * float(np.max(np.abs(force))), noise)
     leave = in_set & (force < -tol_f)
-    enter = ~in_set & finite & (w < -GAP_TOLERANCE * float(np.max(g)))
+    tol_w = GAP_TOLERANCE * float(np.max(g))
+    if tread > 0.0:  # zeta is then solved for on the contact set too, to its residual there
+        off = zeta[in_set] + tread * q[in_set] - g[in_set]
+        tol_w = max(tol_w, _NOISE_FACTOR * float(np.max(np.abs(off))))
+    enter = ~in_set & finite & (w < -tol_w)
     return Check(force, zeta, np.where(in_set, 0.0, w), leave, enter)
 
 
@@ -230,7 +249,7 @@ def nnls_forces(compliance: FloatArray, gap: FloatArray) -> FloatArray:
     return forces
 
 
-def solve_lcp_nnls(g: FloatArray, operator: BandOperator) -> LcpResult:
+def solve_lcp_nnls(g: FloatArray, operator: BandOperator, *, tread: float = 0.0) -> LcpResult:
     """The same problem by Lawson and Hanson's NNLS on the candidate nodes (robust, dense).
 
     With ``C_cc = R'R`` (Cholesky), ``min 1/2 f'Cf - g'f, f >= 0`` is the non-negative least
@@ -243,6 +262,8 @@ def solve_lcp_nnls(g: FloatArray, operator: BandOperator) -> LcpResult:
         Gap function at the nodes.
     operator : BandOperator
         The band operator (symmetric).
+    tread : float, optional
+        Tread compliance group ``c >= 0`` [-]; default 0.
 
     Returns
     -------
@@ -260,9 +281,10 @@ def solve_lcp_nnls(g: FloatArray, operator: BandOperator) -> LcpResult:
     candidates = np.flatnonzero(finite & (g > -reach))
     for attempt in range(1, 6):
         force = np.zeros(nodes)
-        force[candidates] = nnls_forces(compliance_block(column, candidates), g[candidates])
+        block = with_tread(compliance_block(column, candidates), tread, h)
+        force[candidates] = nnls_forces(block, g[candidates])
         zeta = operator.fd_solve(force / h)
-        w = zeta - g
+        w = zeta + tread * force / h - g
         outside = finite & (w < -GAP_TOLERANCE * reach)
         outside[candidates] = False
         if not outside.any():

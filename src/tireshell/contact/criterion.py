@@ -278,10 +278,23 @@ def solve_report(problem: ContactProblem, nodes: int) -> ContactSolution:
     ContactSolution
         The criterion's solution (``method="report"``): a patch where ``L[g] > 0``, a point
         contact, or no contact.
+
+    Raises
+    ------
+    ParameterError
+        If the problem has a tread layer (``tread_compliance > 0``): the criterion is the bare
+        band's.
     """
     if not isinstance(problem, ContactProblem):
         raise ParameterError("problem", problem, "a ContactProblem (see contact_problem)")
     check_contact_K(problem.K)
+    if problem.tread_compliance != 0.0:
+        raise ParameterError(
+            "tread_compliance",
+            problem.tread_compliance,
+            "0 for the report's criterion, which is that of the bare band (Eq. 16); the exact "
+            "or discrete method takes a tread layer",
+        )
     theta = grid(nodes)
     if problem.surface.symmetric_smooth:
         return _finite(_smooth(problem, theta))

@@ -5,7 +5,8 @@ form; the contact conditions are then a linear complementarity problem
 (:mod:`tireshell.contact.lcp`).  A coarse-to-fine sequence of grids gives each level a starting
 contact set within a node or two of its answer, so that the whole solve costs ``O(N)``.  The
 zones, edge line loads and distributed pressure are read off the nodal forces
-(:mod:`tireshell.contact.zones`).
+(:mod:`tireshell.contact.zones`); through a tread layer (``c > 0``) the pressure is bounded,
+without line loads.
 
 References
 ----------
@@ -25,7 +26,7 @@ from .lcp import solve_lcp
 from .limits import nodes_for
 from .problem import ContactProblem
 from .solution import ContactSolution, ContactSolverError, LineLoad, resultants
-from .zones import zone
+from .zones import bounded_zone, zone
 
 __all__ = ["solve_discrete", "solve_nested"]
 
@@ -63,7 +64,7 @@ def solve_nested(
         The gap function on the grid.
     """
     g = problem.gap(grid(nodes))
-    return solve_lcp(g, problem.operator, progress=progress), g
+    return solve_lcp(g, problem.operator, progress=progress, tread=problem.tread_compliance), g
 
 
 def solve_discrete(
@@ -93,12 +94,13 @@ def solve_discrete(
     """
     result, g = solve_nested(problem, nodes, progress)
     theta = grid(nodes)
-    found = _zones(result, g, theta)
+    tread = problem.tread_compliance
+    found = _zones(result, g, theta, tread)
     zones, line_loads, q_theta, q_vals = found
-    noise = pressure_noise(g, problem.operator) / (2.0 * np.pi / nodes)
+    noise = pressure_noise(g, problem.operator, tread=tread) / (2.0 * np.pi / nodes)
     agreement = 0.0
     if result.coarser is not None and nodes > CHECKED_FROM:
-        agreement = _check_against_coarser(result, g, found, problem.K)
+        agreement = _check_against_coarser(result, g, found, problem.K, tread)
     finite = np.isfinite(result.gap)
     return ContactSolution.build(
         problem,
@@ -134,8 +136,9 @@ _NOISE_LEVELS = 4.0
 _Zones = tuple[list[tuple[float, float]], list[LineLoad], list[FloatArray], list[FloatArray]]
 
 
-def _zones(result: LcpResult, g: FloatArray, theta: FloatArray) -> _Zones:
-    """Zones, line loads and distributed pressure read off the nodal forces."""
+def _zones(result: LcpResult, g: FloatArray, theta: FloatArray, tread: float) -> _Zones:
+    """Zones, line loads and distributed pressure read off the nodal forces (through a tread
+    layer, ``tread > 0``, a bounded pressure without line loads)."""
     force, w = result.force, result.gap
     dtheta = 2.0 * np.pi / theta.size
     zones, line_loads, q_theta, q_vals = [], [], [], []
@@ -144,7 +147,11 @@ def _zones(result: LcpResult, g: FloatArray, theta: FloatArray) -> _Zones:
     reach = float(np.max(g))
     touching = ((force > 0.0) | (np.abs(w) <= ZONE_GAP_TOLERANCE * reach)) & (reach > 0.0)
     for run in runs(touching):
-        span, loads, pt, pv = zone(theta, force, run, dtheta)
+        if tread > 0.0:
+            span, pt, pv = bounded_zone(theta, force, run, dtheta)
+            loads: list[LineLoad] = []
+        else:
+            span, loads, pt, pv = zone(theta, force, run, dtheta)
         zones.append(span)
         line_loads.extend(loads)
         q_theta.append(pt)
@@ -152,7 +159,9 @@ def _zones(result: LcpResult, g: FloatArray, theta: FloatArray) -> _Zones:
     return zones, line_loads, q_theta, q_vals
 
 
-def _check_against_coarser(result: LcpResult, g: FloatArray, fine: _Zones, K: float) -> float:
+def _check_against_coarser(
+    result: LcpResult, g: FloatArray, fine: _Zones, K: float, tread: float
+) -> float:
     """Refuse a fine solution whose distributed pressure the rounding of the gap decides.
 
     Inside a zone the pressure is the fourth difference of the gap, whose rounding grows like
@@ -164,7 +173,7 @@ def _check_against_coarser(result: LcpResult, g: FloatArray, fine: _Zones, K: fl
     coarse = result.coarser
     assert coarse is not None
     nodes = g.size
-    reference = _zones(coarse, g[:: nodes // coarse.force.size], grid(coarse.force.size))
+    reference = _zones(coarse, g[:: nodes // coarse.force.size], grid(coarse.force.size), tread)
     peak = max((float(np.max(v)) for v in reference[3] if v.size), default=0.0)
     if peak <= 0.0:  # point contacts only: nothing distributed to compare
         return 0.0

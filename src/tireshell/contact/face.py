@@ -9,6 +9,12 @@ second-order equations for the moments ``m_0 = zeta``, ``m_(j+1) = u_h m_j`` (``
 discrete ``-d^2/dtheta^2 - 1``), which rounds like ``N^2 eps``: a banded LU in ``O(N)``, with the
 coupling across the cut of the circle (if any) removed by the Sherman-Morrison-Woodbury formula.
 
+With a tread layer of compliance ``c > 0`` (:class:`~tireshell.contact.problem.ContactProblem`)
+the contact nodes are no longer on the surface: there ``zeta + c q = g``, so ``m_0`` is unknown
+at every node and the contact nodes' pressure equation reads ``m_0 + c (L_h m) = g`` instead of
+``m_0 = g``; in the compliance form the compliance of the contact nodes gains the layer's,
+``C + (c/h) I`` (a force ``f = h q`` compresses the layer by ``c f/h``).
+
 References
 ----------
 .. [1] Golub, G. H. and Van Loan, C. F., "Matrix Computations", 4th ed., Johns Hopkins, 2013,
@@ -31,6 +37,7 @@ __all__ = [
     "candidate_compliance",
     "compliance_block",
     "compliance_column",
+    "with_tread",
 ]
 
 #: Contact sets of at most this many nodes are solved densely in the compliance form (faster
@@ -43,9 +50,9 @@ BoolArray = NDArray[np.bool_]
 
 
 def band_on_contact_set(
-    active: BoolArray, g: FloatArray, operator: BandOperator
+    active: BoolArray, g: FloatArray, operator: BandOperator, *, tread: float = 0.0
 ) -> tuple[FloatArray, FloatArray]:
-    """The band with ``zeta = g`` on the contact set and ``L_h zeta = 0`` elsewhere, in ``O(N)``.
+    """The band with ``zeta + c q = g`` on the contact set and ``q = 0`` elsewhere, in ``O(N)``.
 
     A contact set of at most :data:`DENSE_FACE` nodes is solved densely in the compliance form
     (faster there).  Otherwise ``L_h = E(u_h) + O(u_h) D_h`` is solved as the second-order
@@ -68,17 +75,20 @@ def band_on_contact_set(
         Gap function at the nodes (finite on the contact set).
     operator : BandOperator
         The band operator (``E`` of degree ``d >= 1``, ``O`` of degree below ``d``).
+    tread : float, optional
+        Tread compliance group ``c >= 0`` [-] (the module docstring); default 0, the band on
+        the surface (``zeta = g``) on the contact set.
 
     Returns
     -------
     zeta, q : ndarray
-        The band and the pressure ``L_h zeta`` at every node (zero up to rounding off the
+        The band and the pressure ``q = L_h zeta`` at every node (zero up to rounding off the
         contact set).
     """
     count = int(np.count_nonzero(active))
     if count <= DENSE_FACE and operator.is_symmetric:
-        return _dense_face(active, g, operator)
-    face = _Face(active, g, operator)
+        return _dense_face(active, g, operator, tread)
+    face = _Face(active, g, operator, tread=tread)
     x = face.system.solve()[:, 0]
     return face.moments_and_pressure(x)
 
@@ -134,9 +144,10 @@ def compliance_block(column: FloatArray, nodes_at: IntArray) -> FloatArray:
 
 
 def _dense_face(
-    active: BoolArray, g: FloatArray, operator: BandOperator
+    active: BoolArray, g: FloatArray, operator: BandOperator, tread: float = 0.0
 ) -> tuple[FloatArray, FloatArray]:
-    """A small contact set in the compliance form: ``C_AA f_A = g_A`` (Cholesky), ``zeta = C f``.
+    """A small contact set in the compliance form: ``(C_AA + (c/h) I) f_A = g_A`` (Cholesky),
+    ``zeta = C f``.
 
     Its condition number grows like the fourth power of the contact nodes, so it is used only
     for a few of them (:data:`DENSE_FACE`), where it is the faster and still accurate to about
@@ -146,41 +157,80 @@ def _dense_face(
     h = 2.0 * np.pi / nodes
     idx = np.flatnonzero(active)
     force = np.zeros(nodes)
+    block = compliance_block(compliance_column(nodes, operator), idx)
     try:
-        factor = cho_factor(compliance_block(compliance_column(nodes, operator), idx))
+        factor = cho_factor(with_tread(block, tread, h))
     except LinAlgError as exc:  # rounding made the small block indefinite
         raise ContactSolverError(f"the dense face on {idx.size} nodes failed: {exc}") from exc
     force[idx] = cho_solve(factor, g[idx])
     q = force / h
     zeta = operator.fd_solve(q)
-    zeta[idx] = g[idx]  # on the surface by definition (the solve matches it to rounding)
+    # on the surface, less the layer's compression, by definition (the solve matches it)
+    zeta[idx] = g[idx] - tread * q[idx]
     return zeta, q
 
 
+def with_tread(compliance: FloatArray, tread: float, spacing: float) -> FloatArray:
+    """A compliance block of contact nodes with the tread layer's added, ``C + (c/h) I``.
+
+    A nodal force ``f`` is the pressure ``q = f/h`` on the node, which compresses the layer by
+    ``c q``: the layer adds ``c/h`` to each node's own compliance.
+
+    Parameters
+    ----------
+    compliance : ndarray
+        Square block ``C`` [-] (deflection per nodal force) of the band alone.
+    tread : float
+        Tread compliance group ``c >= 0`` [-].
+    spacing : float
+        Grid step ``h`` [rad].
+
+    Returns
+    -------
+    ndarray
+        ``C + (c/h) I`` (``compliance`` itself when ``c = 0``).
+
+    Examples
+    --------
+    >>> with_tread(np.zeros((2, 2)), 0.5, 0.25).tolist()
+    [[2.0, 0.0], [0.0, 2.0]]
+    """
+    if tread == 0.0:
+        return compliance
+    return compliance + (tread / spacing) * np.eye(compliance.shape[0])
+
+
 def candidate_compliance(
-    active: BoolArray, g: FloatArray, operator: BandOperator, candidates: IntArray
+    active: BoolArray,
+    g: FloatArray,
+    operator: BandOperator,
+    candidates: IntArray,
+    *,
+    tread: float = 0.0,
 ) -> tuple[FloatArray, FloatArray]:
     """The band at free ``candidates`` with the contact set held, and their compliance.
 
     Parameters
     ----------
     active : ndarray of bool
-        Nodes held on the surface (at least one).
+        Nodes held on the surface (at least one), through the tread layer if ``tread > 0``.
     g : ndarray
         Gap function at the nodes.
     operator : BandOperator
         The band operator.
     candidates : ndarray of int
         Free nodes.
+    tread : float, optional
+        Tread compliance group ``c >= 0`` [-]; default 0.
 
     Returns
     -------
     zeta, compliance : ndarray
         ``zeta`` at the candidates with no load on them, and ``C[i, j]``, the deflection at
         candidate ``i`` under a unit force (pressure ``1/h``) at candidate ``j`` with the held
-        nodes clamped.
+        nodes held (the band's alone: the candidates' own layer is :func:`with_tread`'s).
     """
-    face = _Face(active, g, operator, loads=candidates.size)
+    face = _Face(active, g, operator, loads=candidates.size, tread=tread)
     h = 2.0 * np.pi / g.size
     face.system.rhs[face.equation[candidates, face.d - 1], 1 + np.arange(candidates.size)] = 1.0 / h
     x = face.system.solve()
@@ -192,7 +242,12 @@ class _Face:
     """The system of moments for one contact set (see :func:`band_on_contact_set`)."""
 
     def __init__(
-        self, active: BoolArray, g: FloatArray, operator: BandOperator, loads: int = 0
+        self,
+        active: BoolArray,
+        g: FloatArray,
+        operator: BandOperator,
+        loads: int = 0,
+        tread: float = 0.0,
     ) -> None:
         nodes = g.size
         h = 2.0 * np.pi / nodes
@@ -206,7 +261,8 @@ class _Face:
         # both sides no unknown couples across the cut (for d = 2), and the system is banded
         longest = max(runs(active), key=len)
         order = (np.arange(nodes) + int(longest[longest.size // 2])) % nodes
-        known = active[order]
+        # m_0 = g is known on the contact set of the bare band; through a tread layer it is not
+        known = active[order] & (tread == 0.0)
         count = d - known.astype(np.intp)
         first = np.concatenate(([0], np.cumsum(count)[:-1]))
         pos = np.full((nodes, d), -1, dtype=np.intp)  # unknown index of m_j at each node
@@ -226,23 +282,37 @@ class _Face:
             system.rhs[rows[given], 0] -= weight * g[at[given]]
             system.add(rows[~given], cols[~given], weight)
 
+        def pressure(at: IntArray, scale: float) -> None:
+            """``scale (L_h m)`` into the F rows of the nodes ``at``."""
+            row = equation[at, d - 1]
+            for j in range(d - 1):
+                add(row, at, j, scale * e[j])
+            for offset, weight in zip((-1, 0, 1), u, strict=True):
+                add(
+                    row,
+                    at + offset,
+                    d - 1,
+                    scale * (e[d] * weight + (e[d - 1] if offset == 0 else 0.0)),
+                )
+            for j, coefficient in enumerate(o):
+                for offset, weight in zip((-1, 0, 1), dh, strict=True):
+                    if weight:
+                        add(row, at + offset, j, scale * coefficient * weight)
+
         every = np.arange(nodes)
         for j in range(d - 1):  # R_j: u_h m_j - m_(j+1) = 0 at every node
             for offset, weight in zip((-1, 0, 1), u, strict=True):
                 add(equation[:, j], every + offset, j, weight)
             add(equation[:, j], every, j + 1, -1.0)
-        free = np.flatnonzero(~active)  # F: the pressure vanishes off the contact set
-        row = equation[free, d - 1]
-        for j in range(d - 1):
-            add(row, free, j, e[j])
-        for offset, weight in zip((-1, 0, 1), u, strict=True):
-            add(row, free + offset, d - 1, e[d] * weight + (e[d - 1] if offset == 0 else 0.0))
-        for j, coefficient in enumerate(o):
-            for offset, weight in zip((-1, 0, 1), dh, strict=True):
-                if weight:
-                    add(row, free + offset, j, coefficient * weight)
+        pressure(np.flatnonzero(~active), 1.0)  # F: the pressure vanishes off the contact set
+        if tread > 0.0:  # F on the contact set: m_0 + c (L_h m) = g
+            touching = np.flatnonzero(active)
+            pressure(touching, tread)
+            add(equation[touching, d - 1], touching, 0, 1.0)
+            system.rhs[equation[touching, d - 1], 0] += g[touching]
         self.system, self.pos, self.equation, self.d = system, pos, equation, d
         self._active, self._g, self._e, self._o, self._u, self._dh = active, g, e, o, u, dh
+        self._tread = tread
 
     def moments_and_pressure(self, x: FloatArray) -> tuple[FloatArray, FloatArray]:
         """``zeta`` and ``q = L_h zeta`` at every node from the solution ``x``."""
@@ -251,7 +321,8 @@ class _Face:
         for j in range(d):
             present = self.pos[:, j] >= 0
             m[j, present] = x[self.pos[present, j]]
-        m[0, self._active] = self._g[self._active]
+        if self._tread == 0.0:
+            m[0, self._active] = self._g[self._active]
         q = sum(e[j] * m[j] for j in range(d)) + e[d] * periodic_convolve(m[d - 1], self._u)
         for j, coefficient in enumerate(o):
             q = q + coefficient * periodic_convolve(m[j], self._dh)

@@ -21,6 +21,9 @@ zone is held on the surface, the candidates' compliance with those nodes held is
 ``O(N)`` solves (one per candidate, one factorisation), and the small LCP on the candidates is
 solved exactly by NNLS; the window grows where the result violates a contact condition.
 
+Through a tread layer of compliance ``c`` every level solves the LCP with ``zeta + c q`` in
+place of ``zeta`` (:mod:`tireshell.contact.complementarity`).
+
 The problem, its solution record and the dense NNLS solution are in
 :mod:`tireshell.contact.complementarity`, the pivoting in :mod:`tireshell.contact.pivoting`, the
 window solve in :mod:`tireshell.contact.window`.
@@ -63,6 +66,7 @@ def solve_lcp(
     active: IntArray | None = None,
     *,
     progress: Callable[[float], None] | None = None,
+    tread: float = 0.0,
 ) -> LcpResult:
     """Nodal forces ``f`` and gaps ``w = zeta - g`` of the LCP, in ``O(N)``.
 
@@ -80,6 +84,8 @@ def solve_lcp(
     progress : callable, optional
         Called after each grid of the cascade with the fraction of the work done (the nodes
         of the grids solved so far over those of all grids).
+    tread : float, optional
+        Tread compliance group ``c >= 0`` [-]; default 0, the bare band.
 
     Returns
     -------
@@ -103,13 +109,13 @@ def solve_lcp(
         start = np.zeros(g.size, dtype=bool)
         start[active] = True
         try:
-            return _finish(g, operator, start)
+            return _finish(g, operator, start, tread)
         except ContactSolverError:
             pass  # a start too far from the answer: from coarse to fine instead
     levels = [g.size]
     while levels[-1] % 2 == 0 and levels[-1] // 2 >= COARSEST:
         levels.append(levels[-1] // 2)
-    result = solve_lcp_nnls(g[:: g.size // levels[-1]], operator)
+    result = solve_lcp_nnls(g[:: g.size // levels[-1]], operator, tread=tread)
     total = result.iterations
     work, done = float(sum(levels)), float(levels[-1])
     if progress is not None:
@@ -119,7 +125,7 @@ def solve_lcp(
         # that rounds to zero must not open a hole in the start)
         touching = (result.force > 0.0) | (result.gap == 0.0)
         previous = result._replace(coarser=None)
-        result = _finish(g[:: g.size // fine], operator, _refine(touching, fine // coarse))
+        result = _finish(g[:: g.size // fine], operator, _refine(touching, fine // coarse), tread)
         result = result._replace(coarser=previous)
         total += result.iterations
         done += fine
@@ -128,15 +134,15 @@ def solve_lcp(
     return result._replace(iterations=total)
 
 
-def _finish(g: FloatArray, operator: BandOperator, start: BoolArray) -> LcpResult:
+def _finish(g: FloatArray, operator: BandOperator, start: BoolArray, tread: float) -> LcpResult:
     """A few pivoting steps from ``start``, then the window solve round the nodes still wrong."""
     try:
-        return pivot(g, operator, start, PIVOT_STEPS)
+        return pivot(g, operator, start, PIVOT_STEPS, tread=tread)
     except UnsettledError as exc:
         try:
-            result = solve_window(g, operator, exc.contact, exc.wrong)
+            result = solve_window(g, operator, exc.contact, exc.wrong, tread=tread)
         except ContactSolverError:  # the focused window did not settle: every zone end
-            result = solve_window(g, operator, start)
+            result = solve_window(g, operator, start, tread=tread)
         return result._replace(iterations=result.iterations + PIVOT_STEPS)
 
 

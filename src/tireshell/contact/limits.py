@@ -26,10 +26,12 @@ __all__ = [
     "MAX_CURVE_WORK",
     "MAX_DEFLECTION_RATIO",
     "MAX_INCIDENCE",
+    "MAX_TREAD_COMPLIANCE",
     "check_contact_K",
     "check_contact_deflection",
     "check_curve_work",
     "check_resolution",
+    "check_tread_compliance",
     "layer_K",
     "nodes_for",
 ]
@@ -72,6 +74,14 @@ MAX_CURVE_WORK = 2**20
 #: the flat road) and on rough profiles come out negative.
 LAYER_NODES = 8.0
 
+#: Largest tread compliance group ``c = E h^3/(12 a^4 k_tr)``
+#: (:func:`~tireshell.band.groups.tread_compliance`).  ``c K = (k/a)/k_tr`` is the band's
+#: deflection per unit pressure of its rigid translation against the layer's compression; at
+#: ``c = 1e6`` it is at least ``1e3`` even for :data:`K_MIN`: the band is rigid against so
+#: soft a layer, whose pressure is then the Winkler one, ``q = g/c``, to ``1/(c K)``, and
+#: a softer layer adds nothing but smaller numbers.  Tires have ``c K`` of about 1e-3 to 1e-1.
+MAX_TREAD_COMPLIANCE = 1.0e6
+
 
 def check_contact_K(K: float) -> float:
     """A single foundation ratio in the range of the contact solvers.
@@ -104,6 +114,39 @@ def check_contact_K(K: float) -> float:
     if not K_MIN <= value <= K_MAX:
         raise ParameterError("K", value, valid)
     return value
+
+
+def check_tread_compliance(c: object) -> float:
+    """A single tread compliance group ``c`` in ``[0, MAX_TREAD_COMPLIANCE]``, as a float.
+
+    Parameters
+    ----------
+    c : object
+        The group ``c = E h^3/(12 a^4 k_tr)`` [-] as given; 0 is the bare band.
+
+    Returns
+    -------
+    float
+        ``c`` [-].
+
+    Raises
+    ------
+    ParameterError
+        If ``c`` is not one finite number in ``[0, MAX_TREAD_COMPLIANCE]``.
+
+    Examples
+    --------
+    >>> check_tread_compliance(1e-4)
+    0.0001
+    """
+    valid = f"a single finite number in [0, {MAX_TREAD_COMPLIANCE:g}] (0: no tread layer)"
+    t = as_float_array("tread_compliance", c)  # type: ignore[arg-type]
+    if t.ndim != 0:
+        raise ParameterError("tread_compliance", c, valid)
+    value = float(t)
+    if not 0.0 <= value <= MAX_TREAD_COMPLIANCE:
+        raise ParameterError("tread_compliance", value, valid)
+    return value + 0.0
 
 
 def check_contact_deflection(name: str, deflection: float, radius: float) -> None:

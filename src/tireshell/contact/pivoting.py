@@ -31,7 +31,9 @@ class UnsettledError(ContactSolverError):
         self.wrong = wrong
 
 
-def pivot(g: FloatArray, operator: BandOperator, start: BoolArray, steps: int) -> LcpResult:
+def pivot(
+    g: FloatArray, operator: BandOperator, start: BoolArray, steps: int, *, tread: float = 0.0
+) -> LcpResult:
     """Block principal pivoting from the contact set ``start``.
 
     The infeasible nodes change side together, those with a negative force first (they leave;
@@ -50,6 +52,9 @@ def pivot(g: FloatArray, operator: BandOperator, start: BoolArray, steps: int) -
         Starting contact set.
     steps : int
         Face solves allowed.
+    tread : float, optional
+        Tread compliance group ``c >= 0`` [-] (:mod:`tireshell.contact.complementarity`);
+        default 0.
 
     Returns
     -------
@@ -71,7 +76,7 @@ def pivot(g: FloatArray, operator: BandOperator, start: BoolArray, steps: int) -
     for iteration in range(1, steps + 1):
         if not in_set.any():
             in_set = first_touch(g)  # an empty set: start from the first touch
-        check = check_contact_set(g, operator, in_set)
+        check = check_contact_set(g, operator, in_set, tread=tread)
         wrong = check.leave | check.enter
         count = int(np.count_nonzero(wrong))
         if count == 0:

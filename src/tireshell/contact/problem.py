@@ -13,6 +13,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..band.operator import BandOperator
+from .limits import check_tread_compliance
 from .surfaces import Surface, surface_point
 
 __all__ = ["ContactProblem"]
@@ -34,12 +35,22 @@ class ContactProblem:
         Deflection ``H`` against the level road [m].
     operator : BandOperator
         The band operator (Eq. 12 for the foundation ratio ``K``).
+    tread_compliance : float
+        Tread compliance group ``c = E h^3/(12 a^4 k_tr)`` [-] of a Winkler tread layer
+        between band and surface (:func:`~tireshell.band.groups.tread_compliance`), in
+        ``[0, MAX_TREAD_COMPLIANCE]`` (:mod:`tireshell.contact.limits`); the contact conditions
+        are then ``zeta + c q >= g``, ``q >= 0``, ``q (zeta + c q - g) = 0``.  Default 0, the
+        report's bare band.
     """
 
     surface: Surface
     radius: float
     deflection: float
     operator: BandOperator
+    tread_compliance: float = 0.0
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "tread_compliance", check_tread_compliance(self.tread_compliance))
 
     @property
     def K(self) -> float:

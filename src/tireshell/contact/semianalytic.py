@@ -105,11 +105,16 @@ def solve_semianalytic(problem: ContactProblem) -> ContactSolution:
     Raises
     ------
     ContactSolverError
-        When the closed form does not cover the contact set (the caller falls back to the
-        discretised solution).
+        When the closed form does not cover the contact set, or the problem has a tread
+        layer (the caller falls back to the discretised solution).
     """
     if not problem.surface.symmetric_smooth:
         raise ContactSolverError(f"no semi-analytic solution for {type(problem.surface).__name__}")
+    if problem.tread_compliance != 0.0:
+        raise ContactSolverError(
+            f"no semi-analytic solution with a tread layer (tread_compliance = "
+            f"{problem.tread_compliance:g}): the discretised one (method='discrete') takes it"
+        )
     theta = np.linspace(-np.pi, np.pi, OUTPUT_POINTS, endpoint=False)
     g0 = problem.surface.jet(problem.radius, problem.deflection, np.array(0.0), 2)
     op = problem.operator

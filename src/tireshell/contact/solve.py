@@ -40,7 +40,13 @@ from ..common.errors import ParameterError
 from .criterion import solve_report
 from .discrete import solve_discrete
 from .grid import DEFAULT_NODES, check_nodes
-from .limits import MAX_INCIDENCE, check_contact_deflection, check_contact_K, check_resolution
+from .limits import (
+    MAX_INCIDENCE,
+    check_contact_deflection,
+    check_contact_K,
+    check_resolution,
+    check_tread_compliance,
+)
 from .problem import ContactProblem
 from .semianalytic import solve_semianalytic
 from .solution import ContactSolution, ContactSolverError, LineLoad
@@ -66,6 +72,7 @@ def contact_problem(
     surface: Surface | None = None,
     *,
     S: float = 0.0,
+    tread_compliance: float = 0.0,
 ) -> ContactProblem:
     """The contact problem of a band of ``radius`` pressed ``deflection`` onto ``surface``.
 
@@ -85,6 +92,12 @@ def contact_problem(
         Tension group ``T a^2/(E I) = 12 p_i a^3/(E h^3)`` of the inflated band [-]
         (:class:`~tireshell.band.operator.BandOperator`); default 0, the report's Eq. (12).
         Refused where the band would buckle (:func:`~tireshell.band.operator.stability_margin`).
+    tread_compliance : float, optional
+        Tread compliance group ``c = E h^3/(12 a^4 k_tr)`` [-] of a Winkler tread layer of
+        stiffness ``k_tr`` [Pa/m] (:func:`~tireshell.band.groups.tread_compliance`), in
+        ``[0, 1e6]`` (:data:`~tireshell.contact.limits.MAX_TREAD_COMPLIANCE`): the contact
+        conditions become ``zeta + c q >= g``, ``q >= 0``, complementary.  Default 0, the bare
+        band of the report.
 
     Returns
     -------
@@ -107,7 +120,8 @@ def contact_problem(
     k = check_contact_K(K)
     road = check_surface(surface)
     road.validate(a, h)
-    return ContactProblem(road, a, h, BandOperator(k, check_tension_group(S)))
+    operator = BandOperator(k, check_tension_group(S))
+    return ContactProblem(road, a, h, operator, check_tread_compliance(tread_compliance))
 
 
 def solve_contact(
@@ -120,6 +134,7 @@ def solve_contact(
     nodes: int | None = None,
     progress: Callable[[float], None] | None = None,
     S: float = 0.0,
+    tread_compliance: float = 0.0,
 ) -> ContactSolution:
     """Solve the unilateral contact of the band with ``surface`` (Eq. 12).
 
@@ -146,6 +161,11 @@ def solve_contact(
         grid of the coarse-to-fine cascade, and with 1.0 at the end).
     S : float, optional
         Tension group of the inflated band [-] (see :func:`contact_problem`); default 0.
+    tread_compliance : float, optional
+        Tread compliance group ``c`` [-] of a tread layer (see :func:`contact_problem`);
+        default 0.  With ``c > 0`` the pressure is bounded (no line loads); ``"exact"`` is
+        then the discretised solution (no closed form with the layer), and ``"report"`` is
+        refused (the criterion is the bare band's).
 
     Returns
     -------
@@ -169,7 +189,9 @@ def solve_contact(
     >>> bool(abs(disc.load_parameter / sol.load_parameter - 1) < 1e-3)
     True
     """
-    problem = contact_problem(radius, deflection, K, surface, S=S)
+    problem = contact_problem(
+        radius, deflection, K, surface, S=S, tread_compliance=tread_compliance
+    )
     check_method(method)
     check_progress(progress)
     n = check_nodes(DEFAULT_NODES if nodes is None else nodes)

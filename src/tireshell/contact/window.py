@@ -22,7 +22,7 @@ from .complementarity import (
     nnls_forces,
     result_of,
 )
-from .face import candidate_compliance, compliance_block, compliance_column
+from .face import candidate_compliance, compliance_block, compliance_column, with_tread
 from .grid import runs
 from .solution import ContactSolverError
 
@@ -49,7 +49,12 @@ def _near(mask: BoolArray, margin: int) -> BoolArray:
 
 
 def solve_window(
-    g: FloatArray, operator: BandOperator, start: BoolArray, focus: BoolArray | None = None
+    g: FloatArray,
+    operator: BandOperator,
+    start: BoolArray,
+    focus: BoolArray | None = None,
+    *,
+    tread: float = 0.0,
 ) -> LcpResult:
     """The LCP solved exactly on a window of candidates round the zone ends of ``start``.
 
@@ -67,6 +72,9 @@ def solve_window(
         An approximate contact set.
     focus : ndarray of bool, optional
         Nodes where ``start`` is known to be wrong.
+    tread : float, optional
+        Tread compliance group ``c >= 0`` [-] (:mod:`tireshell.contact.complementarity`);
+        default 0.
 
     Returns
     -------
@@ -97,12 +105,12 @@ def solve_window(
         if candidates.size > MAX_WINDOW:
             break
         held = contact & ~window
-        loaded = _window_forces(g, operator, held, candidates)
+        loaded = _window_forces(g, operator, held, candidates, tread)
         contact = held.copy()
         contact[candidates[loaded > 0.0]] = True
         if not contact.any():  # nothing loaded in the window: the first touch
             contact = first_touch(g)
-        check = check_contact_set(g, operator, contact)
+        check = check_contact_set(g, operator, contact, tread=tread)
         if not (check.leave.any() or check.enter.any()):
             return result_of(check, round_)
         contact = (contact & ~check.leave) | check.enter
@@ -114,15 +122,15 @@ def solve_window(
 
 
 def _window_forces(
-    g: FloatArray, operator: BandOperator, held: BoolArray, candidates: IntArray
+    g: FloatArray, operator: BandOperator, held: BoolArray, candidates: IntArray, tread: float
 ) -> FloatArray:
     """Forces on the candidates solving the small LCP with ``held`` on the surface."""
     nodes = g.size
     if held.any():
-        free_band, compliance = candidate_compliance(held, g, operator, candidates)
+        free_band, compliance = candidate_compliance(held, g, operator, candidates, tread=tread)
     else:
         column = compliance_column(nodes, operator)
         free_band = np.zeros(candidates.size)
         compliance = compliance_block(column, candidates)
-    compliance = 0.5 * (compliance + compliance.T)
+    compliance = with_tread(0.5 * (compliance + compliance.T), tread, 2.0 * np.pi / nodes)
     return nnls_forces(compliance, g[candidates] - free_band)

@@ -15,6 +15,11 @@ edge then lies between the two end nodes (at the end node without an excess), a 
 extrapolates below zero is zero, and an edge load negative within the distributed force near
 that edge and the misfit of the pressure fit is zero; one negative beyond that is refused
 (:class:`ContactSolverError`).
+
+Through a tread layer (``c > 0``) the pressure is bounded and vanishes at the zone edges: there
+are no line loads, and :func:`bounded_zone` reads the pressure off the nodes as it is (the end
+nodes' finite pressures are not taken for line loads), each edge where the pressure, linear in
+the distance to it, reaches zero beyond the end node.
 """
 
 from __future__ import annotations
@@ -25,7 +30,7 @@ from numpy.typing import NDArray
 from .grid import wrapped
 from .solution import ContactSolverError, LineLoad
 
-__all__ = ["POINT_NODES", "zone"]
+__all__ = ["POINT_NODES", "bounded_zone", "zone"]
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.intp]
@@ -150,3 +155,52 @@ def _edge_load(load: float, resolution: float) -> float:
             "zone with edge loads and a smooth pressure"
         )
     return 0.0
+
+
+def bounded_zone(
+    theta: FloatArray, force: FloatArray, run: IntArray, dtheta: float
+) -> tuple[tuple[float, float], FloatArray, FloatArray]:
+    """Zone ends and pressure of one run of contact nodes under a bounded pressure.
+
+    Through a tread layer the pressure is continuous and zero at each edge, where the gap
+    ``zeta + c q - g`` changes sign with a nonzero slope: the pressure falls linearly to it.
+    Each edge is where the line through the end node's and its neighbour's pressures reaches
+    zero, within the interval beyond the end node (second-order accurate); where that line
+    does not fall outwards (a zone of one node, a pressure rising to its end) the edge is put
+    half an interval beyond the end node.
+
+    Parameters
+    ----------
+    theta : ndarray
+        The grid [rad].
+    force : ndarray
+        Nodal forces (pressure times the spacing) [-], non-negative.
+    run : ndarray of int
+        The nodes of the zone, in order (it may wrap round the grid).
+    dtheta : float
+        Grid spacing [rad].
+
+    Returns
+    -------
+    zone : (float, float)
+        Start and end angles [rad], each in ``(-pi, pi]``.
+    pressure_theta, pressure : ndarray
+        The pressure ``q`` [-] at the zone's nodes, non-negative.
+
+    Examples
+    --------
+    A pressure falling linearly to zero half an interval beyond each end node:
+
+    >>> t = np.arange(-3, 4) * 0.1
+    >>> (start, end), _, q = bounded_zone(t, 0.1 * (0.35 - np.abs(t)), np.arange(7), 0.1)
+    >>> round(start, 12), round(end, 12)
+    (-0.35, 0.35)
+    """
+    t = _unwrap(theta, run)
+    q = force[run] / dtheta
+    ends = []
+    for end, inner, outward in ((0, 1, -1.0), (-1, -2, 1.0)):
+        fall = q[inner] - q[end] if run.size > 1 else 0.0
+        step = 0.5 if fall <= 0.0 else min(float(q[end] / fall), 1.0)
+        ends.append(float(t[end]) + outward * step * dtheta)
+    return (float(wrapped(ends[0])), float(wrapped(ends[1]))), wrapped(t), q
