@@ -6,7 +6,7 @@ import argparse
 from collections.abc import Iterator
 from contextlib import contextmanager
 
-from ..band.groups import tension_group
+from ..band.groups import tension_group, tread_compliance
 from ..band.parameters import load_scale
 from ..common.checks import check_positive
 from ..common.errors import ParameterError
@@ -18,6 +18,7 @@ from .options import (
     add_radius,
     add_surface_options,
     count,
+    layer_stiffness,
     length,
     number,
     option_name,
@@ -29,12 +30,15 @@ __all__ = [
     "CommandError",
     "add_contact_options",
     "add_inflation_options",
+    "add_tread_options",
     "check_plot_targets",
     "inflation_errors",
     "load_scale_from",
     "solver_errors",
     "solver_failed",
     "tension_group_from",
+    "tread_compliance_from",
+    "tread_errors",
 ]
 
 
@@ -136,7 +140,8 @@ def load_scale_from(args: argparse.Namespace) -> float | None:
     -------
     float or None
         Load scale [N] that turns a load parameter into a force, or None when no band option
-        is given (or only ``--thickness`` and ``--modulus``, with ``--pressure``).
+        is given (or only ``--thickness`` and ``--modulus``, with ``--pressure`` or
+        ``--tread-stiffness``).
 
     Raises
     ------
@@ -146,9 +151,10 @@ def load_scale_from(args: argparse.Namespace) -> float | None:
     dims = (args.width, args.thickness, args.modulus, args.foundation_modulus)
     if all(v is None for v in dims):
         return None
-    if getattr(args, "pressure", None) is not None and args.width is None:
-        if args.foundation_modulus is None:
-            return None  # --thickness and --modulus given for S = 12 p_i a^3/(E h^3) alone
+    for_groups = (getattr(args, name, None) is not None for name in ("pressure", "tread_stiffness"))
+    if any(for_groups) and args.width is None and args.foundation_modulus is None:
+        # --thickness and --modulus given for S = 12 p_i a^3/(E h^3) or c = E h^3/(12 a^4 k_tr)
+        return None
     try:
         return load_scale(
             args.radius,
@@ -306,5 +312,108 @@ def inflation_errors(args: argparse.Namespace, S: float) -> Iterator[None]:
             "--pressure",
             args.pressure,
             f"such that S = 12 p_i a^3/(E h^3) (here {S:.6g}) is {exc.valid}",
+            exc.where,
+        ) from None
+
+
+def add_tread_options(p: Parser) -> None:
+    """``--tread-stiffness k_tr`` or ``--tread-compliance c``: a tread layer (default none).
+
+    ``--tread-stiffness`` needs ``--thickness`` and ``--modulus`` (the band options, or those
+    of :func:`add_inflation_options` with ``with_dimensions``).
+
+    Parameters
+    ----------
+    p : Parser
+        The command's subparser, modified in place.
+    """
+    p.add_argument(
+        "--tread-stiffness",
+        type=layer_stiffness("--tread-stiffness"),
+        help="stiffness k_tr of a Winkler tread layer between band and road, pressure per "
+        "unit compression, for c = E h^3/(12 a^4 k_tr) (needs --thickness and --modulus); "
+        "instead of --tread-compliance",
+    )
+    p.add_argument(
+        "--tread-compliance",
+        type=number("--tread-compliance"),
+        help="tread compliance group c = E h^3/(12 a^4 k_tr) (default 0: no tread layer, the "
+        "report's model)",
+    )
+
+
+def tread_compliance_from(args: argparse.Namespace) -> float:
+    """The tread compliance group ``c`` [-] from ``--tread-compliance``, or ``--tread-stiffness``.
+
+    ``c = E h^3/(12 a^4 k_tr)`` (:func:`~tireshell.band.groups.tread_compliance`).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options: ``tread_compliance`` [-], ``tread_stiffness`` [Pa/m], ``radius``,
+        ``thickness`` [m] and ``modulus`` [Pa] (each possibly None).
+
+    Returns
+    -------
+    float
+        ``c`` [-]; 0 when neither option is given.
+
+    Raises
+    ------
+    ParameterError
+        If both options are given, the stiffness is not positive, or ``--tread-stiffness``
+        lacks ``--thickness`` or ``--modulus``.
+    """
+    given, k_tr = args.tread_compliance, args.tread_stiffness
+    if k_tr is None:
+        return 0.0 if given is None else float(given)
+    if given is not None:
+        raise ParameterError(
+            "--tread-stiffness", k_tr, "given instead of --tread-compliance, not with it"
+        )
+    check_positive("--tread-stiffness", k_tr)
+    for option, value in (("--thickness", args.thickness), ("--modulus", args.modulus)):
+        if value is None:
+            raise ParameterError(
+                option, None, "given with --tread-stiffness: c = E h^3/(12 a^4 k_tr)"
+            )
+        check_positive(option, value)
+    return float(tread_compliance(args.radius, args.thickness, args.modulus, k_tr))
+
+
+@contextmanager
+def tread_errors(args: argparse.Namespace, c: float) -> Iterator[None]:
+    """Name the option that set ``c`` in the errors about it raised inside the block.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options (``tread_stiffness``, ``tread_compliance``).
+    c : float
+        The tread compliance group from :func:`tread_compliance_from` [-].
+
+    Yields
+    ------
+    None
+        The block runs inside.
+
+    Raises
+    ------
+    ParameterError
+        An error about ``tread_compliance`` (out of range, a method without the layer) as
+        one about ``--tread-stiffness`` (its value, and ``c`` in the range) or
+        ``--tread-compliance``.
+    """
+    try:
+        yield
+    except ParameterError as exc:
+        if exc.name != "tread_compliance":
+            raise
+        if args.tread_stiffness is None:
+            raise exc.renamed("--tread-compliance") from None
+        raise ParameterError(
+            "--tread-stiffness",
+            args.tread_stiffness,
+            f"such that c = E h^3/(12 a^4 k_tr) (here {c:.6g}) is {exc.valid}",
             exc.where,
         ) from None

@@ -30,6 +30,7 @@ __all__ = [
     "density",
     "given_options",
     "in_user_units",
+    "layer_stiffness",
     "length",
     "number",
     "option_name",
@@ -215,6 +216,23 @@ def damping(name: str) -> Callable[[str], float]:
         ``argparse.ArgumentTypeError`` for bad text.
     """
     return _quantity("damping", name)
+
+
+def layer_stiffness(name: str) -> Callable[[str], float]:
+    """Option type: a layer stiffness, pressure per unit compression (``500MPa/m``; bare: Pa/m).
+
+    Parameters
+    ----------
+    name : str
+        Option name (``"--tread-stiffness"``), used in the error message.
+
+    Returns
+    -------
+    callable
+        Converter from the option's text to the stiffness [Pa/m]; raises
+        ``argparse.ArgumentTypeError`` for bad text.
+    """
+    return _quantity("layer_stiffness", name)
 
 
 def count(name: str) -> Callable[[str], int]:
@@ -504,6 +522,7 @@ _SI_UNITS = {
     "density": "kg/m^3",
     "speed": "m/s",
     "damping": "Pa s",
+    "layer_stiffness": "Pa/m",
 }
 
 

@@ -34,7 +34,8 @@ from ..common.checks import (
 from ..common.errors import ParameterError
 from ..report.calibration import KFit, check_identified
 from ..report.criterion import K_MAX
-from .limits import check_contact_K
+from .grid import DEFAULT_NODES
+from .limits import LAYER_NODES, check_contact_K, check_tread_compliance
 from .loaddeflection import load_deflection
 from .solve import solve_contact
 from .surfaces import Surface, check_surface
@@ -53,7 +54,13 @@ FloatArray = NDArray[np.float64]
 
 
 def exact_patch_length(
-    radius: float, deflection: float, K: float, surface: Surface | None = None, S: float = 0.0
+    radius: float,
+    deflection: float,
+    K: float,
+    surface: Surface | None = None,
+    S: float = 0.0,
+    *,
+    tread_compliance: float = 0.0,
 ) -> float:
     """Patch length of the exact contact solution (semi-analytic on smooth surfaces).
 
@@ -70,6 +77,10 @@ def exact_patch_length(
     S : float, optional
         Tension group of the inflated band [-] (:func:`~tireshell.contact.solve.solve_contact`);
         default 0.
+    tread_compliance : float, optional
+        Tread compliance group ``c`` [-] of a tread layer
+        (:func:`~tireshell.contact.solve.solve_contact`); default 0.  With ``c > 0`` the
+        solution is the discretised one (no closed form).
 
     Returns
     -------
@@ -81,7 +92,19 @@ def exact_patch_length(
     >>> round(exact_patch_length(0.3665, 0.0254, 336.0) / 0.0254, 2)
     1.5
     """
-    return solve_contact(radius, deflection, K, check_surface(surface), S=S).patch_length
+    road = check_surface(surface)
+    return solve_contact(
+        radius, deflection, K, road, S=S, tread_compliance=tread_compliance
+    ).patch_length
+
+
+def _largest_K(tread_compliance: float) -> float:
+    """Largest ``K`` searched: ``K_MAX``, or with a tread layer (a discretised solve on the
+    default grid) the largest whose boundary layer that grid resolves
+    (:func:`~tireshell.contact.limits.nodes_for`)."""
+    if check_tread_compliance(tread_compliance) == 0.0:
+        return K_MAX
+    return min(K_MAX, (DEFAULT_NODES / (2.0 * np.pi * LAYER_NODES)) ** 4 * (1.0 - 1e-9))
 
 
 def _least_K(S: float) -> float:
@@ -97,6 +120,8 @@ def calibrate_K_exact(
     patch_length: float,
     surface: Surface | None = None,
     S: float = 0.0,
+    *,
+    tread_compliance: float = 0.0,
 ) -> float:
     """``K`` for which the exact contact patch has the measured length (one pair).
 
@@ -114,6 +139,9 @@ def calibrate_K_exact(
         Default the flat road.
     S : float, optional
         Tension group of the inflated band, known [-]; default 0.
+    tread_compliance : float, optional
+        Tread compliance group ``c`` [-], known (:func:`exact_patch_length`); default 0.
+        With ``c > 0``, ``K`` is searched up to what the default grid resolves.
 
     Returns
     -------
@@ -133,23 +161,37 @@ def calibrate_K_exact(
     floor = _least_K(S)
 
     def mismatch(log_k: float) -> float:
-        return exact_patch_length(a, h, float(np.exp(log_k)), road, S) - length
+        k = float(np.exp(log_k))
+        return exact_patch_length(a, h, k, road, S, tread_compliance=tread_compliance) - length
 
-    lo, hi = np.log(max(1e-2, floor)), np.log(K_MAX)
+    lo, hi = np.log(max(1e-2, floor)), np.log(_largest_K(tread_compliance))
     low, high = mismatch(lo), mismatch(hi)
     if low >= 0.0 or high <= 0.0:
         raise ParameterError(
             "patch_length",
             length,
             f"in ({low + length:.6g}, {high + length:.6g}), the exact patch lengths at "
-            f"K = {np.exp(lo):.4g} and K = 1e12",
+            f"K = {np.exp(lo):.4g} and K = {np.exp(hi):.4g}",
         )
     return float(np.exp(optimize.brentq(mismatch, lo, hi, xtol=1e-12)))
 
 
 @dataclass(frozen=True)
 class ExactKFit(KFit):
-    """``K`` fitted to patch lengths with the exact contact solution (fields as :class:`KFit`)."""
+    """``K`` fitted to patch lengths with the exact contact solution (fields as :class:`KFit`,
+    and the tread compliance group ``c`` [-] given, 0 for the bare band)."""
+
+    tread_compliance: float = 0.0
+
+    def to_dict(self) -> dict[str, object]:
+        """SI JSON of the fit (unit-suffixed keys).
+
+        Returns
+        -------
+        dict
+            As :meth:`KFit.to_dict`, with ``tread_compliance_c`` [-].
+        """
+        return {**super().to_dict(), "tread_compliance_c": self.tread_compliance}
 
 
 def fit_K_exact(
@@ -158,6 +200,8 @@ def fit_K_exact(
     patch_lengths: ArrayLike,
     surface: Surface | None = None,
     S: float = 0.0,
+    *,
+    tread_compliance: float = 0.0,
 ) -> ExactKFit:
     """Least-squares ``K`` from measured (deflection, patch length) pairs, exact contact.
 
@@ -175,6 +219,8 @@ def fit_K_exact(
     S : float, optional
         Tension group of the inflated band, known [-]; default 0.  ``K`` is searched where
         the band with ``S`` is stable.
+    tread_compliance : float, optional
+        Tread compliance group ``c`` [-], known (:func:`calibrate_K_exact`); default 0.
 
     Returns
     -------
@@ -196,7 +242,10 @@ def fit_K_exact(
     floor = _least_K(S)
 
     def model(log_k: float) -> FloatArray:
-        return np.array([exact_patch_length(a, x, float(np.exp(log_k)), road, S) for x in h])
+        k = float(np.exp(log_k))
+        return np.array(
+            [exact_patch_length(a, x, k, road, S, tread_compliance=tread_compliance) for x in h]
+        )
 
     # start from the median single-pair calibration: a fixed start can sit where every pair is
     # a point contact, with zero patch length and no gradient
@@ -205,7 +254,8 @@ def fit_K_exact(
         if y == 0.0:
             continue  # a point contact: explained by every K small enough
         try:
-            singles.append(np.log(calibrate_K_exact(a, float(x), float(y), road, S)))
+            k = calibrate_K_exact(a, float(x), float(y), road, S, tread_compliance=tread_compliance)
+            singles.append(np.log(k))
         except ParameterError as exc:  # no K in the range gives that exact patch
             raise ParameterError("patch_lengths", float(y), exc.valid, f"element {i}") from None
     if not singles:
@@ -220,6 +270,7 @@ def fit_K_exact(
             rms_residual=fit[2],
             n_points=int(h.size),
             S=float(S),
+            tread_compliance=float(tread_compliance),
         )
     )
 
@@ -242,6 +293,8 @@ class LoadScaleFit:
         Root-mean-square load residual [N].
     S : float
         Tension group of the inflated band, given [-] (0 in the report).
+    tread_compliance : float
+        Tread compliance group ``c`` [-], given (0: the bare band).
     """
 
     load_scale: float
@@ -250,6 +303,7 @@ class LoadScaleFit:
     K_stderr: float
     rms_residual: float
     S: float = 0.0
+    tread_compliance: float = 0.0
 
     def to_dict(self) -> dict[str, object]:
         """SI JSON of the fit (unit-suffixed keys).
@@ -258,12 +312,13 @@ class LoadScaleFit:
         -------
         dict
             ``K`` and ``K_stderr`` [-], ``load_scale_N`` and ``load_scale_stderr_N`` [N],
-            ``rms_residual_N`` [N], ``tension_group_S`` [-].
+            ``rms_residual_N`` [N], ``tension_group_S`` and ``tread_compliance_c`` [-].
         """
         return {
             "K": self.K,
             "K_stderr": self.K_stderr,
             "tension_group_S": self.S,
+            "tread_compliance_c": self.tread_compliance,
             "load_scale_N": self.load_scale,
             "load_scale_stderr_N": self.load_scale_stderr,
             "rms_residual_N": self.rms_residual,
@@ -333,6 +388,7 @@ def fit_load_scale(
     K: float | None = None,
     surface: Surface | None = None,
     S: float = 0.0,
+    tread_compliance: float = 0.0,
 ) -> LoadScaleFit:
     """Load scale ``S`` (and ``K`` if not given) from measured load against deflection.
 
@@ -355,6 +411,9 @@ def fit_load_scale(
         Tension group ``12 p_i a^3/(E h^3)`` of the inflated band, known [-] (not the load
         scale); default 0.  Note that the load scale fixes ``E h^3``, so ``S`` given with it
         stands for a known inflation pressure only through that ``E h^3``.
+    tread_compliance : float, optional
+        Tread compliance group ``c`` [-] of a tread layer, known
+        (:func:`~tireshell.contact.loaddeflection.load_deflection`); default 0.
 
     Returns
     -------
@@ -375,16 +434,18 @@ def fit_load_scale(
     _check_loads(h, w)
     road = check_surface(surface)
     floor = _least_K(S)
+    c = check_tread_compliance(tread_compliance)
     unique, back = np.unique(h, return_inverse=True)  # measurements may repeat or be unsorted
 
     def shape(k: float) -> FloatArray:
-        return load_deflection(a, unique, k, road, S=S).load_parameter[back]
+        curve = load_deflection(a, unique, k, road, S=S, tread_compliance=tread_compliance)
+        return curve.load_parameter[back]
 
     if K is not None:
         k = check_contact_K(K)
         f = shape(k)
         s, s_err, rms = _linear_scale(f, w)
-        return LoadScaleFit(s, s_err, k, 0.0, rms, float(S))
+        return LoadScaleFit(s, s_err, k, 0.0, rms, float(S), c)
     if unique.size < 3:
         raise ParameterError(
             "deflections",
@@ -399,7 +460,7 @@ def fit_load_scale(
     start = np.log(max(300.0, 2.0 * floor))
     log_k, _, _ = _scalar_least_squares(residual, w, start=start, dof_extra=1, floor=floor)
     k = float(np.exp(log_k))
-    curve = load_deflection(a, unique, k, road, S=S)
+    curve = load_deflection(a, unique, k, road, S=S, tread_compliance=c)
     if all(x == "point" for x in curve.regime):
         # F = (H/a)/G(0; K) is then linear in H: only S/G(0) can be found, not S and K
         raise ParameterError(
@@ -424,7 +485,7 @@ def fit_load_scale(
         )
     cov = sigma2 * np.linalg.inv(normal)
     fit = LoadScaleFit(
-        s, float(np.sqrt(cov[0, 0])), k, float(k * np.sqrt(cov[1, 1])), rms, float(S)
+        s, float(np.sqrt(cov[0, 0])), k, float(k * np.sqrt(cov[1, 1])), rms, float(S), c
     )
     if not fit.K_stderr <= fit.K:
         raise ParameterError(

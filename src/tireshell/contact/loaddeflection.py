@@ -60,6 +60,8 @@ class LoadDeflectionCurve:
         Band radius [m] and foundation ratio [-].
     S : float
         Tension group of the inflated band [-] (0 in the report).
+    tread_compliance : float
+        Tread compliance group ``c`` [-] of a tread layer (0: the bare band of the report).
     """
 
     deflection: FloatArray
@@ -70,6 +72,7 @@ class LoadDeflectionCurve:
     radius: float
     K: float
     S: float = 0.0
+    tread_compliance: float = 0.0
 
     def load(self, load_scale: float) -> FloatArray:
         """Vertical force [N] for the load scale ``b E h^3/(12 a^2)`` [N].
@@ -112,7 +115,8 @@ class LoadDeflectionCurve:
         Returns
         -------
         dict
-            ``radius_m``, ``K``, ``tension_group_S``, ``points``, the lists ``deflection_m``,
+            ``radius_m``, ``K``, ``tension_group_S``, ``tread_compliance_c``, ``points``,
+            the lists ``deflection_m``,
             ``load_parameter`` [-], ``stiffness_parameter_per_m`` [1/m], ``patch_length_m``,
             ``regime``; and
             ``load_scale_N``, ``load_N``, ``stiffness_N_per_m`` (None without
@@ -126,6 +130,7 @@ class LoadDeflectionCurve:
             "radius_m": self.radius,
             "K": self.K,
             "tension_group_S": self.S,
+            "tread_compliance_c": self.tread_compliance,
             "points": int(self.deflection.size),
             "deflection_m": self.deflection.tolist(),
             "load_parameter": self.load_parameter.tolist(),
@@ -150,6 +155,7 @@ def load_deflection(
     nodes: int | None = None,
     progress: Callable[[float], None] | None = None,
     S: float = 0.0,
+    tread_compliance: float = 0.0,
 ) -> LoadDeflectionCurve:
     """Load-deflection curve: the contact problem solved at each deflection.
 
@@ -172,6 +178,10 @@ def load_deflection(
     S : float, optional
         Tension group of the inflated band [-]
         (:func:`~tireshell.contact.solve.contact_problem`); default 0, the report's model.
+    tread_compliance : float, optional
+        Tread compliance group ``c`` [-] of a tread layer
+        (:func:`~tireshell.contact.solve.contact_problem`); default 0, the bare band.  With
+        ``c > 0`` the ``"exact"`` method is the discretised one.
 
     Returns
     -------
@@ -193,12 +203,17 @@ def load_deflection(
     h = _deflections(deflections, a)
     check_method(method)
     check_progress(progress)
-    road = contact_problem(a, float(h[-1]), k, surface, S=S).surface  # checked at the deepest
-    if method == "discrete" or (method == "exact" and not road.symmetric_smooth):
+    deepest = contact_problem(a, float(h[-1]), k, surface, S=S, tread_compliance=tread_compliance)
+    road, c = deepest.surface, deepest.tread_compliance  # checked at the deepest
+    if method == "discrete" or (method == "exact" and not (road.symmetric_smooth and c == 0.0)):
         check_curve_work(h.size, DEFAULT_NODES if nodes is None else nodes)
     solutions = []
     for x in h:
-        solutions.append(solve_contact(a, float(x), k, surface, method=method, nodes=nodes, S=S))
+        solutions.append(
+            solve_contact(
+                a, float(x), k, surface, method=method, nodes=nodes, S=S, tread_compliance=c
+            )
+        )
         if progress is not None:
             progress(len(solutions) / h.size)
     loads = np.array([s.load_parameter for s in solutions])
@@ -212,6 +227,7 @@ def load_deflection(
         radius=a,
         K=k,
         S=float(S),
+        tread_compliance=c,
     )
 
 

@@ -285,7 +285,8 @@ class ContactSolution:
         Returns
         -------
         dict
-            The problem (``radius_m``, ``deflection_m``, ``K``, ``tension_group_S``),
+            The problem (``radius_m``, ``deflection_m``, ``K``, ``tension_group_S``,
+            ``tread_compliance_c``),
             ``method``, ``regime``, the
             zones as angles [rad] and road positions [m], ``half_angle_rad`` (None for
             several zones), ``patch_length_m`` and ``geometric_length_m``, the dimensionless
@@ -306,6 +307,7 @@ class ContactSolution:
             "deflection_m": self.deflection,
             "K": self.K,
             "tension_group_S": self.problem.S,
+            "tread_compliance_c": self.problem.tread_compliance,
             "regime": self.regime,
             "zones_rad": [[s, e] for s, e in self.zones],
             "zones_road_m": [[s, e] for s, e in self.zones_road],

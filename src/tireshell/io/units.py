@@ -43,6 +43,7 @@ KINDS: dict[str, tuple[str, str]] = {
     "density": ("[mass] / [length] ** 3", "1100kg/m**3 or 1.1g/cm**3"),
     "speed": ("[length] / [time]", "40km/h, 25mph or 11m/s"),
     "damping": ("[mass] / [length] / [time]", "2e3Pa*s or 2kPa*s"),
+    "layer_stiffness": ("[mass] / [length] ** 2 / [time] ** 2", "500MPa/m or 1800psi/in"),
 }
 
 

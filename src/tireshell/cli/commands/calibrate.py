@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 from collections.abc import Mapping, Sequence
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -12,7 +13,14 @@ from ...common.errors import ParameterError
 from ...contact.calibration import calibrate_K_exact, fit_K_exact
 from ...io.tables import read_table_lines
 from ...report.calibration import calibrate_K, fit_K
-from ..contact_options import add_inflation_options, inflation_errors, tension_group_from
+from ..contact_options import (
+    add_inflation_options,
+    add_tread_options,
+    inflation_errors,
+    tension_group_from,
+    tread_compliance_from,
+    tread_errors,
+)
 from ..options import Parser, add_radius, length
 from ..output import Output, Row, format_value
 
@@ -83,6 +91,7 @@ def configure(p: Parser) -> None:
         help="report: the Eq. (16) criterion (default); exact: the exact contact solution",
     )
     add_inflation_options(p, with_dimensions=True)
+    add_tread_options(p)
 
 
 def run(args: argparse.Namespace) -> Output:
@@ -93,7 +102,9 @@ def run(args: argparse.Namespace) -> Output:
     args : argparse.Namespace
         The parsed options: ``radius``, ``deflection``, ``patch_length`` [m], ``data`` (a CSV
         path or None), ``method`` (``"report"`` or ``"exact"``) and ``tension_group`` [-] or
-        ``pressure``, ``thickness``, ``modulus`` (the inflated band, S given).
+        ``pressure``, ``thickness``, ``modulus`` (the inflated band, S given), and
+        ``tread_compliance`` or ``tread_stiffness`` [Pa/m] (a tread layer, ``c`` given; with
+        ``--method exact`` only).
 
     Returns
     -------
@@ -109,7 +120,17 @@ def run(args: argparse.Namespace) -> Output:
     """
     exact = args.method == "exact"
     tension = tension_group_from(args)
+    tread = tread_compliance_from(args)
+    if tread != 0.0 and not exact:
+        option = "--tread-stiffness" if args.tread_stiffness is not None else "--tread-compliance"
+        raise ParameterError(
+            option,
+            args.tread_stiffness if args.tread_stiffness is not None else tread,
+            "given with --method exact only (the report's criterion, Eq. 16, is the bare band's)",
+        )
+    layer: dict[str, Any] = {"tread_compliance": tread} if tread else {}  # Eq. 16 has none
     label = ("exact contact" if exact else "Eq. 16") + (f", S = {tension:g}" if tension else "")
+    label += f", c = {tread:g}" if tread else ""
     if args.data is not None:
         if args.deflection is not None or args.patch_length is not None:
             raise ParameterError("--data", args.data, "used without --deflection/--patch-length")
@@ -118,8 +139,10 @@ def run(args: argparse.Namespace) -> Output:
         )
         fitter = fit_K_exact if exact else fit_K
         try:
-            with inflation_errors(args, tension):
-                fit = fitter(args.radius, cols["deflection"], cols["patch_length"], S=tension)
+            with inflation_errors(args, tension), tread_errors(args, tread):
+                fit = fitter(
+                    args.radius, cols["deflection"], cols["patch_length"], S=tension, **layer
+                )
         except ParameterError as exc:
             raise at_line(exc, args.data, _COLUMNS, lines) from None
         payload = {"method": args.method, "radius_m": args.radius, **fit.to_dict()}
@@ -140,8 +163,8 @@ def run(args: argparse.Namespace) -> Output:
             "--deflection/--patch-length", None, "both given, or --data FILE.csv instead"
         )
     single = calibrate_K_exact if exact else calibrate_K
-    with inflation_errors(args, tension):
-        K = float(single(args.radius, args.deflection, args.patch_length, S=tension))
+    with inflation_errors(args, tension), tread_errors(args, tread):
+        K = float(single(args.radius, args.deflection, args.patch_length, S=tension, **layer))
     payload = {
         "method": args.method,
         "radius_m": args.radius,
@@ -149,6 +172,7 @@ def run(args: argparse.Namespace) -> Output:
         "patch_length_m": args.patch_length,
         "K": K,
         "tension_group_S": tension,
+        "tread_compliance_c": tread,
     }
     return Output(
         payload,

@@ -10,11 +10,14 @@ from ...plots.contact import describe_surface, solver_name
 from ..contact_options import (
     add_contact_options,
     add_inflation_options,
+    add_tread_options,
     check_plot_targets,
     inflation_errors,
     load_scale_from,
     solver_errors,
     tension_group_from,
+    tread_compliance_from,
+    tread_errors,
 )
 from ..options import Parser, number, surface_from
 from ..output import Output, Row, Text
@@ -36,6 +39,7 @@ def configure(p: Parser) -> None:
     """
     add_contact_options(p, with_deflection=True)
     add_inflation_options(p)
+    add_tread_options(p)
     p.add_argument("--plot", help="write a figure (pressure and deformed band); .png, .svg, .pdf")
     p.add_argument(
         "--exaggeration",
@@ -52,7 +56,8 @@ def run(args: argparse.Namespace) -> Output:
     ----------
     args : argparse.Namespace
         The parsed options: ``radius``, ``deflection`` [m], ``K`` [-], the surface and band
-        options, ``tension_group`` [-] or ``pressure`` [Pa], ``method``, ``nodes``, ``plot``
+        options, ``tension_group`` [-] or ``pressure`` [Pa], ``tread_compliance`` [-] or
+        ``tread_stiffness`` [Pa/m], ``method``, ``nodes``, ``plot``
         (a figure path or None) and ``exaggeration`` [-].
 
     Returns
@@ -74,8 +79,10 @@ def run(args: argparse.Namespace) -> Output:
     surface, info = surface_from(args)
     scale = load_scale_from(args)
     tension = tension_group_from(args)
+    tread = tread_compliance_from(args)
     with (
         inflation_errors(args, tension),
+        tread_errors(args, tread),
         solver_errors(args.profile),
         progress_bar("contact") as update,
     ):
@@ -88,6 +95,7 @@ def run(args: argparse.Namespace) -> Output:
             nodes=args.nodes,
             progress=update,
             S=tension,
+            tread_compliance=tread,
         )
     payload = sol.to_dict(scale)
     payload.update(method=args.method, solver=_solver(sol.method), surface=info, plot=args.plot)
@@ -95,6 +103,7 @@ def run(args: argparse.Namespace) -> Output:
         Row("radius", "radius_m"),
         Row("deflection", "deflection_m"),
         *([Row("tension group S", "tension_group_S")] if tension else []),
+        *([Row("tread compliance c", "tread_compliance_c")] if tread else []),
         Text(
             "regime",
             sol.regime + (f" ({len(sol.zones)} zones)" if sol.regime == "multiple" else ""),

@@ -19,11 +19,14 @@ from ...plots.contact import describe_surface
 from ..contact_options import (
     add_contact_options,
     add_inflation_options,
+    add_tread_options,
     check_plot_targets,
     inflation_errors,
     load_scale_from,
     solver_errors,
     tension_group_from,
+    tread_compliance_from,
+    tread_errors,
 )
 from ..options import Parser, count, length, surface_from
 from ..output import Output, format_value
@@ -52,6 +55,7 @@ def configure(p: Parser) -> None:
     """
     add_contact_options(p, with_deflection=False)
     add_inflation_options(p)
+    add_tread_options(p)
     group = p.add_mutually_exclusive_group(required=True)
     group.add_argument(
         "--max-deflection",
@@ -104,7 +108,8 @@ def run(args: argparse.Namespace) -> Output:
     ----------
     args : argparse.Namespace
         The parsed options: ``radius`` [m], ``K`` [-], the surface and band options,
-        ``tension_group`` [-] or ``pressure`` [Pa], ``method``, ``nodes``,
+        ``tension_group`` [-] or ``pressure`` [Pa], ``tread_compliance`` [-] or
+        ``tread_stiffness`` [Pa/m], ``method``, ``nodes``,
         ``max_deflection`` [m] with ``points``, or ``deflections``
         [m], ``out`` (a CSV path), ``plot`` and ``patch_plot`` (figure paths or None).
 
@@ -130,16 +135,18 @@ def run(args: argparse.Namespace) -> Output:
     surface, info = surface_from(args)
     scale = load_scale_from(args)
     tension = tension_group_from(args)
-    if tension != 0.0 and args.patch_plot is not None:
+    tread = tread_compliance_from(args)
+    if (tension != 0.0 or tread != 0.0) and args.patch_plot is not None:
         raise ParameterError(
             "--patch-plot",
             args.patch_plot,
-            "given without --pressure/--tension-group (its comparison curves are the "
-            "report's uninflated band)",
+            "given without --pressure/--tension-group/--tread-stiffness/--tread-compliance "
+            "(its comparison curves are the report's uninflated bare band)",
         )
     h = _deflections(args)
     with (
         inflation_errors(args, tension),
+        tread_errors(args, tread),
         solver_errors(args.profile),
         progress_bar("load-deflection") as update,
     ):
@@ -153,6 +160,7 @@ def run(args: argparse.Namespace) -> Output:
                 nodes=args.nodes,
                 progress=update,
                 S=tension,
+                tread_compliance=tread,
             )
         except ParameterError as exc:  # the deflections came from --max-deflection
             if exc.name == "deflections" and args.max_deflection is not None:
@@ -241,7 +249,8 @@ def _table(
     def title() -> str:
         return (
             f"Load against deflection on a {describe_surface(surface)} ({args.method}), "
-            f"K = {args.K:g}{f', S = {curve.S:g}' if curve.S else ''}, "
+            f"K = {args.K:g}{f', S = {curve.S:g}' if curve.S else ''}"
+            f"{f', c = {curve.tread_compliance:g}' if curve.tread_compliance else ''}, "
             f"radius {format_value('radius_m', curve.radius)}"
         )
 
