@@ -99,7 +99,9 @@ def solve_discrete(
     zones, line_loads, q_theta, q_vals = found
     noise = pressure_noise(g, problem.operator, tread=tread) / (2.0 * np.pi / nodes)
     agreement = 0.0
-    if result.coarser is not None and nodes > CHECKED_FROM:
+    # through a tread layer the pressure is also (g - zeta)/c, whose rounding grows like 1/c
+    # rather than N^4 (pressure_noise): there is no rounding for the coarser grid to expose
+    if result.coarser is not None and nodes > CHECKED_FROM and tread == 0.0:
         agreement = _check_against_coarser(result, g, found, problem.K, tread)
     finite = np.isfinite(result.gap)
     return ContactSolution.build(

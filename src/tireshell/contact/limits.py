@@ -140,6 +140,8 @@ def check_tread_compliance(c: object) -> float:
     0.0001
     """
     valid = f"a single finite number in [0, {MAX_TREAD_COMPLIANCE:g}] (0: no tread layer)"
+    if isinstance(c, bool):  # True is not a compliance
+        raise ParameterError("tread_compliance", c, valid)
     t = as_float_array("tread_compliance", c)  # type: ignore[arg-type]
     if t.ndim != 0:
         raise ParameterError("tread_compliance", c, valid)
