@@ -40,7 +40,13 @@ from ..common.errors import ParameterError
 from .criterion import solve_report
 from .discrete import solve_discrete
 from .grid import DEFAULT_NODES, check_nodes
-from .limits import MAX_INCIDENCE, check_contact_deflection, check_contact_K, check_resolution
+from .limits import (
+    MAX_INCIDENCE,
+    check_contact_deflection,
+    check_contact_K,
+    check_resolution,
+    check_tread_compliance,
+)
 from .problem import ContactProblem
 from .semianalytic import solve_semianalytic
 from .solution import ContactSolution, ContactSolverError, LineLoad
@@ -68,6 +74,7 @@ def contact_problem(
     S: float = 0.0,
     M: float = 0.0,
     D: float = 0.0,
+    tread_compliance: float = 0.0,
 ) -> ContactProblem:
     """The contact problem of a band of ``radius`` pressed ``deflection`` onto ``surface``.
 
@@ -90,7 +97,14 @@ def contact_problem(
     M, D : float, optional
         Speed and damping groups of the band in steady rolling [-]
         (:class:`~tireshell.band.operator.BandOperator`; built from the dimensional band by
-        :func:`tireshell.dynamics.rolling.rolling_groups`); default 0, the band at rest.
+        :func:`~tireshell.band.groups.speed_group` and
+        :func:`~tireshell.band.groups.damping_group`); default 0, the band at rest.
+    tread_compliance : float, optional
+        Tread compliance group ``c = E h^3/(12 a^4 k_tr)`` [-] of a Winkler tread layer of
+        stiffness ``k_tr`` [Pa/m] (:func:`~tireshell.band.groups.tread_compliance`), in
+        ``[0, 1e6]`` (:data:`~tireshell.contact.limits.MAX_TREAD_COMPLIANCE`): the contact
+        conditions become ``zeta + c q >= g``, ``q >= 0``, complementary.  Default 0, the bare
+        band of the report.
 
     Returns
     -------
@@ -113,7 +127,8 @@ def contact_problem(
     k = check_contact_K(K)
     road = check_surface(surface)
     road.validate(a, h)
-    return ContactProblem(road, a, h, BandOperator(k, check_tension_group(S), M, D))
+    operator = BandOperator(k, check_tension_group(S), M, D)
+    return ContactProblem(road, a, h, operator, check_tread_compliance(tread_compliance))
 
 
 def solve_contact(
@@ -128,6 +143,7 @@ def solve_contact(
     S: float = 0.0,
     M: float = 0.0,
     D: float = 0.0,
+    tread_compliance: float = 0.0,
 ) -> ContactSolution:
     """Solve the unilateral contact of the band with ``surface`` (Eq. 12).
 
@@ -158,6 +174,11 @@ def solve_contact(
         Speed and damping groups of steady rolling [-] (see :func:`contact_problem`); default
         0.  A rolling band (``M`` or ``D`` not 0) is solved by the discretised method (the
         closed forms and the report's criterion are for the band at rest).
+    tread_compliance : float, optional
+        Tread compliance group ``c`` [-] of a tread layer (see :func:`contact_problem`);
+        default 0.  With ``c > 0`` the pressure is bounded (no line loads); ``"exact"`` is
+        then the discretised solution (no closed form with the layer), and ``"report"`` is
+        refused (the criterion is the bare band's).
 
     Returns
     -------
@@ -181,7 +202,9 @@ def solve_contact(
     >>> bool(abs(disc.load_parameter / sol.load_parameter - 1) < 1e-3)
     True
     """
-    problem = contact_problem(radius, deflection, K, surface, S=S, M=M, D=D)
+    problem = contact_problem(
+        radius, deflection, K, surface, S=S, M=M, D=D, tread_compliance=tread_compliance
+    )
     check_method(method)
     check_progress(progress)
     n = check_nodes(DEFAULT_NODES if nodes is None else nodes)
