@@ -136,3 +136,17 @@ def test_text_output_in_engineering_units(capsys):
     assert code == 0
     assert "km/h" in out and " W (" in out and "lbf" in out
     assert np.isfinite(float(out.split("rolling resistance f_r")[1].split()[0]))
+
+
+def test_tread_options_and_their_errors(capsys):
+    out = run_json(
+        capsys, "rolling", *BAND, "--damping", "2kPa*s", "--speed", "40km/h",
+        "--deflection", "25mm", "--tread-stiffness", "200MPa/m",
+    )  # fmt: skip
+    c = E * H**3 / (12 * A**4 * 2e8)
+    assert out["tread_compliance_c"] == pytest.approx(c, rel=1e-12)
+    assert out["line_loads"] == []
+    code = status(["rolling", *BAND, "--speed", "1", "--deflection", "25mm",
+                   "--tread-compliance", "-1"])  # fmt: skip
+    err = capsys.readouterr().err
+    assert code == 2 and "--tread-compliance" in err

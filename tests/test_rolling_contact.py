@@ -159,3 +159,17 @@ def test_at_the_standing_wave_speed_the_operator_is_refused():
 def test_rolling_is_refused_by_the_report_criterion():
     with pytest.raises(ParameterError, match="method"):
         solve_rolling(A, H, K, M=1.0, method="report")  # type: ignore[arg-type]
+
+
+def test_rolling_on_a_tread_layer():
+    # the layer is elastic: the pressure still does exactly the damper's work, now without
+    # line loads, and the layer lengthens the rolling patch as it does the static one
+    bare = solve_rolling(A, H, K, M=10.0, D=5.0)
+    tread = solve_rolling(A, H, K, M=10.0, D=5.0, tread_compliance=1e-5)
+    assert tread.solution.line_loads == []
+    assert tread.pressure_power == pytest.approx(tread.dissipation, rel=1e-9)
+    assert tread.solution.patch_length > bare.solution.patch_length
+    assert tread.rolling_resistance > 0.0
+    # and as c -> 0 it is the bare band's rolling contact
+    thin = solve_rolling(A, H, K, M=10.0, D=5.0, tread_compliance=1e-11)
+    assert thin.solution.load_parameter == pytest.approx(bare.solution.load_parameter, rel=1e-4)

@@ -92,6 +92,7 @@ def solve_rolling(
     S: float = 0.0,
     M: float = 0.0,
     D: float = 0.0,
+    tread_compliance: float = 0.0,
     method: Method = "exact",
     nodes: int | None = None,
     progress: Callable[[float], None] | None = None,
@@ -114,6 +115,9 @@ def solve_rolling(
         Speed group ``12 rho V^2 a^2/(E h^2)`` [-], below its standing-wave value; default 0.
     D : float, optional
         Damping group ``12 c V a^2/(E h^3)`` [-]; default 0.
+    tread_compliance : float, optional
+        Tread compliance group ``E h^3/(12 a^4 k_tr)`` of a tread layer [-]
+        (:func:`~tireshell.band.groups.tread_compliance`); default 0.
     method : {"exact", "discrete"}
         ``"exact"`` is the closed form at rest (``M = D = 0``) and the discretised solution
         when rolling; ``"discrete"`` always the latter.
@@ -147,7 +151,7 @@ def solve_rolling(
     """
     sol = solve_contact(
         radius, deflection, K, surface, method=method, nodes=nodes, progress=progress,
-        S=S, M=M, D=D,
+        S=S, M=M, D=D, tread_compliance=tread_compliance,
     )  # fmt: skip
     dissipation = power = 0.0
     if sol.method == "discrete":

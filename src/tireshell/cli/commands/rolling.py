@@ -15,7 +15,13 @@ from ...contact.surfaces import Drum, FlatRoad, Surface
 from ...dynamics.modes import band_groups
 from ...dynamics.speed import StandingWave, critical_speed
 from ...dynamics.steady import SteadyRolling, solve_rolling
-from ..contact_options import check_plot_targets, solver_errors
+from ..contact_options import (
+    add_tread_options,
+    check_plot_targets,
+    solver_errors,
+    tread_compliance_from,
+    tread_errors,
+)
 from ..options import Parser, count, length
 from ..output import Output, Row, Text
 from ..progress import progress_bar
@@ -56,6 +62,7 @@ def configure(p: Parser) -> None:
     p.add_argument(
         "--nodes", type=count("--nodes"), help="grid of the discretised solution (default 4096)"
     )
+    add_tread_options(p)
     p.add_argument("--plot", help="write the rolling pressure against the static one")
     p.add_argument(
         "--speed-plot", help="write f_r and the centroid shift against speed up to V_crit"
@@ -97,7 +104,13 @@ def run(args: argparse.Namespace) -> Output:
         wave = critical_speed(**band)
     _check_speed(args.speed, wave)
     surface = _surface(args)
-    with pressure_errors(args), solver_errors(), progress_bar("rolling") as update:
+    args.tread_compliance = tread_compliance_from(args)
+    with (
+        pressure_errors(args),
+        tread_errors(args, args.tread_compliance),
+        solver_errors(),
+        progress_bar("rolling") as update,
+    ):
         rolling = _solve(args, float(K), float(S), surface, args.speed, update)
     scale = load_scale(args.radius, args.width, thickness=args.thickness, modulus=args.modulus)
     payload = _payload(args, rolling, scale, wave)
@@ -161,7 +174,8 @@ def _solve(
     M, D = _groups(args, speed)
     return solve_rolling(
         args.radius, args.deflection, K, surface, S=S, M=M, D=D,
-        method=args.method, nodes=args.nodes, progress=progress,
+        tread_compliance=args.tread_compliance, method=args.method, nodes=args.nodes,
+        progress=progress,
     )  # fmt: skip
 
 
