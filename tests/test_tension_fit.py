@@ -195,3 +195,75 @@ def test_to_dict_keys_and_correlation():
     c = fit.correlation
     assert np.allclose(c, c.T) and np.allclose(np.diag(c), 1.0)
     assert np.all(np.linalg.eigvalsh(c) > 0.0) and out["correlation_K_S"] == c[0, 1]
+
+
+# ---------------------------------------------------------------- tireshell calibrate
+
+
+def _write(path, header, x, y):
+    rows = zip(x, y, strict=True)
+    path.write_text(header + "\n" + "".join(f"{float(a)!r},{float(b)!r}\n" for a, b in rows))
+    return str(path)
+
+
+def test_cli_fits_the_tension_group_as_the_library_does(capsys, tmp_path):
+    import json
+
+    from tireshell.cli import main
+
+    lengths, loads = _data(400.0, 30.0, 250.0, H6)
+    rng = np.random.default_rng(5)
+    lengths = lengths + 1e-3 * rng.standard_normal(6)
+    loads = loads * (1 + 0.01 * rng.standard_normal(6))
+    lbf = 4.4482216152605
+    fp = _write(tmp_path / "fp.csv", "deflection [mm],patch_length [m]", 1e3 * H6, lengths)
+    ld = _write(tmp_path / "ld.csv", "deflection [m],load [lbf]", H6, loads / lbf)
+    argv = ["calibrate", "--radius", "0.35", "--data", fp, "--loads", ld, "--fit-tension-group"]
+    assert main([*argv, "--width", "0.16", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    fit = fit_K_and_tension(A, H6, lengths, H6, loads)
+    for key in ("K", "K_stderr", "tension_group_S", "tension_group_S_stderr", "load_scale_N"):
+        assert out[key] == pytest.approx(fit.to_dict()[key], rel=1e-6)
+    assert out["correlation_K_S"] == pytest.approx(fit.correlation[0, 1], rel=1e-6)
+    assert out["inflation_pressure_Pa"] == pytest.approx(
+        fit.S * fit.load_scale / (A * 0.16), rel=1e-6
+    )
+    assert out["method"] == "exact" and out["warning"] is None
+    # the existing behaviour is unchanged: without the flag, K alone with S = 0
+    assert main(["calibrate", "--radius", "0.35", "--data", fp, "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["method"] == "report"
+
+
+@pytest.mark.parametrize(
+    ("extra", "message"),
+    [
+        (["--method", "report"], "--method"),
+        (["--tension-group", "3"], "--tension-group"),
+        (["--load-scatter", "-2lbf"], "--load-scatter"),
+    ],
+)
+def test_cli_refuses_what_the_joint_fit_cannot_take(capsys, tmp_path, extra, message):
+    from tireshell.cli import main
+
+    lengths, loads = _data(400.0, 30.0, 250.0, H6)
+    fp = _write(tmp_path / "fp.csv", "deflection [m],patch_length [m]", H6, lengths)
+    ld = _write(tmp_path / "ld.csv", "deflection [m],load [N]", H6, loads)
+    argv = ["calibrate", "--radius", "0.35", "--data", fp, "--loads", ld, "--fit-tension-group"]
+    assert main([*argv, *extra]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and err.split(": error: ")[1].startswith(message)
+
+
+def test_cli_names_the_file_and_line_of_a_bad_load_and_the_lone_loads_option(capsys, tmp_path):
+    from tireshell.cli import main
+
+    lengths, loads = _data(400.0, 30.0, 250.0, H6)
+    loads[3] = 0.5 * loads[2]  # falls as the deflection grows: no band explains it
+    fp = _write(tmp_path / "fp.csv", "deflection [m],patch_length [m]", H6, lengths)
+    ld = _write(tmp_path / "ld.csv", "deflection [m],load [N]", H6, loads)
+    argv = ["calibrate", "--radius", "0.35", "--data", fp, "--loads", ld]
+    assert main([*argv, "--fit-tension-group"]) == 2
+    err = capsys.readouterr().err
+    assert "ld.csv" in err and "line 5" in err and "column 'load'" in err
+    assert main(argv) == 2  # --loads without the flag
+    assert "--fit-tension-group" in capsys.readouterr().err

@@ -28,6 +28,7 @@ __all__ = [
     "count",
     "damping",
     "density",
+    "force",
     "given_options",
     "in_user_units",
     "length",
@@ -147,6 +148,23 @@ def pressure(name: str) -> Callable[[str], float]:
         ``argparse.ArgumentTypeError`` for bad text.
     """
     return _quantity("pressure", name)
+
+
+def force(name: str) -> Callable[[str], float]:
+    """Option type: a force (``50lbf``, ``0.2kN``; bare numbers in newtons).
+
+    Parameters
+    ----------
+    name : str
+        Option name (``"--load-scatter"``), used in the error message.
+
+    Returns
+    -------
+    callable
+        Converter from the option's text to the force [N]; raises
+        ``argparse.ArgumentTypeError`` for bad text.
+    """
+    return _quantity("force", name)
 
 
 def number(name: str) -> Callable[[str], float]:
@@ -568,7 +586,7 @@ def in_user_units(
             if given_text is not None and given_text == str(exc.value):
                 return exc.renamed(option)
     if exc.name == "input":
-        files = ("--out", "--plot", "--patch-plot", "--data", "--profile")
+        files = ("--out", "--plot", "--patch-plot", "--data", "--loads", "--profile")
         numbers = [o for o, t in given.items() if t and o not in files]
         return exc.renamed("/".join(numbers) or "input")
     text = given.get(exc.name) or ""
