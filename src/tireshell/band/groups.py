@@ -36,6 +36,7 @@ __all__ = [
     "kbar",
     "load_scale",
     "pbar",
+    "pressure_scale",
     "product_of_powers",
     "tension_group",
     "time_scale",
@@ -277,8 +278,87 @@ def load_scale(
     if width is None:
         given = "thickness/modulus" if by_band else "foundation_modulus"
         raise ParameterError("width", None, f"given with {given} (forces need the band width)")
-    a = check_scalar_positive("radius", radius)
+    check_scalar_positive("radius", radius)
     b = check_scalar_positive("width", width)
+    # a pressure on the band of width b over the arc a dtheta: the pressure scale times a b
+    return _per_unit_q(
+        ("the load scale b E h^3/(12 a^2)", "the load scale b k a/K"),
+        radius,
+        (thickness, modulus, foundation_modulus, K),
+        width=b,
+    )
+
+
+def pressure_scale(
+    radius: float,
+    *,
+    thickness: float | None = None,
+    modulus: float | None = None,
+    foundation_modulus: float | None = None,
+    K: float | None = None,
+) -> float:
+    """Pascals per unit of the dimensionless pressure ``q = pbar/alpha^2``: ``E h^3/(12 a^3)``.
+
+    By Eq. (11) ``pbar = p a/(E h)`` and ``alpha^2 = h^2/(12 a^2)``, so the contact pressure
+    of Eq. (12) is ``p = q alpha^2 E h/a = q E h^3/(12 a^3)``; from the foundation instead
+    (Eq. 17, ``E h^3 = 12 k a^3/K``) it is ``k/K``: ``q = K zeta`` is the pressure ``k zeta``
+    of the foundation alone.  The load scale is this times ``a b`` (:func:`load_scale`).
+
+    Parameters
+    ----------
+    radius : float
+        Band radius ``a`` [m].
+    thickness, modulus : float, optional
+        Band thickness ``h`` [m] and Young's modulus ``E`` [Pa], given together.
+    foundation_modulus : float, optional
+        Foundation modulus ``k`` [Pa], instead of ``thickness`` and ``modulus``, with ``K``.
+    K : float, optional
+        Foundation ratio (Eq. 17) [-], with ``foundation_modulus``.
+
+    Returns
+    -------
+    float
+        The pressure scale [Pa].
+
+    Raises
+    ------
+    ParameterError
+        Naming the missing or conflicting parameter when neither pair is complete.
+
+    Examples
+    --------
+    >>> round(pressure_scale(0.35, thickness=0.01, modulus=1e8), 6)
+    194.36346
+    >>> pressure_scale(0.35, foundation_modulus=1e5, K=500.0)
+    200.0
+    """
+    return _per_unit_q(
+        ("the pressure scale E h^3/(12 a^3)", "the pressure scale k/K"),
+        radius,
+        (thickness, modulus, foundation_modulus, K),
+    )
+
+
+def _per_unit_q(
+    what: tuple[str, str],
+    radius: float,
+    band: tuple[float | None, float | None, float | None, float | None],
+    width: float | None = None,
+) -> float:
+    """``E h^3/(12 a^3)`` or ``k/K`` [Pa], times ``a b`` with a ``width`` (the load scale).
+
+    One product of all the inputs, so that an overflow names them (``what`` for the band and
+    for the foundation); ``band`` is ``(thickness, modulus, foundation_modulus, K)``.
+    """
+    thickness, modulus, foundation_modulus, K = band
+    by_band = thickness is not None or modulus is not None
+    if foundation_modulus is not None and by_band:
+        raise ParameterError(
+            "foundation_modulus", foundation_modulus, "given instead of thickness and modulus"
+        )
+    a = check_scalar_positive("radius", radius)
+    area = {} if width is None else {"width": (width, 1.0)}
+    extra = 0.0 if width is None else 1.0  # the arc a dtheta of the load
     if by_band:
         if thickness is None:
             raise ParameterError("thickness", None, "given with modulus (or foundation_modulus)")
@@ -289,10 +369,10 @@ def load_scale(
         check_thin(np.asarray(a), np.asarray(h))
         return float(
             product_of_powers(
-                "the load scale b E h^3/(12 a^2)",
+                what[0],
                 1.0 / 12.0,
-                radius=(a, -2),
-                width=(b, 1),
+                radius=(a, extra - 3.0),
+                **area,
                 thickness=(h, 3),
                 modulus=(e, 1),
             )
@@ -306,10 +386,10 @@ def load_scale(
     k = check_scalar_positive("foundation_modulus", foundation_modulus)
     return float(
         product_of_powers(
-            "the load scale b k a/K",
+            what[1],
             1.0,
-            radius=(a, 1),
-            width=(b, 1),
+            radius=(a, extra),
+            **area,
             foundation_modulus=(k, 1),
             K=(check_scalar_positive("K", K), -1),
         )

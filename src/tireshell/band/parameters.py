@@ -24,6 +24,7 @@ from .groups import (
     kbar,
     load_scale,
     pbar,
+    pressure_scale,
     product_of_powers,
     time_scale,
 )
@@ -36,6 +37,7 @@ __all__ = [
     "kbar",
     "load_scale",
     "pbar",
+    "pressure_scale",
     "time_scale",
 ]
 

@@ -7,7 +7,7 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 
 from ..band.groups import tension_group
-from ..band.parameters import load_scale
+from ..band.parameters import load_scale, pressure_scale
 from ..common.checks import check_positive
 from ..common.errors import ParameterError
 from ..contact.solution import ContactSolverError
@@ -32,6 +32,7 @@ __all__ = [
     "check_plot_targets",
     "inflation_errors",
     "load_scale_from",
+    "pressure_scale_from",
     "solver_errors",
     "solver_failed",
     "tension_group_from",
@@ -173,6 +174,31 @@ def load_scale_from(args: argparse.Namespace) -> float | None:
                 "--foundation-modulus",
             ) from None
         raise
+
+
+def pressure_scale_from(args: argparse.Namespace) -> float | None:
+    """Pascals per unit dimensionless pressure ``q`` from the band options; None without them.
+
+    ``E h^3/(12 a^3)`` from ``--thickness`` and ``--modulus``, or ``k/K`` from
+    ``--foundation-modulus`` (:func:`~tireshell.band.groups.pressure_scale`); no width is
+    needed.  Call it after :func:`load_scale_from`, which refuses incomplete band options.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options: ``radius`` [m], ``K`` [-], ``thickness`` [m], ``modulus`` and
+        ``foundation_modulus`` [Pa] (each possibly None).
+
+    Returns
+    -------
+    float or None
+        The pressure scale [Pa], or None when neither pair is given.
+    """
+    if args.thickness is not None and args.modulus is not None:
+        return pressure_scale(args.radius, thickness=args.thickness, modulus=args.modulus)
+    if args.foundation_modulus is not None and args.thickness is None and args.modulus is None:
+        return pressure_scale(args.radius, foundation_modulus=args.foundation_modulus, K=args.K)
+    return None
 
 
 def check_plot_targets(*targets: tuple[str, str | None]) -> None:

@@ -13,6 +13,7 @@ from ..contact_options import (
     check_plot_targets,
     inflation_errors,
     load_scale_from,
+    pressure_scale_from,
     solver_errors,
     tension_group_from,
 )
@@ -60,7 +61,9 @@ def run(args: argparse.Namespace) -> Output:
     Output
         The solution (:meth:`~tireshell.contact.solution.ContactSolution.to_dict`: regime,
         zones, line loads, load parameters [-], lengths [m], forces [N] when the band options
-        give a load scale) with the method, solver, surface and plot path.
+        give a load scale), ``peak_pressure_Pa`` (the largest distributed pressure [Pa] when
+        ``--thickness`` and ``--modulus``, or ``--foundation-modulus``, are given; None
+        otherwise) with the method, solver, surface and plot path.
 
     Raises
     ------
@@ -73,6 +76,7 @@ def run(args: argparse.Namespace) -> Output:
     check_positive("exaggeration", args.exaggeration)
     surface, info = surface_from(args)
     scale = load_scale_from(args)
+    per_q = pressure_scale_from(args)
     tension = tension_group_from(args)
     with (
         inflation_errors(args, tension),
@@ -90,6 +94,8 @@ def run(args: argparse.Namespace) -> Output:
             S=tension,
         )
     payload = sol.to_dict(scale)
+    # p = q E h^3/(12 a^3): Eq. (12)'s q = pbar/alpha^2 with pbar = p a/(E h) (Eq. 11)
+    payload["peak_pressure_Pa"] = None if per_q is None else sol.peak_pressure * per_q
     payload.update(method=args.method, solver=_solver(sol.method), surface=info, plot=args.plot)
     rows: list[Row | Text | str] = [
         Row("radius", "radius_m"),
@@ -115,6 +121,8 @@ def run(args: argparse.Namespace) -> Output:
         Row("horizontal F (positive forward)", "horizontal_load_parameter"),
         Row("edge line load (each edge)", "edge_line_load_parameter"),
         Row("point load", "point_load_parameter"),
+        Row("peak pressure q (line loads apart)", "peak_pressure_parameter"),
+        Row("peak pressure", "peak_pressure_Pa"),
     ]
     for p in payload["line_loads"][:_SHOWN]:
         rows.append(
