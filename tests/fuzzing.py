@@ -105,6 +105,11 @@ GOOD: dict[str, tuple[str, ...]] = {
     "--points": ("2", "5", "11", "21", "51"),
     "--max-deflection": ("1in", "25mm", "0.05", "2in"),
     "--deflections": ("5mm,10mm,0.75in", "0.5in,1in", "1in", "2mm 4mm 8mm"),
+    "--density": ("1100", "1.1g/cm**3", "1200kg/m**3"),
+    "--damping": ("0", "1.5kPa*s", "500", "2e3Pa*s"),
+    "--speed": ("0", "20m/s", "80km/h", "30mph"),
+    "--max-order": ("0", "4", "8", "20"),
+    "--tread-compliance": ("0", "1e-6", "1e-5"),
 }
 
 #: What kind of value each option takes.
@@ -125,9 +130,13 @@ KIND: dict[str, str] = {
         "length",
     ),
     **dict.fromkeys(("--modulus", "--foundation-modulus", "--pressure"), "pressure"),
-    **dict.fromkeys(("--K", "--exaggeration"), "number"),
+    **dict.fromkeys(("--K", "--exaggeration", "--tread-compliance"), "number"),
+    "--density": "density",
+    "--damping": "damping",
+    "--speed": "speed",
+    "--max-order": "integer",
     **dict.fromkeys(("--nodes", "--points"), "integer"),
-    **dict.fromkeys(("--surface", "--method", "--cleat-shape"), "choice"),
+    **dict.fromkeys(("--surface", "--method", "--cleat-shape", "--model"), "choice"),
     "--deflections": "list",
     **dict.fromkeys(("--data", "--profile"), "data"),
     **dict.fromkeys(("--plot", "--patch-plot"), "figure"),
@@ -200,6 +209,9 @@ WRONG_UNITS = {
     "length": ("24psi", "5N", "3s", "5kg", "5in**2", "5rad"),
     "pressure": ("5in", "5N", "5kg/m", "5"),
     "number": ("5in", "24psi", "5N"),
+    "density": ("5in", "24psi", "5kg", "5kg/m**2"),
+    "damping": ("5Pa", "5in", "5s", "5N*s"),
+    "speed": ("5in", "5s", "5km", "5m/s**2"),
 }
 #: Units that are not units, or powers that are not small integers.
 UNKNOWN_UNITS = (
@@ -593,12 +605,36 @@ def _folder_family(rng: random.Random) -> _Draft:
 
 
 #: (builder, weight): the share of cases of each family.
+def _dynamics_family(rng: random.Random) -> _Draft:
+    """``modes`` and ``rolling``: the dimensional band."""
+    command = rng.choice(("modes", "rolling"))
+    draft = _Draft(command)
+    _put(rng, draft, "--radius", "--width", "--thickness", "--modulus", "--density")
+    _put(rng, draft, rng.choice(("--K", "--foundation-modulus")))
+    _maybe(rng, draft, 0.4, "--pressure", "--damping")
+    if command == "rolling":
+        _put(rng, draft, "--speed", "--deflection")
+        if rng.random() < 0.2:
+            draft.set("--surface", "drum")
+            _put(rng, draft, "--drum-radius")
+        _maybe(rng, draft, 0.2, "--nodes", "--tread-compliance")
+    else:
+        _maybe(rng, draft, 0.4, "--speed", "--max-order")
+        if rng.random() < 0.4:
+            draft.set("--model", rng.choice(("report", "inextensible", "rotating")))
+    if rng.random() < 0.03:
+        draft.set("--plot", rng.choice(GOOD_FIGURES))
+    _json(rng, draft)
+    return draft
+
+
 FAMILIES: tuple[tuple[Callable[[random.Random], _Draft], float], ...] = (
     (_report_family, 0.28),
     (_calibrate_load_family, 0.1),
     (_contact_family, 0.32),
     (_load_deflection_family, 0.28),
     (_folder_family, 0.01),
+    (_dynamics_family, 0.15),
 )
 
 # Mutations: each makes a valid draft hostile in one way and returns what it did.
@@ -641,7 +677,7 @@ def _bad_target(rng: random.Random, draft: _Draft, option: str) -> str:
 def _bad_output(rng: random.Random, draft: _Draft) -> str | None:
     if draft.command == "load-deflection":
         option = rng.choice(("--out", "--out", "--plot", "--patch-plot"))
-    elif draft.command == "contact":
+    elif draft.command in ("contact", "modes", "rolling"):
         option = "--plot"
     elif draft.command in ("figures", "reproduce"):
         option = "--out"
