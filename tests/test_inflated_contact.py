@@ -471,3 +471,15 @@ def test_coarse_grid_refused_for_a_thin_tension_layer():
     solve_contact(A, H, K, method="discrete", nodes=256)  # enough for K = 336 alone
     with pytest.raises(ParameterError, match=r"nodes = 256 .*S = 100"):
         solve_contact(A, H, K, method="discrete", nodes=256, S=100.0)
+
+
+def test_a_double_characteristic_root_falls_back_to_the_grid():
+    # at S = 2 sqrt(K) the free-arc solutions coincide: the closed form steps aside, and the
+    # discretised answer continues that of the neighbouring closed forms
+    from tireshell.contact.solve import solve_contact
+
+    at = solve_contact(0.3665, 0.0254, 400.0, S=40.0)
+    near = solve_contact(0.3665, 0.0254, 400.0, S=39.9999)
+    assert at.method == "discrete" and "double characteristic root" in at.note
+    assert near.method == "exact"
+    assert at.load_parameter == pytest.approx(near.load_parameter, rel=1e-4)

@@ -28,6 +28,7 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.optimize import brentq
 
+from ..common.errors import ParameterError
 from .criterion import patch_pressure
 from .intersection import intersection_half_angle
 from .problem import ContactProblem
@@ -115,6 +116,7 @@ def solve_semianalytic(problem: ContactProblem) -> ContactSolution:
             f"no semi-analytic solution with a tread layer (tread_compliance = "
             f"{problem.tread_compliance:g}): the discretised one (method='discrete') takes it"
         )
+    _check_distinct_rates(problem)
     theta = np.linspace(-np.pi, np.pi, OUTPUT_POINTS, endpoint=False)
     g0 = problem.surface.jet(problem.radius, problem.deflection, np.array(0.0), 2)
     op = problem.operator
@@ -124,6 +126,21 @@ def solve_semianalytic(problem: ContactProblem) -> ContactSolution:
     if point_load * float(op.green_function(0.0, 2)) >= g0[2]:
         return _point(problem, theta, point_load)
     return _patch(problem, theta, _edge_angle(problem))
+
+
+def _check_distinct_rates(problem: ContactProblem) -> None:
+    """Refuse, for the discretised solution to take over, an operator whose free-arc solutions
+    coincide: a double characteristic root (``S = 2 sqrt(K)``, where ``u^2 + S u + K`` has one
+    root) leaves :meth:`~tireshell.band.operator.BandOperator.arc_basis` one function short."""
+    if problem.K <= 0.0:
+        return  # the free ring: the Green's function refuses it, naming K
+    try:
+        problem.operator.arc_basis(0.0, 1.0)
+    except ParameterError as exc:
+        raise ContactSolverError(
+            f"no closed-form free arc at K = {problem.K:g}, S = {problem.S:g} ({exc.valid}: a "
+            "double characteristic root)"
+        ) from None
 
 
 def _edge_angle(problem: ContactProblem) -> float:
