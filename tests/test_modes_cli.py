@@ -87,6 +87,18 @@ def test_plot_is_written(capsys, tmp_path: Path):
     assert target.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
+@pytest.mark.parametrize("model", ["report", "inextensible", "rotating"])
+def test_shapes_plot_draws_modes_0_to_5(capsys, tmp_path: Path, model: str):
+    target = tmp_path / "shapes.svg"
+    speed = ["--speed", "10m/s"] if model == "rotating" else []
+    out = run_json(
+        capsys, *BAND, "--K", "300", "--model", model, *speed, "--shapes-plot", str(target)
+    )
+    assert out["plots"] == [str(target)]
+    svg = target.read_text()
+    assert all(f'id="shape-{n}"' in svg for n in range(6)) and 'id="shape-6"' not in svg
+
+
 def test_text_output(capsys):
     assert main(["modes", *BAND, "--K", "300", "--max-order", "2"]) == 0
     text = capsys.readouterr().out
@@ -107,6 +119,7 @@ def test_text_output(capsys):
         (["--K", "300", "--density", "3m"], "--density"),
         (["--K", "300", "--tangential-foundation-modulus", "1e4"], "--tangential"),
         (["--K", "300", "--plot", "x.txt"], "--plot"),
+        (["--K", "300", "--shapes-plot", "x.txt"], "--shapes-plot"),
     ],
 )
 def test_bad_input_is_one_line_naming_the_option(capsys, extra, option):

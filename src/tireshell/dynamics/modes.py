@@ -60,6 +60,7 @@ from ..common.errors import ParameterError
 __all__ = [
     "MODELS",
     "check_orders",
+    "damping_parameter",
     "damping_ratio",
     "modal_stiffness",
     "natural_frequencies",
@@ -339,16 +340,47 @@ def damping_ratio(
     >>> round(float(r), 12)
     0.1
     """
-    c = check_nonnegative("damping", damping)
-    cbar = product_of_powers(
-        "c/(h sqrt(rho E))",
-        1.0,
-        damping=(c, 1),
-        thickness=(check_positive("thickness", thickness), -1),
-        modulus=(check_positive("modulus", modulus), -0.5),
-        density=(check_positive("density", density), -0.5),
-    )
+    cbar = damping_parameter(thickness=thickness, modulus=modulus, density=density, damping=damping)
     top = cbar * radial_share(n, model)
     w = check_nonnegative("omega", omega)
     with np.errstate(divide="ignore", invalid="ignore"):
         return np.where(top == 0.0, 0.0, top / (2.0 * w))
+
+
+def damping_parameter(
+    *, thickness: ArrayLike, modulus: ArrayLike, density: ArrayLike, damping: ArrayLike
+) -> FloatArray:
+    """``cbar = c/(h sqrt(rho E))``: the foundation damping in the report's time [-].
+
+    The damping pressure ``-c dzeta/dt`` of Eq. (9) (ERRATA: ``c`` in Pa s, ``t`` the
+    dimensional time) is ``-cbar dzeta/dtau`` per ``E h/a``, with ``tau = t/(a sqrt(rho/E))``.
+
+    Parameters
+    ----------
+    thickness : array_like
+        Band thickness ``h`` [m].
+    modulus : array_like
+        Young's modulus ``E`` [Pa].
+    density : array_like
+        Band density ``rho`` [kg/m^3].
+    damping : array_like
+        Foundation damping ``c`` [Pa s], ``>= 0``.
+
+    Returns
+    -------
+    ndarray
+        ``cbar`` [-].
+
+    Examples
+    --------
+    >>> round(float(damping_parameter(thickness=0.01, modulus=1e8, density=1e4, damping=1e3)), 12)
+    0.1
+    """
+    return product_of_powers(
+        "c/(h sqrt(rho E))",
+        1.0,
+        damping=(check_nonnegative("damping", damping), 1),
+        thickness=(check_positive("thickness", thickness), -1),
+        modulus=(check_positive("modulus", modulus), -0.5),
+        density=(check_positive("density", density), -0.5),
+    )

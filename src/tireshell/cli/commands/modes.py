@@ -3,8 +3,6 @@
 from __future__ import annotations
 
 import argparse
-from collections.abc import Iterator
-from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
@@ -15,28 +13,23 @@ from ...dynamics.modes import MODELS, damping_ratio, natural_frequencies
 from ...dynamics.rotating import rotating_frequencies
 from ...dynamics.speed import StandingWave, critical_speed
 from ..contact_options import check_plot_targets
-from ..options import (
-    Parser,
-    add_K,
-    add_radius,
-    count,
-    damping,
-    density,
-    length,
-    number,
-    pressure,
-    speed,
+from ..dynamics_options import (
+    BAND_ALIASES,
+    add_dynamic_band_options,
+    dynamic_band,
+    pressure_errors,
 )
+from ..options import Parser, count, number, speed
 from ..output import Output, Row, Text
 
 __all__ = ["ALIASES", "HELP", "configure", "run"]
 
 HELP = "Natural frequencies of the band (axle fixed) and its standing-wave speed"
 
-ALIASES = {
-    "tangential_modulus": "--tangential-foundation-modulus",
-    "fraction": "--tension-fraction",
-}
+ALIASES = {**BAND_ALIASES, "fraction": "--tension-fraction"}
+
+#: Highest order drawn by ``--shapes-plot``.
+SHAPES_SHOWN = 5
 
 
 def configure(p: Parser) -> None:
@@ -47,25 +40,7 @@ def configure(p: Parser) -> None:
     p : Parser
         The command's subparser, modified in place.
     """
-    add_radius(p)
-    p.add_argument("--thickness", required=True, type=length("--thickness"), help="thickness h")
-    p.add_argument("--width", required=True, type=length("--width"), help="band width b")
-    p.add_argument("--modulus", required=True, type=pressure("--modulus"), help="Young's E")
-    p.add_argument("--density", required=True, type=density("--density"), help="band density")
-    p.add_argument(
-        "--foundation-modulus",
-        type=pressure("--foundation-modulus"),
-        help="radial foundation modulus k [pressure per unit w/a]; or --K",
-    )
-    add_K(p, required=False, help="kbar/alpha^2, Eq. (17), instead of --foundation-modulus")
-    p.add_argument(
-        "--tangential-foundation-modulus",
-        type=pressure("--tangential-foundation-modulus"),
-        default=0.0,
-        help="tangential foundation modulus k_t (inextensible model)",
-    )
-    p.add_argument("--pressure", type=pressure("--pressure"), default=0.0, help="inflation p_i")
-    p.add_argument("--damping", type=damping("--damping"), default=0.0, help="foundation c")
+    add_dynamic_band_options(p)
     p.add_argument("--speed", type=speed("--speed"), help="rolling speed V, against V_crit")
     p.add_argument(
         "--model",
@@ -81,6 +56,10 @@ def configure(p: Parser) -> None:
     )
     p.add_argument("--max-order", type=count("--max-order"), default=10, help="modes 0..N")
     p.add_argument("--plot", help="write frequency against n; .png, .svg, .pdf")
+    p.add_argument(
+        "--shapes-plot",
+        help="write the shapes of modes 0..min(N, 5), exaggerated; .png, .svg, .pdf",
+    )
 
 
 def run(args: argparse.Namespace) -> Output:
@@ -104,25 +83,17 @@ def run(args: argparse.Namespace) -> Output:
     ParameterError
         If an input is out of range.
     """
-    check_plot_targets(("--plot", args.plot))
-    if (args.foundation_modulus is None) == (args.K is None):
-        raise ParameterError("--K", args.K, "given, or --foundation-modulus instead (exactly one)")
+    check_plot_targets(("--plot", args.plot), ("--shapes-plot", args.shapes_plot))
     if args.max_order < 0 or args.max_order > 100_000:
         raise ParameterError("--max-order", args.max_order, "0 .. 100000")
-    if args.model == "report" and args.tangential_foundation_modulus != 0.0:
-        raise ParameterError(
-            "--tangential-foundation-modulus",
-            args.tangential_foundation_modulus,
-            "0 for the report model (radial inertia only; use --model inextensible)",
-        )
     if args.speed is not None and args.speed < 0:
         raise ParameterError("--speed", args.speed, ">= 0")
     if args.model == "rotating" and args.speed is None:
         raise ParameterError("--speed", None, "given with --model rotating (the spin)")
-    band = _band(args)
+    band = dynamic_band(args)
     inertia = "inextensible" if args.model == "rotating" else args.model
     n = np.arange(args.max_order + 1)
-    with _pressure_errors(args):
+    with pressure_errors(args):
         f = natural_frequencies(n, model=inertia, **band)
     tau = 2 * np.pi * f * args.radius * np.sqrt(args.density / args.modulus)
     zeta = damping_ratio(
@@ -136,6 +107,8 @@ def run(args: argparse.Namespace) -> Output:
         for mode, forward, backward in zip(payload["modes"], *spinning[:2], strict=True):
             mode["forward_Hz"], mode["backward_Hz"] = float(forward), float(backward)
     plots = [] if args.plot is None else [_plot(args, n, f, spinning)]
+    if args.shapes_plot is not None:
+        plots.append(_shapes_plot(args, n, f))
     payload["plots"] = [str(p) for p in plots]
     return Output(payload, _title(args), _rows(payload))
 
@@ -152,34 +125,6 @@ def _spinning(
         raise ParameterError(
             "--speed", args.speed, "below the speed at which a mode diverges in the ring frame"
         ) from None
-
-
-@contextmanager
-def _pressure_errors(args: argparse.Namespace) -> Iterator[None]:
-    """An error about the tension group ``S`` is one about ``--pressure``, which set it."""
-    try:
-        yield
-    except ParameterError as exc:
-        if exc.name != "S" or args.pressure is None:
-            raise
-        raise ParameterError(
-            "--pressure",
-            args.pressure,
-            f"such that S = 12 p_i a^3/(E h^3) (here {float(exc.value):.6g}) is {exc.valid}",
-        ) from None
-
-
-def _band(args: argparse.Namespace) -> dict[str, Any]:
-    return {
-        "radius": args.radius,
-        "thickness": args.thickness,
-        "modulus": args.modulus,
-        "density": args.density,
-        "foundation_modulus": args.foundation_modulus,
-        "K": args.K,
-        "pressure": args.pressure,
-        "tangential_modulus": args.tangential_foundation_modulus,
-    }
 
 
 def _payload(
@@ -217,6 +162,16 @@ def _plot(args: argparse.Namespace, n: Any, f: Any, spinning: Any) -> Path:
         "not spinning": f, "forward (road frame)": spinning[0], "backward": spinning[1]
     }  # fmt: skip
     return save_figure(frequency_figure(n, lines), args.plot, "--plot")
+
+
+def _shapes_plot(args: argparse.Namespace, n: Any, f: Any) -> Path:
+    from ...plots.base import save_figure
+    from ...plots.modes import mode_shapes_figure
+
+    shown = slice(0, SHAPES_SHOWN + 1)
+    at_rest = None if args.model == "rotating" else f[shown]  # spinning: two waves per shape
+    figure = mode_shapes_figure(n[shown], args.model, frequencies=at_rest)
+    return save_figure(figure, args.shapes_plot, "--shapes-plot")
 
 
 def _damped(ratio: float | None) -> str:

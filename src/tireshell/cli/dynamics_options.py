@@ -1,0 +1,111 @@
+"""Options and helpers of the dynamics commands (``modes``, ``response``): the dimensional band."""
+
+from __future__ import annotations
+
+import argparse
+from collections.abc import Iterator
+from contextlib import contextmanager
+from typing import Any
+
+from ..common.errors import ParameterError
+from .options import Parser, add_K, add_radius, damping, density, length, pressure
+
+__all__ = ["BAND_ALIASES", "add_dynamic_band_options", "dynamic_band", "pressure_errors"]
+
+#: Library parameter names of the band that are not an option's destination.
+BAND_ALIASES = {"tangential_modulus": "--tangential-foundation-modulus"}
+
+
+def add_dynamic_band_options(p: Parser) -> None:
+    """The band, its foundation, inflation and damping, all dimensional (``--K`` instead of k).
+
+    Parameters
+    ----------
+    p : Parser
+        The command's subparser, modified in place.
+    """
+    add_radius(p)
+    p.add_argument("--thickness", required=True, type=length("--thickness"), help="thickness h")
+    p.add_argument("--width", required=True, type=length("--width"), help="band width b")
+    p.add_argument("--modulus", required=True, type=pressure("--modulus"), help="Young's E")
+    p.add_argument("--density", required=True, type=density("--density"), help="band density")
+    p.add_argument(
+        "--foundation-modulus",
+        type=pressure("--foundation-modulus"),
+        help="radial foundation modulus k [pressure per unit w/a]; or --K",
+    )
+    add_K(p, required=False, help="kbar/alpha^2, Eq. (17), instead of --foundation-modulus")
+    p.add_argument(
+        "--tangential-foundation-modulus",
+        type=pressure("--tangential-foundation-modulus"),
+        default=0.0,
+        help="tangential foundation modulus k_t (inextensible model)",
+    )
+    p.add_argument("--pressure", type=pressure("--pressure"), default=0.0, help="inflation p_i")
+    p.add_argument("--damping", type=damping("--damping"), default=0.0, help="foundation c")
+
+
+def dynamic_band(args: argparse.Namespace) -> dict[str, Any]:
+    """The band options as the keyword arguments of the dynamics functions, checked together.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options of :func:`add_dynamic_band_options` and ``--model``.
+
+    Returns
+    -------
+    dict
+        ``radius``, ``thickness``, ``modulus``, ``density`` (SI), ``foundation_modulus`` or
+        ``K`` (the other None), ``pressure`` and ``tangential_modulus``.
+
+    Raises
+    ------
+    ParameterError
+        If both or neither of ``--K`` and ``--foundation-modulus`` are given, or the report
+        model is given a tangential foundation.
+    """
+    if (args.foundation_modulus is None) == (args.K is None):
+        raise ParameterError("--K", args.K, "given, or --foundation-modulus instead (exactly one)")
+    if args.model == "report" and args.tangential_foundation_modulus != 0.0:
+        raise ParameterError(
+            "--tangential-foundation-modulus",
+            args.tangential_foundation_modulus,
+            "0 for the report model (radial inertia only; use --model inextensible)",
+        )
+    return {
+        "radius": args.radius,
+        "thickness": args.thickness,
+        "modulus": args.modulus,
+        "density": args.density,
+        "foundation_modulus": args.foundation_modulus,
+        "K": args.K,
+        "pressure": args.pressure,
+        "tangential_modulus": args.tangential_foundation_modulus,
+    }
+
+
+@contextmanager
+def pressure_errors(args: argparse.Namespace) -> Iterator[None]:
+    """An error about the tension group ``S`` is one about ``--pressure``, which set it.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options (``pressure``).
+
+    Yields
+    ------
+    None
+        The block runs inside.
+    """
+    try:
+        yield
+    except ParameterError as exc:
+        if exc.name != "S" or args.pressure is None:
+            raise
+        raise ParameterError(
+            "--pressure",
+            args.pressure,
+            f"such that S = 12 p_i a^3/(E h^3) (here {float(exc.value):.6g}) is {exc.valid}",
+        ) from None
