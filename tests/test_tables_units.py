@@ -124,3 +124,15 @@ def test_read_table_rejects(tmp_path, text, match):
     path.write_text(text)
     with pytest.raises(ParameterError, match=match):
         read_table(path, {"deflection": "length", "patch_length": "length"})
+
+
+def test_angles_and_frequencies_are_their_own_kinds(tmp_path) -> None:
+    assert to_si("90deg", "angle", "--angle") == pytest.approx(np.pi / 2, rel=1e-15)
+    assert to_si("1.5rad", "angle", "--angle") == 1.5
+    assert to_si("1.2kHz", "frequency", "--f-max") == pytest.approx(1200.0)
+    for text, kind in (("3deg", "dimensionless"), ("3Hz", "angle"), ("3deg", "frequency")):
+        with pytest.raises(ParameterError):
+            to_si(text, kind, "x")
+    # a phase column: radians in, degrees in the file
+    path = write_table(tmp_path / "p.csv", {"phase": ("deg", [np.pi / 2, -np.pi])})
+    assert path.read_text().splitlines() == ["phase [deg]", "90", "-180"]

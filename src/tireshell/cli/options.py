@@ -24,10 +24,12 @@ __all__ = [
     "add_band_options",
     "add_radius",
     "add_surface_options",
+    "angle",
     "as_option",
     "count",
     "damping",
     "density",
+    "frequency",
     "given_options",
     "in_user_units",
     "length",
@@ -215,6 +217,40 @@ def damping(name: str) -> Callable[[str], float]:
         ``argparse.ArgumentTypeError`` for bad text.
     """
     return _quantity("damping", name)
+
+
+def frequency(name: str) -> Callable[[str], float]:
+    """Option type: a frequency (``80Hz``, ``1.2kHz``; bare numbers in hertz).
+
+    Parameters
+    ----------
+    name : str
+        Option name (``"--f-max"``), used in the error message.
+
+    Returns
+    -------
+    callable
+        Converter from the option's text to the frequency [Hz]; raises
+        ``argparse.ArgumentTypeError`` for bad text.
+    """
+    return _quantity("frequency", name)
+
+
+def angle(name: str) -> Callable[[str], float]:
+    """Option type: an angle (``90deg``, ``1.5rad``; bare numbers in radians).
+
+    Parameters
+    ----------
+    name : str
+        Option name (``"--angle"``), used in the error message.
+
+    Returns
+    -------
+    callable
+        Converter from the option's text to the angle [rad]; raises
+        ``argparse.ArgumentTypeError`` for bad text.
+    """
+    return _quantity("angle", name)
 
 
 def count(name: str) -> Callable[[str], int]:
@@ -504,6 +540,8 @@ _SI_UNITS = {
     "density": "kg/m^3",
     "speed": "m/s",
     "damping": "Pa s",
+    "frequency": "Hz",
+    "angle": "rad",
 }
 
 

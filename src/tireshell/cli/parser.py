@@ -13,6 +13,7 @@ from .commands import (
     modes,
     patch,
     reproduce,
+    response,
     stress,
 )
 from .options import Parser
@@ -28,6 +29,7 @@ COMMANDS: dict[str, ModuleType] = {
     "contact": contact,
     "load-deflection": load_deflection,
     "modes": modes,
+    "response": response,
     "figures": figures,
     "reproduce": reproduce,
 }

@@ -364,48 +364,63 @@ class _Band:
 def _line_load(
     band: _Band, omega: FloatArray, f: FloatArray, theta: FloatArray, rtol: float
 ) -> tuple[ComplexArray, int, float]:
-    """``zeta(theta)`` per unit dimensionless line load at 0, block by block of frequencies;
-    the largest order and truncation bound of the blocks."""
+    """``zeta(theta)`` per unit dimensionless line load at 0; the largest order kept and the
+    truncation bound reached (the largest of the frequencies).
+
+    Each frequency gets its ``N`` from a lower bound of the sum of the magnitudes kept (the
+    terms up to its first admissible order, all positive), then frequencies are summed in
+    blocks of at most :data:`_BLOCK` terms."""
+    first = _first_order(omega, band)
+    start_n = int(np.max(first))
+    if start_n > MAX_ORDER:
+        raise ParameterError("rtol", rtol, f"reachable with at most {MAX_ORDER} orders")
+    lower = np.empty(omega.size)
+    for part in _blocks(np.full(omega.size, start_n)):
+        n = np.arange(start_n + 1, dtype=float)
+        terms = _terms(band, omega[part], f[part], n)
+        lower[part] = np.sum(np.abs(terms) * (n[None, :] <= first[part, None]), axis=1)
+    needed = 2 + np.ceil((4.0 / (3.0 * np.pi * rtol * lower)) ** (1.0 / 3.0))
+    orders = np.maximum(first, needed).astype(np.int64)
+    if np.max(orders) > MAX_ORDER:
+        raise ParameterError("rtol", rtol, f"reachable with at most {MAX_ORDER} orders")
     out = np.empty((omega.size, theta.size), dtype=complex)
-    orders, worst = 0, 0.0
-    start = 0
-    while start < omega.size:
-        n_max = _first_order(float(np.max(omega[start:])), band)
-        stop = min(omega.size, start + max(1, _BLOCK // (n_max + 1)))
-        block = slice(start, stop)
-        out[block], n, bound = _sum_modes(band, omega[block], f[block], theta, rtol)
-        orders, worst = max(orders, n), max(worst, bound)
-        start = stop
-    return out, orders, worst
+    worst = 0.0
+    for part in _blocks(orders):
+        n_max = int(np.max(orders[part]))
+        n = np.arange(n_max + 1, dtype=float)
+        terms = _terms(band, omega[part], f[part], n)
+        tail = 4.0 / (3.0 * np.pi * (n_max - 1.0) ** 3)
+        worst = max(worst, float(np.max(tail / np.sum(np.abs(terms), axis=1))))
+        out[part] = _cosine_sum(terms, n, theta)
+    return out, int(np.max(orders)), worst
 
 
-def _first_order(omega: float, band: _Band) -> int:
+def _first_order(omega: FloatArray, band: _Band) -> NDArray[np.int64]:
     """Smallest ``N`` beyond which ``alpha^2 lambda_n >= 2 Omega^2`` and
     ``P_n >= (n^2-1)^2/2`` (the conditions of the tail bound), at least 8."""
-    u = max(-2.0 * band.S, np.sqrt(8.0) * omega / np.sqrt(band.a2), 0.0)
-    return max(8, int(np.ceil(np.sqrt(1.0 + u))) + 1)
+    u = np.maximum(np.sqrt(8.0) * omega / np.sqrt(band.a2), max(-2.0 * band.S, 0.0))
+    return np.maximum(8, np.ceil(np.sqrt(1.0 + u)) + 1).astype(np.int64)
 
 
-def _sum_modes(
-    band: _Band, omega: FloatArray, f: FloatArray, theta: FloatArray, rtol: float
-) -> tuple[ComplexArray, int, float]:
-    """The modal sum on one block, with ``N`` raised until the tail bound meets ``rtol``."""
-    n_max = _first_order(float(np.max(omega)), band)
-    while True:
-        n = np.arange(n_max + 1, dtype=float)
-        d, top = _denominator(
-            n[None, :], omega[:, None], band.K, band.S, band.K_t, band.a2, band.cbar, band.model
-        )
-        weight = np.where(n == 0.0, 0.5, 1.0) / np.pi  # q_n per unit F
-        terms = _divide(top, d, "frequency", np.broadcast_to(f[:, None], d.shape)) * weight
-        kept = float(np.min(np.sum(np.abs(terms), axis=1)))
-        tail = 4.0 / (3.0 * np.pi * (n_max - 1.0) ** 3)
-        if tail <= rtol * kept:
-            return _cosine_sum(terms, n, theta), n_max, tail / kept
-        needed = 2 + int(np.ceil((4.0 / (3.0 * np.pi * rtol * kept)) ** (1.0 / 3.0)))
-        if needed > MAX_ORDER:
-            raise ParameterError("rtol", rtol, f"reachable with at most {MAX_ORDER} orders")
-        n_max = max(needed, n_max + 1)
+def _blocks(orders: NDArray[np.int64]) -> list[slice]:
+    """Consecutive frequencies, each run summing at most :data:`_BLOCK` terms (one at least)."""
+    blocks, start = [], 0
+    while start < orders.size:
+        stop, top = start + 1, int(orders[start])
+        while stop < orders.size and (stop - start + 1) * (max(top, orders[stop]) + 1) <= _BLOCK:
+            top, stop = max(top, int(orders[stop])), stop + 1
+        blocks.append(slice(start, stop))
+        start = stop
+    return blocks
+
+
+def _terms(band: _Band, omega: FloatArray, f: FloatArray, n: FloatArray) -> ComplexArray:
+    """``W_n = H_n q_n`` per unit line load ``F``, frequencies by orders."""
+    d, top = _denominator(
+        n[None, :], omega[:, None], band.K, band.S, band.K_t, band.a2, band.cbar, band.model
+    )
+    weight = np.where(n == 0.0, 0.5, 1.0) / np.pi  # q_n per unit F
+    return _divide(top, d, "frequency", np.broadcast_to(f[:, None], d.shape)) * weight
 
 
 def _cosine_sum(terms: ComplexArray, n: FloatArray, theta: FloatArray) -> ComplexArray:

@@ -33,6 +33,12 @@ __all__ = [
     "to_si",
 ]
 
+#: The dimension of the angle units (pint counts angles as dimensionless, so that a ratio such
+#: as ``--K`` would take ``3deg``; here an angle is of its own kind).
+_ANGLE = "[angle]"
+#: Angle units [rad per unit].
+_ANGLE_UNITS = {"deg": math.pi / 180.0, "rad": 1.0}
+
 #: Physical kinds accepted by the CLI and the data files, with an example unit each.
 KINDS: dict[str, tuple[str, str]] = {
     "length": ("[length]", "14.4in, 366mm or 0.366m"),
@@ -43,6 +49,8 @@ KINDS: dict[str, tuple[str, str]] = {
     "density": ("[mass] / [length] ** 3", "1100kg/m**3 or 1.1g/cm**3"),
     "speed": ("[length] / [time]", "40km/h, 25mph or 11m/s"),
     "damping": ("[mass] / [length] / [time]", "2e3Pa*s or 2kPa*s"),
+    "frequency": ("1 / [time]", "80Hz, 1.2kHz or 80"),
+    "angle": (_ANGLE, "90deg, 1.5rad or 1.5"),
 }
 
 
@@ -280,6 +288,8 @@ def _unit_factor(unit: str, name: str, shown: str, valid: str) -> tuple[float, d
 
 @cache
 def _unit_name_cached(unit: str) -> tuple[float, tuple[tuple[str, float], ...]] | None:
+    if unit in _ANGLE_UNITS:
+        return _ANGLE_UNITS[unit], ((_ANGLE, 1.0),)
     ureg = registry()
     if unit == "%":
         unit = "percent"
@@ -305,4 +315,6 @@ def _unit_name(unit: str, name: str, shown: str, valid: str) -> tuple[float, dic
 def _dimensions(dimensionality: str) -> dict[str, float]:
     if not dimensionality:
         return {}
+    if dimensionality == _ANGLE:
+        return {_ANGLE: 1.0}
     return dict(registry().get_dimensionality(dimensionality))
