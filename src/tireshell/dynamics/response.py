@@ -53,9 +53,12 @@ displacement ``X``.
 **Truncation** (force input; the hub input has ``n = 1`` only).  The orders ``0..N`` are kept,
 ``N`` chosen so that beyond it ``alpha^2 lambda_n >= 2 Omega^2`` and ``P_n >= (n^2-1)^2/2``;
 then ``|H_n| <= 2/P_n <= 4/(n^2-1)^2`` and the terms left out are at most
-``(F/pi) 4/(3 (N-1)^3)`` in ``zeta`` at any angle.  ``N`` is raised until that bound is below
-``rtol`` times the sum of the magnitudes of the terms kept (:attr:`FrequencyResponse.truncation`
-gives the bound reached, :attr:`FrequencyResponse.orders` the ``N``).
+``(F/pi) 4/(3 (N-1)^3)`` in ``zeta`` at any angle.  Each frequency's ``N`` makes that bound
+at most ``rtol`` times the sum of the magnitudes of the terms kept (found from a lower bound of
+that sum, the terms up to the first admissible order); :attr:`FrequencyResponse.truncation`
+gives the bound reached, :attr:`FrequencyResponse.orders` the largest ``N``.  The bound is
+relative to that sum, hence to the value itself where the terms add (at rest, all are
+positive) but not near an antiresonance, where they cancel.
 
 References
 ----------

@@ -49,8 +49,12 @@ def configure(p: Parser) -> None:
         default="force",
         help="force: a radial line load at theta = 0, axle fixed; displacement: the hub shaken",
     )
-    p.add_argument("--f-min", type=frequency("--f-min"), default=10.0, help="lowest frequency")
-    p.add_argument("--f-max", type=frequency("--f-max"), default=500.0, help="highest frequency")
+    p.add_argument(
+        "--f-min", type=frequency("--f-min"), default=10.0, help="lowest frequency (10Hz)"
+    )
+    p.add_argument(
+        "--f-max", type=frequency("--f-max"), default=500.0, help="highest frequency (500Hz)"
+    )
     p.add_argument(
         "--points", type=count("--points"), default=300, help="frequencies, log-spaced (300)"
     )
