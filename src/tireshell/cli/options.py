@@ -24,11 +24,13 @@ __all__ = [
     "add_band_options",
     "add_radius",
     "add_surface_options",
+    "angle",
     "as_option",
     "count",
     "damping",
     "density",
     "force",
+    "frequency",
     "given_options",
     "in_user_units",
     "layer_stiffness",
@@ -251,6 +253,40 @@ def layer_stiffness(name: str) -> Callable[[str], float]:
         ``argparse.ArgumentTypeError`` for bad text.
     """
     return _quantity("layer_stiffness", name)
+
+
+def frequency(name: str) -> Callable[[str], float]:
+    """Option type: a frequency (``80Hz``, ``1.2kHz``; bare numbers in hertz).
+
+    Parameters
+    ----------
+    name : str
+        Option name (``"--f-max"``), used in the error message.
+
+    Returns
+    -------
+    callable
+        Converter from the option's text to the frequency [Hz]; raises
+        ``argparse.ArgumentTypeError`` for bad text.
+    """
+    return _quantity("frequency", name)
+
+
+def angle(name: str) -> Callable[[str], float]:
+    """Option type: an angle (``90deg``, ``1.5rad``; bare numbers in radians).
+
+    Parameters
+    ----------
+    name : str
+        Option name (``"--angle"``), used in the error message.
+
+    Returns
+    -------
+    callable
+        Converter from the option's text to the angle [rad]; raises
+        ``argparse.ArgumentTypeError`` for bad text.
+    """
+    return _quantity("angle", name)
 
 
 def count(name: str) -> Callable[[str], int]:
@@ -541,6 +577,8 @@ _SI_UNITS = {
     "speed": "m/s",
     "damping": "Pa s",
     "layer_stiffness": "Pa/m",
+    "frequency": "Hz",
+    "angle": "rad",
 }
 
 

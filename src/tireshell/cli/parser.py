@@ -13,6 +13,7 @@ from .commands import (
     modes,
     patch,
     reproduce,
+    response,
     rolling,
     stress,
 )
@@ -30,6 +31,7 @@ COMMANDS: dict[str, ModuleType] = {
     "load-deflection": load_deflection,
     "modes": modes,
     "rolling": rolling,
+    "response": response,
     "figures": figures,
     "reproduce": reproduce,
 }

@@ -33,6 +33,12 @@ __all__ = [
     "to_si",
 ]
 
+#: The dimension of the angle units (pint counts angles as dimensionless, so that a ratio such
+#: as ``--K`` would take ``3deg``; here an angle is of its own kind).
+_ANGLE = "[angle]"
+#: Angle units [rad per unit].
+_ANGLE_UNITS = {"deg": math.pi / 180.0, "rad": 1.0}
+
 #: Physical kinds accepted by the CLI and the data files, with an example unit each.
 KINDS: dict[str, tuple[str, str]] = {
     "length": ("[length]", "14.4in, 366mm or 0.366m"),
@@ -44,6 +50,8 @@ KINDS: dict[str, tuple[str, str]] = {
     "speed": ("[length] / [time]", "40km/h, 25mph or 11m/s"),
     "damping": ("[mass] / [length] / [time]", "2e3Pa*s or 2kPa*s"),
     "layer_stiffness": ("[mass] / [length] ** 2 / [time] ** 2", "500MPa/m or 1800psi/in"),
+    "frequency": ("1 / [time]", "80Hz, 1.2kHz or 80"),
+    "angle": (_ANGLE, "90deg, 1.5rad or 1.5"),
 }
 
 
@@ -281,6 +289,8 @@ def _unit_factor(unit: str, name: str, shown: str, valid: str) -> tuple[float, d
 
 @cache
 def _unit_name_cached(unit: str) -> tuple[float, tuple[tuple[str, float], ...]] | None:
+    if unit in _ANGLE_UNITS:
+        return _ANGLE_UNITS[unit], ((_ANGLE, 1.0),)
     ureg = registry()
     if unit == "%":
         unit = "percent"
@@ -306,4 +316,6 @@ def _unit_name(unit: str, name: str, shown: str, valid: str) -> tuple[float, dic
 def _dimensions(dimensionality: str) -> dict[str, float]:
     if not dimensionality:
         return {}
+    if dimensionality == _ANGLE:
+        return {_ANGLE: 1.0}
     return dict(registry().get_dimensionality(dimensionality))

@@ -13,18 +13,23 @@ from ...dynamics.modes import MODELS, damping_ratio, natural_frequencies
 from ...dynamics.rotating import rotating_frequencies
 from ...dynamics.speed import StandingWave, critical_speed
 from ..contact_options import check_plot_targets
-from ..options import Parser, count, number
+from ..dynamics_options import (
+    BAND_ALIASES,
+    add_dynamic_band_options,
+    dynamic_band,
+    pressure_errors,
+)
+from ..options import Parser, count, number, speed
 from ..output import Output, Row, Text
-from ..ring_options import add_ring_options, pressure_errors, ring_from
 
 __all__ = ["ALIASES", "HELP", "configure", "run"]
 
 HELP = "Natural frequencies of the band (axle fixed) and its standing-wave speed"
 
-ALIASES = {
-    "tangential_modulus": "--tangential-foundation-modulus",
-    "fraction": "--tension-fraction",
-}
+ALIASES = {**BAND_ALIASES, "fraction": "--tension-fraction"}
+
+#: Highest order drawn by ``--shapes-plot``.
+SHAPES_SHOWN = 5
 
 
 def configure(p: Parser) -> None:
@@ -35,7 +40,8 @@ def configure(p: Parser) -> None:
     p : Parser
         The command's subparser, modified in place.
     """
-    add_ring_options(p)
+    add_dynamic_band_options(p)
+    p.add_argument("--speed", type=speed("--speed"), help="rolling speed V, against V_crit")
     p.add_argument(
         "--model",
         choices=(*MODELS, "rotating"),
@@ -50,6 +56,10 @@ def configure(p: Parser) -> None:
     )
     p.add_argument("--max-order", type=count("--max-order"), default=10, help="modes 0..N")
     p.add_argument("--plot", help="write frequency against n; .png, .svg, .pdf")
+    p.add_argument(
+        "--shapes-plot",
+        help="write the shapes of modes 0..min(N, 5), exaggerated; .png, .svg, .pdf",
+    )
 
 
 def run(args: argparse.Namespace) -> Output:
@@ -73,20 +83,14 @@ def run(args: argparse.Namespace) -> Output:
     ParameterError
         If an input is out of range.
     """
-    check_plot_targets(("--plot", args.plot))
+    check_plot_targets(("--plot", args.plot), ("--shapes-plot", args.shapes_plot))
     if args.max_order < 0 or args.max_order > 100_000:
         raise ParameterError("--max-order", args.max_order, "0 .. 100000")
-    if args.model == "report" and args.tangential_foundation_modulus != 0.0:
-        raise ParameterError(
-            "--tangential-foundation-modulus",
-            args.tangential_foundation_modulus,
-            "0 for the report model (radial inertia only; use --model inextensible)",
-        )
     if args.speed is not None and args.speed < 0:
         raise ParameterError("--speed", args.speed, ">= 0")
     if args.model == "rotating" and args.speed is None:
         raise ParameterError("--speed", None, "given with --model rotating (the spin)")
-    band = ring_from(args)
+    band = dynamic_band(args)
     inertia = "inextensible" if args.model == "rotating" else args.model
     n = np.arange(args.max_order + 1)
     with pressure_errors(args):
@@ -103,6 +107,8 @@ def run(args: argparse.Namespace) -> Output:
         for mode, forward, backward in zip(payload["modes"], *spinning[:2], strict=True):
             mode["forward_Hz"], mode["backward_Hz"] = float(forward), float(backward)
     plots = [] if args.plot is None else [_plot(args, n, f, spinning)]
+    if args.shapes_plot is not None:
+        plots.append(_shapes_plot(args, n, f))
     payload["plots"] = [str(p) for p in plots]
     return Output(payload, _title(args), _rows(payload))
 
@@ -156,6 +162,16 @@ def _plot(args: argparse.Namespace, n: Any, f: Any, spinning: Any) -> Path:
         "not spinning": f, "forward (road frame)": spinning[0], "backward": spinning[1]
     }  # fmt: skip
     return save_figure(frequency_figure(n, lines), args.plot, "--plot")
+
+
+def _shapes_plot(args: argparse.Namespace, n: Any, f: Any) -> Path:
+    from ...plots.base import save_figure
+    from ...plots.modes import mode_shapes_figure
+
+    shown = slice(0, SHAPES_SHOWN + 1)
+    at_rest = None if args.model == "rotating" else f[shown]  # spinning: two waves per shape
+    figure = mode_shapes_figure(n[shown], args.model, frequencies=at_rest)
+    return save_figure(figure, args.shapes_plot, "--shapes-plot")
 
 
 def _damped(ratio: float | None) -> str:

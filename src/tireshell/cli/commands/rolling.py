@@ -22,10 +22,10 @@ from ..contact_options import (
     tread_compliance_from,
     tread_errors,
 )
-from ..options import Parser, count, length
+from ..dynamics_options import add_dynamic_band_options, dynamic_band, pressure_errors
+from ..options import Parser, count, length, speed
 from ..output import Output, Row, Text
 from ..progress import progress_bar
-from ..ring_options import add_ring_options, pressure_errors, ring_from
 
 __all__ = ["HELP", "configure", "run"]
 
@@ -44,7 +44,8 @@ def configure(p: Parser) -> None:
     p : Parser
         The command's subparser, modified in place.
     """
-    add_ring_options(p, tangential=False)
+    add_dynamic_band_options(p, tangential=False)
+    p.add_argument("--speed", type=speed("--speed"), help="rolling speed V, below V_crit")
     p.add_argument(
         "--deflection",
         required=True,
@@ -98,7 +99,7 @@ def run(args: argparse.Namespace) -> Output:
     check_plot_targets(("--plot", args.plot), ("--speed-plot", args.speed_plot))
     if args.speed is None:
         raise ParameterError("--speed", None, "given: the rolling speed V >= 0")
-    band = ring_from(args)
+    band = dynamic_band(args)
     with pressure_errors(args):
         _, K, S, _ = band_groups(**{k: v for k, v in band.items() if k != "density"})
         wave = critical_speed(**band)

@@ -1,4 +1,5 @@
-"""Options of the commands on the dimensional band (``modes``, ``rolling``): the ring itself."""
+"""Options and helpers of the dynamics commands (``modes``, ``response``, ``rolling``): the
+dimensional band."""
 
 from __future__ import annotations
 
@@ -8,15 +9,16 @@ from contextlib import contextmanager
 from typing import Any
 
 from ..common.errors import ParameterError
-from .options import Parser, add_K, add_radius, damping, density, length, pressure, speed
+from .options import Parser, add_K, add_radius, damping, density, length, pressure
 
-__all__ = ["add_ring_options", "pressure_errors", "ring_from"]
+__all__ = ["BAND_ALIASES", "add_dynamic_band_options", "dynamic_band", "pressure_errors"]
+
+#: Library parameter names of the band that are not an option's destination.
+BAND_ALIASES = {"tangential_modulus": "--tangential-foundation-modulus"}
 
 
-def add_ring_options(p: Parser, *, tangential: bool = True) -> None:
-    """The band (``--radius``, ``--thickness``, ``--width``, ``--modulus``, ``--density``), its
-    foundation (``--foundation-modulus`` or ``--K``, ``--damping``), ``--pressure`` and
-    ``--speed``.
+def add_dynamic_band_options(p: Parser, tangential: bool = True) -> None:
+    """The band, its foundation, inflation and damping, all dimensional (``--K`` instead of k).
 
     Parameters
     ----------
@@ -45,30 +47,38 @@ def add_ring_options(p: Parser, *, tangential: bool = True) -> None:
         )
     p.add_argument("--pressure", type=pressure("--pressure"), default=0.0, help="inflation p_i")
     p.add_argument("--damping", type=damping("--damping"), default=0.0, help="foundation c")
-    p.add_argument("--speed", type=speed("--speed"), help="rolling speed V, against V_crit")
 
 
-def ring_from(args: argparse.Namespace) -> dict[str, Any]:
-    """The band's keyword arguments for :func:`tireshell.dynamics.modes.band_groups` and kin.
+def dynamic_band(args: argparse.Namespace) -> dict[str, Any]:
+    """The band options as the keyword arguments of the dynamics functions, checked together.
 
     Parameters
     ----------
     args : argparse.Namespace
-        The options of :func:`add_ring_options` (SI units).
+        The parsed options of :func:`add_dynamic_band_options` and ``--model`` (a command
+        without them is the report model without a tangential foundation).
 
     Returns
     -------
     dict
-        ``radius``, ``thickness``, ``modulus``, ``density``, ``foundation_modulus``, ``K``,
-        ``pressure``, ``tangential_modulus``.
+        ``radius``, ``thickness``, ``modulus``, ``density`` (SI), ``foundation_modulus`` or
+        ``K`` (the other None), ``pressure`` and ``tangential_modulus``.
 
     Raises
     ------
     ParameterError
-        If both or neither of ``--K`` and ``--foundation-modulus`` are given.
+        If both or neither of ``--K`` and ``--foundation-modulus`` are given, or the report
+        model is given a tangential foundation.
     """
     if (args.foundation_modulus is None) == (args.K is None):
         raise ParameterError("--K", args.K, "given, or --foundation-modulus instead (exactly one)")
+    tangential = getattr(args, "tangential_foundation_modulus", 0.0)
+    if getattr(args, "model", "report") == "report" and tangential != 0.0:
+        raise ParameterError(
+            "--tangential-foundation-modulus",
+            tangential,
+            "0 for the report model (radial inertia only; use --model inextensible)",
+        )
     return {
         "radius": args.radius,
         "thickness": args.thickness,
@@ -77,7 +87,7 @@ def ring_from(args: argparse.Namespace) -> dict[str, Any]:
         "foundation_modulus": args.foundation_modulus,
         "K": args.K,
         "pressure": args.pressure,
-        "tangential_modulus": getattr(args, "tangential_foundation_modulus", 0.0),
+        "tangential_modulus": tangential,
     }
 
 
@@ -88,17 +98,12 @@ def pressure_errors(args: argparse.Namespace) -> Iterator[None]:
     Parameters
     ----------
     args : argparse.Namespace
-        The parsed options (``pressure`` [Pa]).
+        The parsed options (``pressure``).
 
     Yields
     ------
     None
         The block runs inside.
-
-    Raises
-    ------
-    ParameterError
-        An error about ``S`` raised in the block, as one about ``--pressure``.
     """
     try:
         yield
