@@ -150,3 +150,16 @@ def test_tread_options_and_their_errors(capsys):
                    "--tread-compliance", "-1"])  # fmt: skip
     err = capsys.readouterr().err
     assert code == 2 and "--tread-compliance" in err
+
+
+@pytest.mark.parametrize("command", ["rolling", "modes"])
+def test_a_band_far_outside_the_thin_ring_is_refused_at_once(capsys, command):
+    # h = 1e-30 in makes K ~ 1e92: the standing-wave scan over ~K^(1/4) orders would never
+    # end; the groups are checked first and the error names the options that set them
+    argv = [command, *BAND, "--speed", "20m/s"]
+    argv[argv.index("--thickness") + 1] = "1e-30in"
+    if command == "rolling":
+        argv += ["--deflection", "10mm"]
+    assert status(argv) == 2
+    err = capsys.readouterr().err
+    assert "--foundation-modulus" in err and "K = 12 (k/E) (a/h)^3" in err and "--thickness" in err

@@ -9,9 +9,11 @@ from contextlib import contextmanager
 from typing import Any
 
 from ..common.errors import ParameterError
+from ..dynamics.modes import band_groups
+from ..dynamics.speed import check_groups
 from .options import Parser, add_K, add_radius, damping, density, length, pressure
 
-__all__ = ["BAND_ALIASES", "add_dynamic_band_options", "dynamic_band", "pressure_errors"]
+__all__ = ["BAND_ALIASES", "add_dynamic_band_options", "dynamic_band", "group_errors"]
 
 #: Library parameter names of the band that are not an option's destination.
 BAND_ALIASES = {"tangential_modulus": "--tangential-foundation-modulus"}
@@ -67,8 +69,9 @@ def dynamic_band(args: argparse.Namespace) -> dict[str, Any]:
     Raises
     ------
     ParameterError
-        If both or neither of ``--K`` and ``--foundation-modulus`` are given, or the report
-        model is given a tangential foundation.
+        If both or neither of ``--K`` and ``--foundation-modulus`` are given, the report
+        model is given a tangential foundation, or a group of the band is out of range
+        (:func:`~tireshell.dynamics.speed.check_groups`), named by the option that set it.
     """
     if (args.foundation_modulus is None) == (args.K is None):
         raise ParameterError("--K", args.K, "given, or --foundation-modulus instead (exactly one)")
@@ -79,7 +82,7 @@ def dynamic_band(args: argparse.Namespace) -> dict[str, Any]:
             tangential,
             "0 for the report model (radial inertia only; use --model inextensible)",
         )
-    return {
+    band = {
         "radius": args.radius,
         "thickness": args.thickness,
         "modulus": args.modulus,
@@ -89,29 +92,54 @@ def dynamic_band(args: argparse.Namespace) -> dict[str, Any]:
         "pressure": args.pressure,
         "tangential_modulus": tangential,
     }
+    with group_errors(args):  # the groups in range before any work (the wave scan needs it)
+        _, K, S, K_t = band_groups(**{k: v for k, v in band.items() if k != "density"})
+        check_groups(K, S, K_t)
+    return band
+
+
+#: The options that set each dimensionless group of the band, and the group's formula.
+_GROUP_OPTIONS = {
+    "S": ("pressure", "S = 12 p_i a^3/(E h^3)"),
+    "K": ("foundation_modulus", "K = 12 (k/E) (a/h)^3"),
+    "K_t": ("tangential_foundation_modulus", "K_t = 12 (k_t/E) (a/h)^3"),
+}
 
 
 @contextmanager
-def pressure_errors(args: argparse.Namespace) -> Iterator[None]:
-    """An error about the tension group ``S`` is one about ``--pressure``, which set it.
+def group_errors(args: argparse.Namespace) -> Iterator[None]:
+    """An error about a group ``S``, ``K`` or ``K_t`` is one about the option that set it.
+
+    ``S`` from ``--pressure``, ``K`` from ``--foundation-modulus`` (or ``--K`` itself),
+    ``K_t`` from ``--tangential-foundation-modulus``, each with the value of the group.
 
     Parameters
     ----------
     args : argparse.Namespace
-        The parsed options (``pressure``).
+        The parsed options.
 
     Yields
     ------
     None
         The block runs inside.
+
+    Raises
+    ------
+    ParameterError
+        An error about a group raised in the block, as one about its option.
     """
     try:
         yield
     except ParameterError as exc:
-        if exc.name != "S" or args.pressure is None:
+        if exc.name not in _GROUP_OPTIONS:
             raise
+        dest, formula = _GROUP_OPTIONS[exc.name]
+        value = getattr(args, dest, None)
+        if value is None:  # given directly (--K)
+            raise exc.renamed("--" + exc.name) from None
         raise ParameterError(
-            "--pressure",
-            args.pressure,
-            f"such that S = 12 p_i a^3/(E h^3) (here {float(exc.value):.6g}) is {exc.valid}",
+            "--" + dest.replace("_", "-"),
+            value,
+            f"such that {formula} (here {float(exc.value):.6g}; with --thickness, --modulus, "
+            f"--radius) is {exc.valid}",
         ) from None

@@ -656,7 +656,9 @@ def in_user_units(
         return ParameterError(exc.name, _Shown(text), exc.valid, exc.where)
     bare = not any(c.isalpha() for c in text.lower().replace("e", ""))  # a number: SI already
     shown = _Shown(text if bare else f"{text} ({parsed:.6g} {unit})")
-    numeric = any(c.isdigit() for c in exc.valid) and f" {unit}" not in exc.valid
+    # a range on a group the option sets ("such that S = ... is ...") is not in the option's unit
+    derived = exc.valid.startswith("such that")
+    numeric = any(c.isdigit() for c in exc.valid) and f" {unit}" not in exc.valid and not derived
     valid = f"{exc.valid} [{unit}]" if numeric else exc.valid
     return ParameterError(exc.name, shown, valid, exc.where)
 

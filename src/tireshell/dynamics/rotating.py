@@ -42,9 +42,9 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..band.groups import time_scale
-from ..common.checks import as_float_array, check_nonnegative, check_range, reject_first
+from ..common.checks import check_nonnegative, check_range, reject_first
 from .modes import band_groups, check_orders, modal_stiffness
-from .speed import StandingWave
+from .speed import StandingWave, check_groups
 
 __all__ = ["rotating_critical_parameter", "rotating_frequencies", "rotating_waves"]
 
@@ -141,9 +141,9 @@ def rotating_critical_parameter(
     inf
     """
     phi = _check_fraction(fraction)
-    s = as_float_array("S", S)
+    k, s, kt = check_groups(K, S, K_t)  # the wave's order, about K^(1/4), is within max_order
     n = np.arange(2, max_order + 1, dtype=float)
-    k, s, kt, phi = (np.asarray(x, dtype=float)[..., None] for x in (K, s, K_t, phi))
+    k, s, kt, phi = (np.asarray(x, dtype=float)[..., None] for x in (k, s, kt, phi))
     stiff = (n**2 + 1.0) * modal_stiffness(n, k, s, kt, model="inextensible")
     with np.errstate(divide="ignore"):
         values = stiff / ((1.0 - phi) * (n**2 - 1.0) ** 2)

@@ -45,10 +45,17 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ..band.operator import BandOperator
-from ..common.checks import check_nonnegative, check_positive
+from ..common.checks import check_positive, check_range
 from .modes import band_groups, check_model, modal_stiffness
 
-__all__ = ["StandingWave", "critical_speed", "critical_speed_parameter"]
+__all__ = [
+    "GROUP_MAX",
+    "TENSION_MAX",
+    "StandingWave",
+    "check_groups",
+    "critical_speed",
+    "critical_speed_parameter",
+]
 
 FloatArray = NDArray[np.float64]
 
@@ -85,6 +92,44 @@ def _wave_parameter(
         return np.where(n == 0.0, np.inf, lam / np.maximum(n, 1.0) ** 2)
 
 
+#: Largest ``K`` and ``K_t`` of a band whose standing wave is sought: the wave's order grows
+#: like ``K^(1/4)``, 10^4 here (the large-radius limit of the beam on a foundation needs large K).
+GROUP_MAX = 1e16
+#: Largest ``|S|``: the orders to scan grow like ``sqrt(2 |S| + 2 sqrt(K))``, 1.4e6 here.
+TENSION_MAX = 1e12
+
+
+def check_groups(K: ArrayLike, S: ArrayLike, K_t: ArrayLike) -> tuple[FloatArray, ...]:
+    """``K``, ``S`` and ``K_t`` as float arrays, checked finite, ``0 <= K, K_t <=``
+    :data:`GROUP_MAX` and ``|S| <=`` :data:`TENSION_MAX`.
+
+    Parameters
+    ----------
+    K, S, K_t : array_like
+        Foundation ratio, tension group and tangential foundation ratio [-].
+
+    Returns
+    -------
+    tuple of ndarray
+        ``K``, ``S``, ``K_t`` [-].
+
+    Raises
+    ------
+    ParameterError
+        Naming the group out of range.
+
+    Examples
+    --------
+    >>> [float(x) for x in check_groups(336.0, 12.0, 0.0)]
+    [336.0, 12.0, 0.0]
+    """
+    return (
+        check_range("K", K, 0.0, GROUP_MAX),
+        check_range("S", S, -TENSION_MAX, TENSION_MAX),
+        check_range("K_t", K_t, 0.0, GROUP_MAX),
+    )
+
+
 def critical_speed_parameter(
     K: ArrayLike, S: ArrayLike = 0.0, K_t: ArrayLike = 0.0, *, model: str = "report"
 ) -> tuple[FloatArray, FloatArray]:
@@ -116,9 +161,7 @@ def critical_speed_parameter(
     >>> round(float(value), 6), int(order)
     (33.0, 4)
     """
-    k = check_nonnegative("K", K)
-    s = np.asarray(S, dtype=float)
-    kt = check_nonnegative("K_t", K_t)
+    k, s, kt = check_groups(K, S, K_t)
     BandOperator(k, s)  # checks S and the shapes once
     k, s, kt = np.broadcast_arrays(k, s, kt)
     best = np.full(k.shape, np.inf)

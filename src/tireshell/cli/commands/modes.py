@@ -17,7 +17,7 @@ from ..dynamics_options import (
     BAND_ALIASES,
     add_dynamic_band_options,
     dynamic_band,
-    pressure_errors,
+    group_errors,
 )
 from ..options import Parser, count, number, speed
 from ..output import Output, Row, Text
@@ -93,7 +93,7 @@ def run(args: argparse.Namespace) -> Output:
     band = dynamic_band(args)
     inertia = "inextensible" if args.model == "rotating" else args.model
     n = np.arange(args.max_order + 1)
-    with pressure_errors(args):
+    with group_errors(args):
         f = natural_frequencies(n, model=inertia, **band)
     tau = 2 * np.pi * f * args.radius * np.sqrt(args.density / args.modulus)
     zeta = damping_ratio(

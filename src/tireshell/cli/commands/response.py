@@ -18,7 +18,7 @@ from ..dynamics_options import (
     BAND_ALIASES,
     add_dynamic_band_options,
     dynamic_band,
-    pressure_errors,
+    group_errors,
 )
 from ..options import Parser, angle, count, frequency
 from ..output import Output, Text
@@ -110,7 +110,7 @@ def run(args: argparse.Namespace) -> Output:
     band = dynamic_band(args)
     common = {**band, "width": args.width, "damping": args.damping, "model": args.model}
     common |= {"excitation": args.input, "angle": [0.0, args.angle]}
-    with pressure_errors(args):
+    with group_errors(args):
         response = _response(f, common, args)
         static = _static(common)
         natural = _natural(args, band, response.orders)

@@ -22,7 +22,7 @@ from ..contact_options import (
     tread_compliance_from,
     tread_errors,
 )
-from ..dynamics_options import add_dynamic_band_options, dynamic_band, pressure_errors
+from ..dynamics_options import add_dynamic_band_options, dynamic_band, group_errors
 from ..options import Parser, count, length, speed
 from ..output import Output, Row, Text
 from ..progress import progress_bar
@@ -100,14 +100,14 @@ def run(args: argparse.Namespace) -> Output:
     if args.speed is None:
         raise ParameterError("--speed", None, "given: the rolling speed V >= 0")
     band = dynamic_band(args)
-    with pressure_errors(args):
+    with group_errors(args):
         _, K, S, _ = band_groups(**{k: v for k, v in band.items() if k != "density"})
         wave = critical_speed(**band)
     _check_speed(args.speed, wave)
     surface = _surface(args)
     args.tread_compliance = tread_compliance_from(args)
     with (
-        pressure_errors(args),
+        group_errors(args),
         tread_errors(args, args.tread_compliance),
         solver_errors(),
         progress_bar("rolling") as update,
