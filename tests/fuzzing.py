@@ -110,6 +110,8 @@ GOOD: dict[str, tuple[str, ...]] = {
     "--speed": ("0", "20m/s", "80km/h", "30mph"),
     "--max-order": ("0", "4", "8", "20"),
     "--tread-compliance": ("0", "1e-6", "1e-5"),
+    "--f-min": ("1Hz", "10", "0.5Hz"),
+    "--f-max": ("300Hz", "1kHz", "2000"),
 }
 
 #: What kind of value each option takes.
@@ -135,11 +137,12 @@ KIND: dict[str, str] = {
     "--damping": "damping",
     "--speed": "speed",
     "--max-order": "integer",
+    **dict.fromkeys(("--f-min", "--f-max"), "frequency"),
     **dict.fromkeys(("--nodes", "--points"), "integer"),
-    **dict.fromkeys(("--surface", "--method", "--cleat-shape", "--model"), "choice"),
+    **dict.fromkeys(("--surface", "--method", "--cleat-shape", "--model", "--input"), "choice"),
     "--deflections": "list",
     **dict.fromkeys(("--data", "--profile"), "data"),
-    **dict.fromkeys(("--plot", "--patch-plot"), "figure"),
+    **dict.fromkeys(("--plot", "--patch-plot", "--shapes-plot", "--speed-plot"), "figure"),
 }
 
 #: Bad text for any quantity: expressions, Unicode, non-finite, typos, empty.
@@ -212,6 +215,7 @@ WRONG_UNITS = {
     "density": ("5in", "24psi", "5kg", "5kg/m**2"),
     "damping": ("5Pa", "5in", "5s", "5N*s"),
     "speed": ("5in", "5s", "5km", "5m/s**2"),
+    "frequency": ("5in", "5m/s", "5N"),
 }
 #: Units that are not units, or powers that are not small integers.
 UNKNOWN_UNITS = (
@@ -606,8 +610,8 @@ def _folder_family(rng: random.Random) -> _Draft:
 
 #: (builder, weight): the share of cases of each family.
 def _dynamics_family(rng: random.Random) -> _Draft:
-    """``modes`` and ``rolling``: the dimensional band."""
-    command = rng.choice(("modes", "rolling"))
+    """``modes``, ``rolling`` and ``response``: the dimensional band."""
+    command = rng.choice(("modes", "rolling", "response"))
     draft = _Draft(command)
     _put(rng, draft, "--radius", "--width", "--thickness", "--modulus", "--density")
     _put(rng, draft, rng.choice(("--K", "--foundation-modulus")))
@@ -618,6 +622,14 @@ def _dynamics_family(rng: random.Random) -> _Draft:
             draft.set("--surface", "drum")
             _put(rng, draft, "--drum-radius")
         _maybe(rng, draft, 0.2, "--nodes", "--tread-compliance")
+    elif command == "response":
+        _maybe(rng, draft, 0.5, "--f-min", "--f-max", "--points")
+        if rng.random() < 0.4:
+            draft.set("--input", rng.choice(("force", "displacement")))
+        if rng.random() < 0.4:
+            draft.set("--model", rng.choice(("report", "inextensible")))
+        if rng.random() < 0.05:
+            draft.set("--out", "response.csv")
     else:
         _maybe(rng, draft, 0.4, "--speed", "--max-order")
         if rng.random() < 0.4:
@@ -679,6 +691,8 @@ def _bad_output(rng: random.Random, draft: _Draft) -> str | None:
         option = rng.choice(("--out", "--out", "--plot", "--patch-plot"))
     elif draft.command in ("contact", "modes", "rolling"):
         option = "--plot"
+    elif draft.command == "response":
+        option = rng.choice(("--out", "--plot"))
     elif draft.command in ("figures", "reproduce"):
         option = "--out"
     else:

@@ -162,3 +162,19 @@ def test_nothing_is_written_when_the_command_fails(capsys, tmp_path: Path):
     argv = ["response", *BAND, "--f-min", "10", "--f-max", "5", "--out", str(target)]
     assert status(argv) == 2
     assert not target.exists()
+
+
+def test_a_frequency_range_beyond_the_modal_sum_is_refused_not_crashed(capsys):
+    # a band of astronomic density puts 300 Hz at an order beyond any modal sum: the count of
+    # orders must be refused before it is cast to an integer (it overflowed and crashed)
+    argv = [
+        "response", "--radius", "254mm", "--width", "0.15", "--thickness", "0.25in",
+        "--modulus", "2e8", "--density", "1.7976931348623157e308",
+        "--foundation-modulus", "165kPa", "--f-max=300Hz", "--model", "inextensible",
+    ]  # fmt: skip
+    try:
+        code = main(argv)
+    except SystemExit as exc:
+        code = int(exc.code or 0)
+    err = capsys.readouterr().err
+    assert code == 2 and "--f-max" in err and "internal error" not in err

@@ -374,7 +374,7 @@ def _line_load(
     terms up to its first admissible order, all positive), then frequencies are summed in
     blocks of at most :data:`_BLOCK` terms."""
     first = _first_order(omega, band)
-    start_n = int(np.max(first))
+    start_n = int(np.max(first))  # capped: a huge frequency must not wrap round in int64
     if start_n > MAX_ORDER:
         raise ParameterError("rtol", rtol, f"reachable with at most {MAX_ORDER} orders")
     lower = np.empty(omega.size)
@@ -382,10 +382,12 @@ def _line_load(
         n = np.arange(start_n + 1, dtype=float)
         terms = _terms(band, omega[part], f[part], n)
         lower[part] = np.sum(np.abs(terms) * (n[None, :] <= first[part, None]), axis=1)
-    needed = 2 + np.ceil((4.0 / (3.0 * np.pi * rtol * lower)) ** (1.0 / 3.0))
-    orders = np.maximum(first, needed).astype(np.int64)
-    if np.max(orders) > MAX_ORDER:
+    with np.errstate(divide="ignore", over="ignore"):
+        needed = 2 + np.ceil((4.0 / (3.0 * np.pi * rtol * lower)) ** (1.0 / 3.0))
+    wanted = np.maximum(first, needed)
+    if not np.all(wanted <= MAX_ORDER):  # NaN and inf included, before the cast to int64
         raise ParameterError("rtol", rtol, f"reachable with at most {MAX_ORDER} orders")
+    orders = wanted.astype(np.int64)
     out = np.empty((omega.size, theta.size), dtype=complex)
     worst = 0.0
     for part in _blocks(orders):
@@ -402,7 +404,9 @@ def _first_order(omega: FloatArray, band: _Band) -> NDArray[np.int64]:
     """Smallest ``N`` beyond which ``alpha^2 lambda_n >= 2 Omega^2`` and
     ``P_n >= (n^2-1)^2/2`` (the conditions of the tail bound), at least 8."""
     u = np.maximum(np.sqrt(8.0) * omega / np.sqrt(band.a2), max(-2.0 * band.S, 0.0))
-    return np.maximum(8, np.ceil(np.sqrt(1.0 + u)) + 1).astype(np.int64)
+    # capped above MAX_ORDER (which the caller refuses) so that the cast cannot overflow
+    first = np.minimum(np.ceil(np.sqrt(1.0 + u)) + 1, MAX_ORDER + 1.0)
+    return np.maximum(8, np.nan_to_num(first, nan=MAX_ORDER + 1.0)).astype(np.int64)
 
 
 def _blocks(orders: NDArray[np.int64]) -> list[slice]:
