@@ -268,6 +268,7 @@ def fit_K_and_tension(
     )
     for _ in range(_WEIGHT_ROUNDS):
         x = _weighted_fit(model, x, sigma)
+        _check_inside(x)
         jac, res = _full_jacobian(model, x, sigma)
         updated = _scatter(model, jac, res, sigma, known)
         # the rows of each kind scale as 1/sigma: the Jacobian of the new weights
@@ -400,6 +401,10 @@ def _residuals(model: _Model, x: FloatArray, sigma: FloatArray) -> FloatArray:
     )
 
 
+#: Least ``K`` the fit searches (the contact solvers' lower limit).
+_K_LOW = 1e-3
+
+
 def _weighted_fit(model: _Model, start: FloatArray, sigma: FloatArray) -> FloatArray:
     """``(log K, S)`` minimising the weighted residuals, from ``start``.
 
@@ -418,7 +423,7 @@ def _weighted_fit(model: _Model, start: FloatArray, sigma: FloatArray) -> FloatA
     sol = optimize.least_squares(
         residual,
         start,
-        bounds=([np.log(1e-3), -np.inf], [np.log(K_MAX), np.inf]),
+        bounds=([np.log(_K_LOW), -np.inf], [np.log(K_MAX), np.inf]),
         x_scale=np.array([1.0, max(1.0, float(np.sqrt(np.exp(start[0]))))]),
         diff_step=1e-7,
         xtol=1e-12,
@@ -426,6 +431,19 @@ def _weighted_fit(model: _Model, start: FloatArray, sigma: FloatArray) -> FloatA
         gtol=1e-12,
     )
     return np.asarray(sol.x, dtype=float)
+
+
+def _check_inside(x: FloatArray) -> None:
+    """Refuse a fit that ran to a bound of ``K``: no band of the model explains the data."""
+    K = float(np.exp(x[0]))
+    if not _K_LOW * (1.0 + 1e-6) < K < K_MAX * (1.0 - 1e-6):
+        raise ParameterError(
+            "footprints and loads",
+            f"fitted K = {K:.6g}",
+            f"explained by a band with K inside [{_K_LOW:g}, {K_MAX:g}]; the fit ran to the "
+            "bound, so no band of this model carries these loads with these patch lengths "
+            "(are they of the same tire, at the same inflation?)",
+        )
 
 
 def _full_jacobian(

@@ -278,6 +278,8 @@ def _run_joint(args: argparse.Namespace) -> Output:
             load_scatter=args.load_scatter,
         )
     except ParameterError as exc:
+        if exc.name == "footprints and loads":  # the two files together
+            raise exc.renamed("--data/--loads") from None
         named = at_line(exc, args.data, _COLUMNS, lines)
         raise at_line(named, args.loads, _LOAD_COLUMNS, load_lines) from None
     payload = {"method": "exact", "radius_m": args.radius, **fit.to_dict()}
