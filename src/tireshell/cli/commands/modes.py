@@ -155,12 +155,22 @@ def _finite(value: Any) -> float | None:
 
 
 def _plot(args: argparse.Namespace, n: Any, f: Any, spinning: Any) -> Path:
+    """Frequency against ``n`` for both models at rest (the one asked for first), and the
+    spinning band's road-frame waves when it spins."""
     from ...plots.base import save_figure
     from ...plots.modes import frequency_figure
 
-    lines = {args.model: f} if spinning is None else {
-        "not spinning": f, "forward (road frame)": spinning[0], "backward": spinning[1]
-    }  # fmt: skip
+    band = dynamic_band(args)
+    inertia = "inextensible" if args.model == "rotating" else args.model
+    lines = {f"{inertia} model": f}
+    for other in MODELS:
+        if other != inertia:  # the report model has no tangential foundation
+            kt = band["tangential_modulus"] if other == "inextensible" else 0.0
+            lines[f"{other} model"] = natural_frequencies(
+                n, model=other, **{**band, "tangential_modulus": kt}
+            )
+    if spinning is not None:
+        lines |= {"spinning: forward (road frame)": spinning[0], "spinning: backward": spinning[1]}
     return save_figure(frequency_figure(n, lines), args.plot, "--plot")
 
 
