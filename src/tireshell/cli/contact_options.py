@@ -12,6 +12,7 @@ from ..common.checks import check_positive
 from ..common.errors import ParameterError
 from ..contact.solution import ContactSolverError
 from .options import (
+    GroupSource,
     Parser,
     add_band_options,
     add_K,
@@ -27,19 +28,19 @@ from .options import (
 )
 
 __all__ = [
+    "INFLATION",
+    "TREAD",
     "CommandError",
     "add_contact_options",
     "add_inflation_options",
     "add_tread_options",
     "check_plot_targets",
-    "inflation_errors",
     "load_scale_from",
     "pressure_scale_from",
     "solver_errors",
     "solver_failed",
     "tension_group_from",
     "tread_compliance_from",
-    "tread_errors",
 ]
 
 
@@ -305,43 +306,6 @@ def tension_group_from(args: argparse.Namespace) -> float:
     return float(tension_group(args.radius, args.thickness, args.modulus, p_i))
 
 
-@contextmanager
-def inflation_errors(args: argparse.Namespace, S: float) -> Iterator[None]:
-    """Name the option that set ``S`` in the errors about it raised inside the block.
-
-    Parameters
-    ----------
-    args : argparse.Namespace
-        The parsed options (``pressure``, ``tension_group``).
-    S : float
-        The tension group from :func:`tension_group_from` [-].
-
-    Yields
-    ------
-    None
-        The block runs inside.
-
-    Raises
-    ------
-    ParameterError
-        An error about ``S`` (a band that buckles, a criterion without a unique root) as one
-        about ``--pressure`` (its value, and ``S`` in the range) or ``--tension-group``.
-    """
-    try:
-        yield
-    except ParameterError as exc:
-        if exc.name != "S":
-            raise
-        if args.pressure is None:
-            raise exc.renamed("--tension-group") from None
-        raise ParameterError(
-            "--pressure",
-            args.pressure,
-            f"such that S = 12 p_i a^3/(E h^3) (here {S:.6g}) is {exc.valid}",
-            exc.where,
-        ) from None
-
-
 def add_tread_options(p: Parser) -> None:
     """``--tread-stiffness k_tr`` or ``--tread-compliance c``: a tread layer (default none).
 
@@ -407,39 +371,11 @@ def tread_compliance_from(args: argparse.Namespace) -> float:
     return float(tread_compliance(args.radius, args.thickness, args.modulus, k_tr))
 
 
-@contextmanager
-def tread_errors(args: argparse.Namespace, c: float) -> Iterator[None]:
-    """Name the option that set ``c`` in the errors about it raised inside the block.
-
-    Parameters
-    ----------
-    args : argparse.Namespace
-        The parsed options (``tread_stiffness``, ``tread_compliance``).
-    c : float
-        The tread compliance group from :func:`tread_compliance_from` [-].
-
-    Yields
-    ------
-    None
-        The block runs inside.
-
-    Raises
-    ------
-    ParameterError
-        An error about ``tread_compliance`` (out of range, a method without the layer) as
-        one about ``--tread-stiffness`` (its value, and ``c`` in the range) or
-        ``--tread-compliance``.
-    """
-    try:
-        yield
-    except ParameterError as exc:
-        if exc.name != "tread_compliance":
-            raise
-        if args.tread_stiffness is None:
-            raise exc.renamed("--tread-compliance") from None
-        raise ParameterError(
-            "--tread-stiffness",
-            args.tread_stiffness,
-            f"such that c = E h^3/(12 a^4 k_tr) (here {c:.6g}) is {exc.valid}",
-            exc.where,
-        ) from None
+#: The inflated band's group and the options that set it (:func:`~.options.group_errors`).
+INFLATION: dict[str, GroupSource] = {
+    "S": ("--tension-group", "pressure", "S = 12 p_i a^3/(E h^3)"),
+}
+#: The tread layer's group and the options that set it (:func:`~.options.group_errors`).
+TREAD: dict[str, GroupSource] = {
+    "tread_compliance": ("--tread-compliance", "tread_stiffness", "c = E h^3/(12 a^4 k_tr)"),
+}

@@ -4,16 +4,24 @@ dimensional band."""
 from __future__ import annotations
 
 import argparse
-from collections.abc import Iterator
-from contextlib import contextmanager
 from typing import Any
 
 from ..common.errors import ParameterError
 from ..dynamics.modes import band_groups
 from ..dynamics.speed import check_groups
-from .options import Parser, add_K, add_radius, damping, density, length, pressure
+from .options import (
+    GroupSource,
+    Parser,
+    add_K,
+    add_radius,
+    damping,
+    density,
+    group_errors,
+    length,
+    pressure,
+)
 
-__all__ = ["BAND_ALIASES", "add_dynamic_band_options", "dynamic_band", "group_errors"]
+__all__ = ["BAND_ALIASES", "BAND_GROUPS", "add_dynamic_band_options", "dynamic_band"]
 
 #: Library parameter names of the band that are not an option's destination.
 BAND_ALIASES = {"tangential_modulus": "--tangential-foundation-modulus"}
@@ -92,54 +100,25 @@ def dynamic_band(args: argparse.Namespace) -> dict[str, Any]:
         "pressure": args.pressure,
         "tangential_modulus": tangential,
     }
-    with group_errors(args):  # the groups in range before any work (the wave scan needs it)
+    with group_errors(
+        args, BAND_GROUPS
+    ):  # the groups in range before any work (the wave scan needs it)
         _, K, S, K_t = band_groups(**{k: v for k, v in band.items() if k != "density"})
         check_groups(K, S, K_t)
     return band
 
 
-#: The options that set each dimensionless group of the band, and the group's formula.
-_GROUP_OPTIONS = {
-    "S": ("pressure", "S = 12 p_i a^3/(E h^3)"),
-    "K": ("foundation_modulus", "K = 12 (k/E) (a/h)^3"),
-    "K_t": ("tangential_foundation_modulus", "K_t = 12 (k_t/E) (a/h)^3"),
+#: The groups of the band and the options that set them (:func:`~.options.group_errors`).
+BAND_GROUPS: dict[str, GroupSource] = {
+    "S": ("--pressure", "pressure", "S = 12 p_i a^3/(E h^3)"),
+    "K": (
+        "--K",
+        "foundation_modulus",
+        "K = 12 (k/E) (a/h)^3 (with --thickness, --modulus, --radius)",
+    ),
+    "K_t": (
+        "--tangential-foundation-modulus",
+        "tangential_foundation_modulus",
+        "K_t = 12 (k_t/E) (a/h)^3 (with --thickness, --modulus, --radius)",
+    ),
 }
-
-
-@contextmanager
-def group_errors(args: argparse.Namespace) -> Iterator[None]:
-    """An error about a group ``S``, ``K`` or ``K_t`` is one about the option that set it.
-
-    ``S`` from ``--pressure``, ``K`` from ``--foundation-modulus`` (or ``--K`` itself),
-    ``K_t`` from ``--tangential-foundation-modulus``, each with the value of the group.
-
-    Parameters
-    ----------
-    args : argparse.Namespace
-        The parsed options.
-
-    Yields
-    ------
-    None
-        The block runs inside.
-
-    Raises
-    ------
-    ParameterError
-        An error about a group raised in the block, as one about its option.
-    """
-    try:
-        yield
-    except ParameterError as exc:
-        if exc.name not in _GROUP_OPTIONS:
-            raise
-        dest, formula = _GROUP_OPTIONS[exc.name]
-        value = getattr(args, dest, None)
-        if value is None:  # given directly (--K)
-            raise exc.renamed("--" + exc.name) from None
-        raise ParameterError(
-            "--" + dest.replace("_", "-"),
-            value,
-            f"such that {formula} (here {float(exc.value):.6g}; with --thickness, --modulus, "
-            f"--radius) is {exc.valid}",
-        ) from None

@@ -19,6 +19,7 @@ from ..io.profiles import read_profile
 
 __all__ = [
     "SURFACES",
+    "GroupSource",
     "Parser",
     "add_K",
     "add_band_options",
@@ -32,6 +33,7 @@ __all__ = [
     "force",
     "frequency",
     "given_options",
+    "group_errors",
     "in_user_units",
     "layer_stiffness",
     "length",
@@ -394,6 +396,51 @@ def add_surface_options(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument("--cleat-shape", choices=("rect", "round"), help="default rect")
     p.add_argument("--profile", help="CSV with columns 'x [unit]' and 'elevation [unit]'")
+
+
+#: How a dimensionless group the library names is set: the option that gives it directly, the
+#: destination of the option that sets it from dimensions, and the group's formula.
+GroupSource = tuple[str, str, str]
+
+
+@contextmanager
+def group_errors(args: argparse.Namespace, groups: Mapping[str, GroupSource]) -> Iterator[None]:
+    """Name the option that set a group in the errors about the group raised inside the block.
+
+    An error about a group of ``groups`` (``S``, ``K``, ``tread_compliance``, ...) is one about
+    the option that set it from dimensions (``--pressure``: its value, and the group's
+    formula, value and range), or about the option that gave it directly.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options.
+    groups : mapping of str to (str, str, str)
+        Library name -> (direct option, destination of the dimensional option, formula).
+
+    Yields
+    ------
+    None
+        The block runs inside.
+
+    Raises
+    ------
+    ParameterError
+        An error about a group raised in the block, named by its option.
+    """
+    try:
+        yield
+    except ParameterError as exc:
+        if exc.name not in groups:
+            raise
+        direct, dest, formula = groups[exc.name]
+        value = getattr(args, dest, None)
+        if value is None:
+            raise exc.renamed(direct) from None
+        here = f" (here {exc.value:.6g})" if isinstance(exc.value, int | float) else ""
+        raise ParameterError(
+            option_name(dest), value, f"such that {formula}{here} is {exc.valid}", exc.where
+        ) from None
 
 
 def option_name(dest: str) -> str:

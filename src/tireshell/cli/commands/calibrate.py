@@ -20,14 +20,14 @@ from ...contact.tension_fit import fit_K_and_tension
 from ...io.tables import read_table_lines
 from ...report.calibration import calibrate_K, fit_K
 from ..contact_options import (
+    INFLATION,
+    TREAD,
     add_inflation_options,
     add_tread_options,
-    inflation_errors,
     tension_group_from,
     tread_compliance_from,
-    tread_errors,
 )
-from ..options import Parser, add_radius, force, length
+from ..options import Parser, add_radius, force, group_errors, length
 from ..output import Output, Row, format_value
 
 __all__ = ["ALIASES", "HELP", "at_line", "configure", "run"]
@@ -193,7 +193,7 @@ def run(args: argparse.Namespace) -> Output:
         )
         fitter = fit_K_exact if exact else fit_K
         try:
-            with inflation_errors(args, tension), tread_errors(args, tread):
+            with group_errors(args, INFLATION), group_errors(args, TREAD):
                 fit = fitter(
                     args.radius, cols["deflection"], cols["patch_length"], S=tension, **layer
                 )
@@ -217,7 +217,7 @@ def run(args: argparse.Namespace) -> Output:
             "--deflection/--patch-length", None, "both given, or --data FILE.csv instead"
         )
     single = calibrate_K_exact if exact else calibrate_K
-    with inflation_errors(args, tension), tread_errors(args, tread):
+    with group_errors(args, INFLATION), group_errors(args, TREAD):
         K = float(single(args.radius, args.deflection, args.patch_length, S=tension, **layer))
     payload = {
         "method": args.method,

@@ -8,19 +8,19 @@ from ...common.checks import check_positive
 from ...contact.solve import solve_contact
 from ...plots.contact import describe_surface, solver_name
 from ..contact_options import (
+    INFLATION,
+    TREAD,
     add_contact_options,
     add_inflation_options,
     add_tread_options,
     check_plot_targets,
-    inflation_errors,
     load_scale_from,
     pressure_scale_from,
     solver_errors,
     tension_group_from,
     tread_compliance_from,
-    tread_errors,
 )
-from ..options import Parser, number, surface_from
+from ..options import Parser, group_errors, number, surface_from
 from ..output import Output, Row, Text
 from ..progress import progress_bar
 
@@ -85,8 +85,8 @@ def run(args: argparse.Namespace) -> Output:
     tension = tension_group_from(args)
     tread = tread_compliance_from(args)
     with (
-        inflation_errors(args, tension),
-        tread_errors(args, tread),
+        group_errors(args, INFLATION),
+        group_errors(args, TREAD),
         solver_errors(args.profile),
         progress_bar("contact") as update,
     ):

@@ -17,18 +17,18 @@ from ...io.files import check_target
 from ...io.tables import write_table
 from ...plots.contact import describe_surface
 from ..contact_options import (
+    INFLATION,
+    TREAD,
     add_contact_options,
     add_inflation_options,
     add_tread_options,
     check_plot_targets,
-    inflation_errors,
     load_scale_from,
     solver_errors,
     tension_group_from,
     tread_compliance_from,
-    tread_errors,
 )
-from ..options import Parser, count, length, surface_from
+from ..options import Parser, count, group_errors, length, surface_from
 from ..output import Output, format_value
 from ..progress import progress_bar
 
@@ -145,8 +145,8 @@ def run(args: argparse.Namespace) -> Output:
         )
     h = _deflections(args)
     with (
-        inflation_errors(args, tension),
-        tread_errors(args, tread),
+        group_errors(args, INFLATION),
+        group_errors(args, TREAD),
         solver_errors(args.profile),
         progress_bar("load-deflection") as update,
     ):

@@ -15,11 +15,11 @@ from ...dynamics.speed import StandingWave, critical_speed
 from ..contact_options import check_plot_targets
 from ..dynamics_options import (
     BAND_ALIASES,
+    BAND_GROUPS,
     add_dynamic_band_options,
     dynamic_band,
-    group_errors,
 )
-from ..options import Parser, count, number, speed
+from ..options import Parser, count, group_errors, number, speed
 from ..output import Output, Row, Text
 
 __all__ = ["ALIASES", "HELP", "configure", "run"]
@@ -93,7 +93,7 @@ def run(args: argparse.Namespace) -> Output:
     band = dynamic_band(args)
     inertia = "inextensible" if args.model == "rotating" else args.model
     n = np.arange(args.max_order + 1)
-    with group_errors(args):
+    with group_errors(args, BAND_GROUPS):
         f = natural_frequencies(n, model=inertia, **band)
     tau = 2 * np.pi * f * args.radius * np.sqrt(args.density / args.modulus)
     zeta = damping_ratio(

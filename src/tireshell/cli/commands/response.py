@@ -16,11 +16,11 @@ from ...io.tables import write_table
 from ..contact_options import check_plot_targets
 from ..dynamics_options import (
     BAND_ALIASES,
+    BAND_GROUPS,
     add_dynamic_band_options,
     dynamic_band,
-    group_errors,
 )
-from ..options import Parser, angle, count, frequency
+from ..options import Parser, angle, count, frequency, group_errors
 from ..output import Output, Text
 
 __all__ = ["ALIASES", "HELP", "MAX_POINTS", "configure", "run"]
@@ -110,7 +110,7 @@ def run(args: argparse.Namespace) -> Output:
     band = dynamic_band(args)
     common = {**band, "width": args.width, "damping": args.damping, "model": args.model}
     common |= {"excitation": args.input, "angle": [0.0, args.angle]}
-    with group_errors(args):
+    with group_errors(args, BAND_GROUPS):
         response = _response(f, common, args)
         static = _static(common)
         natural = _natural(args, band, response.orders)

@@ -16,14 +16,14 @@ from ...dynamics.modes import band_groups
 from ...dynamics.speed import StandingWave, critical_speed
 from ...dynamics.steady import SteadyRolling, solve_rolling
 from ..contact_options import (
+    TREAD,
     add_tread_options,
     check_plot_targets,
     solver_errors,
     tread_compliance_from,
-    tread_errors,
 )
-from ..dynamics_options import add_dynamic_band_options, dynamic_band, group_errors
-from ..options import Parser, count, length, speed
+from ..dynamics_options import BAND_GROUPS, add_dynamic_band_options, dynamic_band
+from ..options import Parser, count, group_errors, length, speed
 from ..output import Output, Row, Text
 from ..progress import progress_bar
 
@@ -100,15 +100,15 @@ def run(args: argparse.Namespace) -> Output:
     if args.speed is None:
         raise ParameterError("--speed", None, "given: the rolling speed V >= 0")
     band = dynamic_band(args)
-    with group_errors(args):
+    with group_errors(args, BAND_GROUPS):
         _, K, S, _ = band_groups(**{k: v for k, v in band.items() if k != "density"})
         wave = critical_speed(**band)
     _check_speed(args.speed, wave)
     surface = _surface(args)
     args.tread_compliance = tread_compliance_from(args)
     with (
-        group_errors(args),
-        tread_errors(args, args.tread_compliance),
+        group_errors(args, BAND_GROUPS),
+        group_errors(args, TREAD),
         solver_errors(),
         progress_bar("rolling") as update,
     ):
