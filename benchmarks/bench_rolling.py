@@ -43,18 +43,23 @@ def lemke_forces(g: np.ndarray, op: BandOperator) -> np.ndarray:
     return force
 
 
-def timed(function, *args, repeat: int = 3):
+def timed(function, *args, repeat: int = 3, **kwargs):
     best, result = np.inf, None
     for _ in range(repeat):
         start = time.perf_counter()
-        result = function(*args)
+        result = function(*args, **kwargs)
         best = min(best, time.perf_counter() - start)
     return best, result
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--lemke-up-to", type=int, default=8192)
+    parser.add_argument(
+        "--lemke-up-to",
+        type=int,
+        default=8192,
+        help="largest grid Lemke is run on (2 sizes at least are needed to extrapolate beyond)",
+    )
     args = parser.parse_args()
     op = BandOperator(K, 0.0, M, D)
     problem = contact_problem(A, H, K, M=M, D=D)
@@ -65,7 +70,7 @@ def main() -> None:
     for nodes in (4096, 8192, 16384, 32768, 65536):
         g = problem.gap(grid(nodes))
         fast_time, fast = timed(solve_lcp, g, op)
-        full_time, _ = timed(lambda: solve_rolling(A, H, K, M=M, D=D, nodes=nodes), repeat=1)
+        full_time, _ = timed(solve_rolling, A, H, K, repeat=1, M=M, D=D, nodes=nodes)
         if nodes <= args.lemke_up_to:
             slow_time, slow = timed(lemke_forces, g, op, repeat=1)
             measured.append((nodes, slow_time))
@@ -74,7 +79,7 @@ def main() -> None:
                 f"{nodes:7d} {fast_time:14.4f} {slow_time:12.3f} "
                 f"{slow_time / fast_time:8.0f} {agreement:10.1e}"
             )
-        else:
+        elif len(measured) >= 2:
             (n0, t0), (n1, t1) = measured[-2], measured[-1]
             slope = np.log(t1 / t0) / np.log(n1 / n0)
             estimate = t1 * (nodes / n1) ** slope
@@ -82,6 +87,8 @@ def main() -> None:
                 f"{nodes:7d} {fast_time:14.4f} {estimate:11.0f}* {estimate / fast_time:8.0f}"
                 f" {'-':>10}"
             )
+        else:
+            print(f"{nodes:7d} {fast_time:14.4f} {'(not run)':>12}")
         print(f"{'':7} (whole solve_rolling with zones and powers: {full_time:.4f} s)")
     if len(measured) >= 2:
         print(f"* Lemke extrapolated with the measured slope {slope:.2f} (log time / log nodes)")
