@@ -84,7 +84,8 @@ def format_value(key: str, value: Any) -> str:
     ----------
     key : str
         Payload key; its suffix names the SI unit of ``value`` (``_m``, ``_Pa``, ``_N_per_m``,
-        ``_N``, ``_m_s``, ``_W``, ``_rad``, ``_seconds``), no suffix for a dimensionless
+        ``_N``, ``_N_m`` (a stiffness), ``_m_s``, ``_W``, ``_rad``, ``_seconds``), no suffix for
+        a dimensionless
         number.
     value : object
         The value in SI units; anything but a real number is shown with ``str``.
@@ -106,12 +107,12 @@ def format_value(key: str, value: Any) -> str:
     if isinstance(value, bool) or not isinstance(value, int | float):
         return str(value)
     number = float(value)
+    if key.endswith(("_N_m", "_N_per_m")):  # a stiffness (before "_m", a length)
+        return f"{number:.6g} N/m ({from_si(number, 'lbf/in'):.5g} lbf/in)"
     if key.endswith("_m"):
         return f"{from_si(number, 'in'):.4f} in ({from_si(number, 'mm'):.2f} mm)"
     if key.endswith("_Pa"):
         return f"{number:.6g} Pa ({from_si(number, 'psi'):.4g} psi)"
-    if key.endswith("_N_per_m"):
-        return f"{number:.6g} N/m ({from_si(number, 'lbf/in'):.5g} lbf/in)"
     if key.endswith("_N"):
         return f"{number:.6g} N ({from_si(number, 'lbf'):.5g} lbf)"
     if key.endswith("_m_s"):

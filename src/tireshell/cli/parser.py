@@ -9,6 +9,7 @@ from .commands import (
     calibrate_load,
     contact,
     figures,
+    fit,
     load_deflection,
     modes,
     patch,
@@ -32,6 +33,7 @@ COMMANDS: dict[str, ModuleType] = {
     "modes": modes,
     "rolling": rolling,
     "response": response,
+    "fit": fit,
     "figures": figures,
     "reproduce": reproduce,
 }

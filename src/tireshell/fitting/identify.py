@@ -181,11 +181,11 @@ def _series(
         raise ParameterError(name, f"{len(data)} columns", "(x, y) or (x, y, pressure)")
     x = np.atleast_1d(check_nonnegative(name, data[0])).astype(float)
     y = np.atleast_1d((check_positive if positive_y else check_nonnegative)(name, data[1]))
-    p = (
-        np.full(x.shape, np.nan)
-        if len(data) == 2 or data[2] is None
-        else np.atleast_1d(check_nonnegative(name, data[2]))
-    )
+    p = np.full(x.shape, np.nan)
+    if len(data) == 3 and data[2] is not None:
+        p = np.atleast_1d(np.asarray(data[2], dtype=float))
+        given = ~np.isnan(p)  # NaN: a row at the tire's one pressure
+        check_nonnegative(f"{name} pressure", p[given])
     if not x.shape == y.shape == p.shape or x.ndim != 1:
         raise ParameterError(name, f"columns of shapes {x.shape}, {y.shape}, {p.shape}", "equal")
     if radius is not None and np.any((x <= 0.0) | (x > 0.5 * radius)):

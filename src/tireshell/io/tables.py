@@ -30,6 +30,7 @@ __all__ = [
     "read_table",
     "read_table_lines",
     "read_text_file",
+    "table_columns",
     "write_table",
 ]
 
@@ -163,6 +164,39 @@ def read_table_lines(
         factor = si_factor(unit, kind, f"{name}: unit of column '{col}'")
         out[col] = factor * _column(rows, lines, index, col, name)
     return out, lines
+
+
+def table_columns(path: str | os.PathLike[str]) -> list[str]:
+    """The column names of a CSV file's header (units apart), for choosing how to read it.
+
+    Parameters
+    ----------
+    path : path-like
+        The CSV file.
+
+    Returns
+    -------
+    list of str
+        The names, in order.
+
+    Raises
+    ------
+    ParameterError
+        As :func:`read_table` for a file that is not a readable table.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> p = pathlib.Path(tempfile.mkdtemp()) / "a.csv"
+    >>> _ = p.write_text("deflection [in],load [lbf]" + chr(10) + "1,2")
+    >>> table_columns(p)
+    ['deflection', 'load']
+    """
+    name = str(path)
+    for row in csv.reader(io.StringIO(read_text_file(path))):
+        if any(c.strip() for c in row):
+            return [parse_header(cell, name)[0] for cell in row]
+    raise ParameterError(name, "no header", "a header row and at least one data row")
 
 
 #: Largest data file read [bytes]: 64 MiB, some two million rows of two columns.
