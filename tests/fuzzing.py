@@ -640,6 +640,18 @@ def _dynamics_family(rng: random.Random) -> _Draft:
     return draft
 
 
+def _fit_family(rng: random.Random) -> _Draft:
+    """``fit``: a band identified from a load curve or footprints."""
+    draft = _Draft("fit")
+    _put(rng, draft, "--radius")
+    draft.data_file("--data", "valid", rng.choice(("loads", "footprints")))
+    if rng.random() < 0.4:
+        draft.set("--model", rng.choice(("report", "inflated", "tread")))
+    _maybe(rng, draft, 0.3, "--width")
+    _json(rng, draft)
+    return draft
+
+
 FAMILIES: tuple[tuple[Callable[[random.Random], _Draft], float], ...] = (
     (_report_family, 0.28),
     (_calibrate_load_family, 0.1),
@@ -647,6 +659,7 @@ FAMILIES: tuple[tuple[Callable[[random.Random], _Draft], float], ...] = (
     (_load_deflection_family, 0.28),
     (_folder_family, 0.01),
     (_dynamics_family, 0.15),
+    (_fit_family, 0.05),
 )
 
 # Mutations: each makes a valid draft hostile in one way and returns what it did.
@@ -704,7 +717,9 @@ def _bad_data(rng: random.Random, draft: _Draft) -> str | None:
     option = "--data" if draft.has("--data") else "--profile" if draft.has("--profile") else None
     if option is None:
         return None
-    table = {"calibrate": "footprints", "calibrate-load": "loads"}.get(draft.command, "profile")
+    table = {"calibrate": "footprints", "calibrate-load": "loads", "fit": "loads"}.get(
+        draft.command, "profile"
+    )
     if rng.random() < 0.25:
         path = rng.choice(SPECIAL_INPUTS)
         draft.fixtures.pop(draft.get(option), None)
