@@ -492,6 +492,14 @@ def fit_band(
     sigma = {k: known.get(k, _initial_scatter(getattr(data, k)[1])) for k in _KINDS}
     model_of = _Model(data, layout)
     x = _start(data, layout)
+    if model == "tread":  # from the bare inflated band's fit: the layer is a small change
+        bare = fit_band(data, "inflated", inertia=inertia, scatter=scatter)
+        x = np.array(
+            [
+                np.log(bare.values[n]) if log and n in bare.values else bare.values.get(n, v)
+                for n, v, log in zip(layout.names, x, layout.logs, strict=True)
+            ]
+        )
     for round_ in range(_SCATTER_ROUNDS):
         weights = np.repeat([1.0 / sigma[k] for k in _KINDS], counts)
         x = _least_squares(model_of, x, measured, weights)
