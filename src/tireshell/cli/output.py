@@ -84,8 +84,8 @@ def format_value(key: str, value: Any) -> str:
     ----------
     key : str
         Payload key; its suffix names the SI unit of ``value`` (``_m``, ``_Pa``, ``_N_per_m``,
-        ``_N``, ``_m_s``, ``_W``, ``_rad``, ``_seconds``), no suffix for a dimensionless
-        number.
+        ``_N``, ``_m_s``, ``_W``, ``_rad``, ``_seconds``, ``_kg``, and ``_km_h`` for a speed
+        in km/h), no suffix for a dimensionless number.
     value : object
         The value in SI units; anything but a real number is shown with ``str``.
 
@@ -94,7 +94,8 @@ def format_value(key: str, value: Any) -> str:
     str
         The value as text: lengths in inches and millimetres, pressures in pascals and psi,
         forces in newtons and pounds-force, speeds in m/s, km/h and mph, powers in watts and
-        horsepower, times in milliseconds.
+        horsepower, times in milliseconds, masses in kilograms and pounds, speed ratings in
+        km/h and mph.
 
     Examples
     --------
@@ -123,6 +124,10 @@ def format_value(key: str, value: Any) -> str:
         return f"{number:.6f} rad"
     if key.endswith("_seconds"):
         return f"{number * 1000.0:.2f} ms"
+    if key.endswith("_kg"):
+        return f"{number:.6g} kg ({from_si(number, 'lb'):.5g} lb)"
+    if key.endswith("_km_h"):  # a speed rating, given in km/h by its standard
+        return f"{number:.5g} km/h ({from_si(number / 3.6, 'mph'):.4g} mph)"
     return f"{number:.6g}"
 
 

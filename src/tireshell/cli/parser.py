@@ -15,6 +15,7 @@ from .commands import (
     reproduce,
     response,
     rolling,
+    size,
     stress,
 )
 from .options import Parser
@@ -34,6 +35,7 @@ COMMANDS: dict[str, ModuleType] = {
     "response": response,
     "figures": figures,
     "reproduce": reproduce,
+    "size": size,
 }
 
 

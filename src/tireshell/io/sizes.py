@@ -125,7 +125,7 @@ SPEED_SYMBOL_KM_H: dict[str, float] = {
 BIAS_ASPECT_RANGE = (0.82, 1.00)
 #: Aspect ratio taken for a numeric (inch) size, which states none: the middle of
 #: :data:`BIAS_ASPECT_RANGE`.
-BIAS_ASPECT_RATIO = 0.5 * (BIAS_ASPECT_RANGE[0] + BIAS_ASPECT_RANGE[1])
+BIAS_ASPECT_RATIO = 0.91
 #: Aspect ratio of a metric size that states none (``195R15C``): the 82 series [4].
 SERIES_LESS_ASPECT_RATIO = 0.82
 #: Type VII (two-part) aircraft sizes -> rim diameter [in] [5].
