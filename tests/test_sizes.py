@@ -125,7 +125,7 @@ def test_load_index_table_follows_its_decade_rule() -> None:
     ("text", "symbol", "km_h"),
     [("205/55R16 91V", "V", 240), ("195/65R15 91H", "H", 210), ("LT245/75R16 120/116S", "S", 180),
      ("31x10.50R15 109Q", "Q", 160), ("235/45ZR18 94W", "W", 270), ("235/45ZR18 (94Y)", "(Y)", 300),
-     ("235/45ZR18", "Z", 240)],
+     ("235/45ZR18", "Z", 240), ("205/60VR15", "VR", 210), ("165SR13", "S", 180)],
 )  # fmt: skip
 def test_speed_symbols(text, symbol, km_h) -> None:
     size = parse_size(text)

@@ -141,19 +141,14 @@ TYPE_VII_RIMS_IN: dict[str, float] = {
 TYPE_VII_ASPECT_RATIO = 0.85
 
 #: Construction codes -> construction; ``SR``, ``HR``, ``VR`` are the old radials that carried
-#: their speed category (S, H, and V: above 210 km/h) in the size.
+#: their speed category (S, H, and VR: above 210 km/h) in the size.
 _CONSTRUCTIONS = {
     "ZR": "radial", "VR": "radial", "HR": "radial", "SR": "radial", "R": "radial",
     "D": "bias", "B": "belted bias", "-": "bias",
 }  # fmt: skip
-_SIZE_SPEEDS = {"ZR": "Z", "VR": "Z", "HR": "H", "SR": "S"}
-_SERVICE_TYPES = {
-    "P": "passenger",
-    "LT": "light truck",
-    "T": "temporary spare",
-    "ST": "special trailer",
-    "H": "aircraft, higher deflection",
-}
+_SIZE_SPEEDS = {"ZR": "Z", "VR": "VR", "HR": "H", "SR": "S"}
+#: Speed categories with no upper limit in the standard -> their lower bound [km/h] [3].
+_OPEN_SPEEDS = {"Z": 240.0, "(Y)": 300.0, "VR": 210.0}
 _MARKINGS = {"XL", "RF", "SL", "LT", "C", "TL", "TT", "M+S", "MS", "REINFORCED", "RFT"}
 _MAX_TEXT = 64
 _NUMBER = re.compile(r"[0-9]{1,4}(?:\.[0-9]{1,3})?")
@@ -309,7 +304,9 @@ invalid: must be a number of percent from 10 to 150
     if not isinstance(text, str):
         raise ParameterError("size", text, _FORMS)
     if len(text) > _MAX_TEXT or not text.isascii() or not text.isprintable():
-        raise ParameterError("size", text, f"{_FORMS}: ASCII, at most {_MAX_TEXT} characters")
+        raise ParameterError(
+            "size", text, f"{_FORMS}: printable ASCII, at most {_MAX_TEXT} characters"
+        )
     core, rest = _split(text)
     fields = _read_core(text, core)
     service = _read_service(text, rest, fields.pop("size_speed", None))
@@ -322,7 +319,7 @@ def _split(text: str) -> tuple[str, str]:
     """The size itself and the service description after it, with the spaces inside the size
     (``205/55 R16``, ``31 x 10.50 R 15``, ``LT 245/75R16``) closed up."""
     s = " ".join(text.split())
-    s = re.sub(r"(?<=[0-9.])\s*[xX×]\s*(?=[0-9.])", "x", s)
+    s = re.sub(r"(?<=[0-9.])\s*[xX]\s*(?=[0-9.])", "x", s)
     s = re.sub(r"(?<=[0-9])\s*/\s*(?=[0-9])", "/", s, count=1)
     s = re.sub(r"(?i)(?<=[0-9.])\s+(?=(?:ZR|[SHV]R|R|D|B|-)\s*[0-9])", "", s, count=1)
     s = re.sub(r"(?i)(ZR|[SHV]R|R|D|B|-)\s+(?=[0-9])", r"\1", s, count=1)
@@ -588,17 +585,17 @@ def _load(text: str, single: str, dual: str | None) -> dict[str, Any]:
 
 
 def _speed(symbol: str | None, notes: list[str]) -> dict[str, Any]:
-    """Speed symbol and its speed [km/h] [3]; ``Z`` and ``(Y)`` are lower bounds."""
+    """Speed symbol and its speed [km/h] [3]; ``Z``, ``VR`` and ``(Y)`` are lower bounds."""
     if symbol is None:
         return {}
-    if symbol == "Z":
+    km_h = SPEED_SYMBOL_KM_H.get(symbol, _OPEN_SPEEDS.get(symbol))
+    assert km_h is not None  # the symbols read are those of the tables
+    if symbol in _OPEN_SPEEDS:
         notes.append(
-            "speed category Z (ZR or VR in the size, no speed symbol): above 240 "
-            "km/h, the limit is the maker's; 240 km/h is a lower bound"
+            f"speed category {symbol}: above {km_h:g} km/h, the limit is the maker's; "
+            f"{km_h:g} km/h is a lower bound"
         )
-    if symbol == "(Y)":
-        notes.append("speed symbol (Y): above 300 km/h; 300 km/h is a lower bound")
-    return {"speed_symbol": symbol, "max_speed_km_h": float(SPEED_SYMBOL_KM_H[symbol])}
+    return {"speed_symbol": symbol, "max_speed_km_h": float(km_h)}
 
 
 def _is_marking(token: str) -> bool:
