@@ -16,6 +16,7 @@ from .commands import (
     reproduce,
     response,
     rolling,
+    size,
     stress,
 )
 from .options import Parser
@@ -36,6 +37,7 @@ COMMANDS: dict[str, ModuleType] = {
     "fit": fit,
     "figures": figures,
     "reproduce": reproduce,
+    "size": size,
 }
 
 
