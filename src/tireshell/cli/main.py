@@ -20,6 +20,7 @@ from .contact_options import CommandError
 from .options import as_option, in_user_units
 from .output import render
 from .parser import COMMANDS, build_parser
+from .tire_options import apply_tire_file, resolve_derived
 
 __all__ = ["EXIT_INTERNAL", "EXIT_INTERRUPTED", "EXIT_OK", "EXIT_REFUSED", "main"]
 
@@ -72,19 +73,26 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser, subparsers = build_parser()
     if not tokens:
         return _print(parser.format_help())
+    try:  # a --tire file's values become the defaults of the command's options
+        supplied = apply_tire_file(tokens, subparsers)
+    except ParameterError as exc:
+        return _fail(f"tireshell {tokens[0]}: error: {exc}")
     args, extra = parser.parse_known_args(tokens)
     if extra:  # named by the command's parser, as its other usage errors are
         subparsers[args.command].error(f"unrecognized arguments: {' '.join(extra)}")
     module = COMMANDS[args.command]
     prefix = f"tireshell {args.command}: error:"
+    options = subparsers[args.command].options
+    from_file: dict[str, tuple[str, str]] = {}
     try:
+        resolve_derived(args, supplied, options, from_file)
         with warnings.catch_warnings(), all_or_nothing():
             # overflow in extreme inputs shows as a non-finite result, which render() refuses
             warnings.simplefilter("ignore", RuntimeWarning)
             text = render(module.run(args), args.json)
     except ParameterError as exc:
-        named = as_option(exc, subparsers[args.command].options, getattr(module, "ALIASES", {}))
-        return _fail(f"{prefix} {in_user_units(named, args, tokens)}")
+        named = as_option(exc, options, getattr(module, "ALIASES", {}))
+        return _fail(f"{prefix} {in_user_units(named, args, tokens, from_file)}")
     except CommandError as exc:
         return _fail(f"{prefix} {exc}")
     except MemoryError:

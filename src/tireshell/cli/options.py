@@ -661,7 +661,10 @@ def given_options(tokens: Sequence[str]) -> dict[str, str | None]:
 
 
 def in_user_units(
-    exc: ParameterError, args: argparse.Namespace, tokens: Sequence[str]
+    exc: ParameterError,
+    args: argparse.Namespace,
+    tokens: Sequence[str],
+    from_file: Mapping[str, tuple[str, str]] | None = None,
 ) -> ParameterError:
     """The error as the user should read it: the option, the text typed and its SI value.
 
@@ -678,13 +681,27 @@ def in_user_units(
         The parsed options.
     tokens : sequence of str
         The command line, for the text the user typed.
+    from_file : mapping of str to (str, str), optional
+        Options whose value came from a file (``--tire``) -> (the text there, where it came
+        from: ``"from tire.toml [band] radius"``); an error about one names its source.
 
     Returns
     -------
     ParameterError
         The error to print.
     """
-    given = given_options(tokens)
+    from_file = from_file or {}
+    typed = given_options(tokens)
+    named = _in_user_units(exc, args, {**{o: t for o, (t, _) in from_file.items()}, **typed})
+    if named.name in from_file and named.name not in typed:
+        return named.renamed(f"{named.name} ({from_file[named.name][1]})")
+    return named
+
+
+def _in_user_units(
+    exc: ParameterError, args: argparse.Namespace, given: Mapping[str, str | None]
+) -> ParameterError:
+    """:func:`in_user_units` with the text given for each option (typed, or from a file)."""
     if exc.name in ("data file", "output"):
         for option, given_text in given.items():
             if given_text is not None and given_text == str(exc.value):

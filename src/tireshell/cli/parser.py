@@ -18,6 +18,7 @@ from .commands import (
     stress,
 )
 from .options import Parser
+from .tire_options import add_tire_option
 
 __all__ = ["COMMANDS", "build_parser"]
 
@@ -61,5 +62,6 @@ def build_parser() -> tuple[Parser, dict[str, Parser]]:
         p = sub.add_parser(name, help=module.HELP, description=module.HELP)
         p.add_argument("--json", action="store_true", help="print one JSON object (SI units)")
         module.configure(p)
+        add_tire_option(p)
         subparsers[name] = p
     return parser, subparsers
