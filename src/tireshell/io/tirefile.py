@@ -211,7 +211,7 @@ def _dumps(tire: Tire) -> str:
     """The text of the tire file of ``tire``."""
     import tomli_w
 
-    document: dict[str, Any] = {k: getattr(tire, k) for k in _TEXTS if getattr(tire, k)}
+    document: dict[str, Any] = {k: getattr(tire, k) for k in _TEXTS if getattr(tire, k) is not None}
     for field_name, (table, key, _, _) in LAYOUT.items():
         value = getattr(tire, field_name)
         if value is None or (field_name in _ZERO_DEFAULTS and value == 0.0):
