@@ -215,6 +215,9 @@ def test_units_in_the_file_are_honoured(tmp_path):
         ("band = 3\n", r"band = 3 is invalid: must be a table \[band\]"),
         ("name = 3\n", r"name = 3 is invalid: must be a quoted text"),
         ("[groups]\nK = -336\n", r"\[groups\] K = -336.0 is invalid: must be > 0"),
+        ("[groups]\nK = 1" + "0" * 400, r"\[groups\] K = 'an integer of 401 digits'"),
+        ("[groups]\nK = 1" + "0" * 5000, r" = 'a value' is invalid: must be TOML that Python"),
+        ("[band]\nradius = nan\n", r"\[band\] radius = nan is invalid: must be a finite"),
         (
             'name = "a"\n\n[band]\nradius 0.3\n',
             r"\(line 4\) = 'radius 0.3' is invalid: must be TOML",

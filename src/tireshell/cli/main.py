@@ -77,6 +77,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         supplied = apply_tire_file(tokens, subparsers)
     except ParameterError as exc:
         return _fail(f"tireshell {tokens[0]}: error: {exc}")
+    except Exception as exc:  # a bug
+        return _internal(tokens[0], exc)
     args, extra = parser.parse_known_args(tokens)
     if extra:  # named by the command's parser, as its other usage errors are
         subparsers[args.command].error(f"unrecognized arguments: {' '.join(extra)}")
@@ -100,17 +102,22 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print(f"\ntireshell {args.command}: interrupted; nothing was written", file=sys.stderr)
         return EXIT_INTERRUPTED
-    except Exception as exc:  # a bug: one line, not a traceback, unless asked for
-        if os.environ.get("TIRESHELL_TRACEBACK"):
-            raise
-        print(
-            f"tireshell {args.command}: internal error ({type(exc).__name__}: {exc}); nothing "
-            "was written. Please report it with the command line (TIRESHELL_TRACEBACK=1 shows "
-            "the traceback)",
-            file=sys.stderr,
-        )
-        return EXIT_INTERNAL
+    except Exception as exc:
+        return _internal(args.command, exc)
     return _print(text)
+
+
+def _internal(command: str, exc: Exception) -> int:
+    """A bug: one line, not a traceback, unless asked for."""
+    if os.environ.get("TIRESHELL_TRACEBACK"):
+        raise exc
+    print(
+        f"tireshell {command}: internal error ({type(exc).__name__}: {exc}); nothing "
+        "was written. Please report it with the command line (TIRESHELL_TRACEBACK=1 shows "
+        "the traceback)",
+        file=sys.stderr,
+    )
+    return EXIT_INTERNAL
 
 
 def _fail(message: str) -> int:

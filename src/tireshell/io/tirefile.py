@@ -114,6 +114,8 @@ def load_tire_file(path: str | os.PathLike[str]) -> TireFile:
         document = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise _syntax_error(name, text, exc) from None
+    except ValueError as exc:  # an integer too long for Python to read (over 4300 digits)
+        raise ParameterError(name, "a value", f"TOML that Python can read ({exc})") from None
     values: dict[str, Any] = {}
     entries: dict[str, tuple[str, str]] = {}
     _check_keys(name, "", document, {*_TEXTS, "inflation_pressure", *_TABLES})
@@ -268,6 +270,8 @@ def _quantity(raw: Any, kind: str, name: str) -> float:
             raw,
             f'a number in SI units or a quantity text such as "{KINDS[kind][1].split(",")[0]}"',
         )
+    if isinstance(raw, int) and abs(raw) > 2**1000:  # no float holds it
+        raise ParameterError(name, f"an integer of {len(str(abs(raw)))} digits", "a finite float")
     return to_si(raw, kind, name)
 
 
