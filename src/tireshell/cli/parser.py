@@ -16,6 +16,7 @@ from .commands import (
     response,
     rolling,
     stress,
+    tir,
 )
 from .options import Parser
 
@@ -34,6 +35,7 @@ COMMANDS: dict[str, ModuleType] = {
     "response": response,
     "figures": figures,
     "reproduce": reproduce,
+    "tir": tir,
 }
 
 
