@@ -18,6 +18,7 @@ from .commands import (
     rolling,
     size,
     stress,
+    tir,
 )
 from .options import Parser
 from .tire_options import add_tire_option
@@ -39,6 +40,7 @@ COMMANDS: dict[str, ModuleType] = {
     "figures": figures,
     "reproduce": reproduce,
     "size": size,
+    "tir": tir,
 }
 
 
