@@ -102,8 +102,11 @@ def test_what_the_data_cannot_identify_is_said():
     small = np.array([0.001, 0.002, 0.003, 0.004])
     sols = [solve_contact(A, h, 5000.0) for h in small]
     data = Measurements.of(A, loads=(small, [300.0 * s.load_parameter for s in sols]))
-    with pytest.raises(ParameterError, match="separate"):
-        fit_band(data, "report")
+    fit = fit_band(data, "report")
+    assert any("K is not identified" in w for w in fit.warnings)
+    assert any("load_scale is not identified" in w for w in fit.warnings)
+    assert not np.isfinite(fit.stderr["K"])
+    assert fit.to_dict()["K_stderr"] is None  # JSON: null
 
 
 def test_the_band_at_a_load():

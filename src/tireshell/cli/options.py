@@ -327,16 +327,21 @@ def count(name: str) -> Callable[[str], int]:
 _COUNT = re.compile(r"[+-]?[0-9]{1,9}", re.ASCII)
 
 
-def add_radius(p: argparse.ArgumentParser) -> None:
-    """``--radius``, required by every command that has a band.
+def add_radius(p: argparse.ArgumentParser, required: bool = True) -> None:
+    """``--radius``, required by every command that has a band (unless it has another source).
 
     Parameters
     ----------
     p : argparse.ArgumentParser
         The command's parser.
+    required : bool
+        Whether the option must be given (``fit --tir`` takes the file's).
     """
     p.add_argument(
-        "--radius", required=True, type=length("--radius"), help="running-band radius a (unloaded)"
+        "--radius",
+        required=required,
+        type=length("--radius"),
+        help="running-band radius a (unloaded)",
     )
 
 

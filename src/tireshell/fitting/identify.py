@@ -36,7 +36,9 @@ iterated; given scatters are kept), and the parameters are found by trust-region
 squares on log-transformed positive parameters.  Standard errors and correlations are those
 of the linearised model, ``(J^T J)^-1`` of the weighted Jacobian.  A parameter whose standard
 error exceeds its value (or, for ``log`` parameters, a factor ``e``) is reported as not
-identified by the data, with a warning; a Jacobian singular to rounding is refused.
+identified by the data, with a warning; so is a parameter on which a direction of the
+Jacobian singular to rounding bears (it trades against another without changing the fit):
+its standard error is infinite (``null`` in JSON).
 
 References
 ----------
@@ -66,6 +68,8 @@ __all__ = ["FIT_MODELS", "BandFit", "Groups", "Measurements", "band_at_load", "f
 FloatArray = NDArray[np.float64]
 
 FIT_MODELS = ("report", "inflated", "tread")
+#: Finest scatter a kind of data is weighted by, relative to the rms of its values.
+_RESOLUTION = 1e-6
 #: Rounds of re-estimating the scatter of each kind of data.
 _SCATTER_ROUNDS = 4
 #: Kinds of data, in the order of the residual vector.
@@ -425,8 +429,10 @@ class BandFit:
         out: dict[str, object] = {"model": self.model}
         for name in self.names:
             out[name] = self.values[name]
-            out[f"{name}_stderr"] = self.stderr[name]
-        out["correlation"] = {"names": list(self.names), "matrix": self.correlation.tolist()}
+            error = self.stderr[name]
+            out[f"{name}_stderr"] = error if np.isfinite(error) else None  # not identified
+        matrix = [[v if np.isfinite(v) else None for v in row] for row in self.correlation.tolist()]
+        out["correlation"] = {"names": list(self.names), "matrix": matrix}
         out["rms_residuals"] = dict(self.rms_residuals)
         out["scatter"] = dict(self.scatter)
         out["warnings"] = list(self.warnings)
@@ -466,8 +472,9 @@ def fit_band(
     Raises
     ------
     ParameterError
-        For fewer data than parameters plus one, a kind of data the model cannot use, or a
-        Jacobian singular to rounding (parameters the data cannot separate).
+        For fewer data than parameters plus one, or a kind of data the model cannot use.
+        Parameters the data cannot separate are returned with an infinite standard error
+        and a warning.
 
     Examples
     --------
@@ -490,6 +497,7 @@ def fit_band(
     measured = np.concatenate([getattr(data, kind)[1] for kind in _KINDS])
     known = dict(scatter or {})
     sigma = {k: known.get(k, _initial_scatter(getattr(data, k)[1])) for k in _KINDS}
+    floors = {k: _RESOLUTION / 1e-3 * sigma[k] for k in _KINDS}
     model_of = _Model(data, layout)
     x = _start(data, layout)
     if model == "tread":  # from the bare inflated band's fit: the layer is a small change
@@ -504,7 +512,7 @@ def fit_band(
         weights = np.repeat([1.0 / sigma[k] for k in _KINDS], counts)
         x = _least_squares(model_of, x, measured, weights)
         residual = model_of(x) - measured
-        updated = _estimated_scatter(residual, counts, len(layout.names), sigma, known)
+        updated = _estimated_scatter(residual, counts, len(layout.names), sigma, known, floors)
         if progress is not None:
             progress((round_ + 1) / _SCATTER_ROUNDS)
         converged = all(np.isclose(updated[k], sigma[k], rtol=1e-2) for k in _KINDS)
@@ -527,9 +535,11 @@ def _estimated_scatter(
     parameters: int,
     sigma: dict[str, float],
     known: dict[str, float],
+    floors: dict[str, float],
 ) -> dict[str, float]:
     """Each kind's scatter from its sum of squares over its share of the degrees of freedom;
-    a floor of 1e-9 of the previous keeps exact (synthetic) data from a zero weight."""
+    a floor (:data:`_RESOLUTION` of the kind's values) keeps data fitted exactly (a kind with
+    as many parameters as data, synthetic data) from taking all the weight."""
     total = sum(counts)
     out = dict(sigma)
     start = 0
@@ -539,7 +549,7 @@ def _estimated_scatter(
         if n == 0 or kind in known:
             continue
         dof = max(n * (total - parameters) / total, 0.5)
-        out[kind] = max(float(np.sqrt(np.sum(part**2) / dof)), 1e-9 * sigma[kind])
+        out[kind] = max(float(np.sqrt(np.sum(part**2) / dof)), floors[kind])
     return out
 
 
@@ -578,27 +588,27 @@ def _result(
 ) -> BandFit:
     layout = model.layout
     values = model.values(x)
-    normal = jac.T @ jac
-    if np.linalg.cond(normal) > 1e14:
-        raise ParameterError(
-            "data",
-            "these measurements",
-            f"enough to separate {', '.join(layout.names)} (the fit's Jacobian is singular to "
-            "rounding: give data over a wider range, or another kind)",
-        )
-    cov = np.linalg.inv(normal)
-    err_x = np.sqrt(np.diag(cov))
+    cov, separable = _covariance(jac)
+    err_x = np.sqrt(np.abs(np.diag(cov)))
     stderr, warnings = {}, []
-    for name, v, e, log in zip(layout.names, x, err_x, layout.logs, strict=True):
-        stderr[name] = float(np.exp(v) * e) if log else float(e)
+    for i, (name, v, log) in enumerate(zip(layout.names, x, layout.logs, strict=True)):
+        e = float(err_x[i]) if separable[i] else np.inf
+        stderr[name] = float(np.exp(v) * e) if log else e
         value = values[name]
-        if (log and e > 1.0) or (not log and stderr[name] > max(abs(value), 1e-12)):
+        if not separable[i]:
+            warnings.append(
+                f"{name} is not identified by the data given: it trades against "
+                "another parameter without changing the fit (give data over a wider range, "
+                "or another kind)"
+            )
+        elif (log and e > 1.0) or (not log and stderr[name] > max(abs(value), 1e-12)):
             warnings.append(
                 f"{name} is not identified by the data given (standard error "
                 f"{stderr[name]:.3g} against {value:.3g})"
             )
-    d = np.sqrt(np.diag(cov))
-    correlation = cov / np.outer(d, d)
+    d = np.sqrt(np.abs(np.diag(cov)))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        correlation = np.where(np.outer(separable, separable), cov / np.outer(d, d), np.nan)
     residual = model(x) - measured
     rms, start = {}, 0
     for kind, n in zip(_KINDS, counts, strict=True):
@@ -610,6 +620,26 @@ def _result(
         layout.model, layout.names, values, stderr, correlation, rms, used, tuple(warnings),
         layout.reference_pressure, layout, model.data,
     )  # fmt: skip
+
+
+#: Condition number of ``J^T J`` beyond which a direction counts as not identified.
+_SINGULAR = 1e12
+
+
+def _covariance(jac: FloatArray) -> tuple[FloatArray, NDArray[np.bool_]]:
+    """``(J^T J)^-1`` on the identified directions (pseudo-inverse), and which parameters
+    are separable: those without weight on an eigenvector of a tiny eigenvalue."""
+    # columns scaled to unit length first: identifiability does not depend on the units
+    norms = np.linalg.norm(jac, axis=0)
+    norms = np.where(norms > 0.0, norms, 1.0)
+    normal = (jac / norms).T @ (jac / norms)
+    values, vectors = np.linalg.eigh(normal)
+    top = float(np.max(values)) if values.size else 0.0
+    weak = values <= top / _SINGULAR
+    cov = (vectors[:, ~weak] / values[~weak]) @ vectors[:, ~weak].T / np.outer(norms, norms)
+    involved = np.any(np.abs(vectors[:, weak]) > 1e-3, axis=1) if weak.any() else None
+    separable = np.ones(jac.shape[1], dtype=bool) if involved is None else ~involved
+    return cov, separable
 
 
 def _start(data: Measurements, layout: _Layout) -> FloatArray:

@@ -7,9 +7,15 @@ from typing import Any
 
 import numpy as np
 
+from ...band.tire import Tire
 from ...common.errors import ParameterError
 from ...fitting.identify import FIT_MODELS, BandFit, Measurements, band_at_load, fit_band
+from ...fitting.mftyre import LOAD_RANGE, NOMINAL_RANGE
+from ...io.files import check_target
 from ...io.tables import read_table_lines, table_columns
+from ...io.tir import find_tir, read_tir
+from ...io.tir_band import tir_measurements
+from ...io.tirefile import write_tire
 from ..options import Parser, add_radius, force, length, pressure
 from ..output import Output, Row, Text
 from ..progress import progress_bar
@@ -34,7 +40,7 @@ def configure(p: Parser) -> None:
     p : Parser
         The command's subparser, modified in place.
     """
-    add_radius(p)
+    add_radius(p, required=False)
     p.add_argument(
         "--data",
         action="append",
@@ -43,8 +49,20 @@ def configure(p: Parser) -> None:
         "'pressure' column; give --data once per file",
     )
     p.add_argument(
+        "--tir",
+        help="an MF-Tyre/MF-Swift property file (or a shipped one by name, e.g. mf61): its "
+        "vertical curve, contact length and rigid-ring frequencies over its load range",
+    )
+    p.add_argument(
+        "--range",
+        choices=("full", "nominal"),
+        default="full",
+        help="with --tir: sample 0.05-1.5 FNOMIN (full) or 0.9-1.1 FNOMIN (nominal)",
+    )
+    p.add_argument(
         "--width", type=length("--width"), help="band width b (several pressures, modes)"
     )
+    p.add_argument("--out", help="write the fitted band as a tire file (.toml)")
     p.add_argument(
         "--model",
         choices=FIT_MODELS,
@@ -91,8 +109,38 @@ def run(args: argparse.Namespace) -> Output:
     ParameterError
         For a missing or unreadable data file, or data the model cannot be fitted to.
     """
+    if args.out is not None:
+        if not str(args.out).lower().endswith(".toml"):
+            raise ParameterError("--out", args.out, "a file name ending in .toml")
+        check_target(args.out, "--out")
+    data, source = _measurements(args)
+    with progress_bar("fit") as update:
+        fit = fit_band(data, args.model, inertia=args.inertia, progress=update)
+    payload: dict[str, Any] = {"radius_m": data.radius, "width_m": data.width, **fit.to_dict()}
+    payload["data_sources"] = source.get("sources", {})
+    payload.update(_at_nominal(args, fit, data, source.get("nominal_load_N")))
+    if args.out is not None:
+        write_tire(_tire(fit, data, payload), args.out)
+    payload["out"] = args.out
+    return Output(payload, _title(args, data), _rows(fit, payload))
+
+
+def _measurements(args: argparse.Namespace) -> tuple[Measurements, dict[str, Any]]:
+    """The data: a property file's curves (``--tir``) or the CSV files (``--data``)."""
+    if args.tir is not None:
+        if args.data:
+            raise ParameterError("--tir", args.tir, "given instead of --data, not with it")
+        load_range = LOAD_RANGE if args.range == "full" else NOMINAL_RANGE
+        data, info = tir_measurements(read_tir(find_tir(args.tir)), load_range)
+        if args.radius is not None or args.width is not None:
+            raise ParameterError("--radius/--width", "given", "left out with --tir (the file's)")
+        if data.count("frequencies") and args.inertia == "report":
+            args.inertia = "inextensible"  # the rigid ring's n = 0 needs the tangential foundation
+        return data, info
     if not args.data:
-        raise ParameterError("--data", None, "given: at least one CSV of measurements")
+        raise ParameterError("--data", None, "given: at least one CSV of measurements, or --tir")
+    if args.radius is None:
+        raise ParameterError("--radius", None, "given with --data")
     series: dict[str, list[tuple[Any, ...]]] = {kind: [] for kind in _TABLES}
     for path in args.data:
         kind, columns = _read(path)
@@ -102,11 +150,30 @@ def run(args: argparse.Namespace) -> Output:
         width=args.width,
         **{kind: _joined(parts) for kind, parts in series.items() if parts},
     )
-    with progress_bar("fit") as update:
-        fit = fit_band(data, args.model, inertia=args.inertia, progress=update)
-    payload: dict[str, Any] = {"radius_m": args.radius, "width_m": args.width, **fit.to_dict()}
-    payload.update(_at_nominal(args, fit, data))
-    return Output(payload, _title(args, data), _rows(fit, payload))
+    return data, {}
+
+
+def _tire(fit: BandFit, data: Measurements, payload: dict[str, Any]) -> Tire:
+    """The fitted band as a tire file: its groups (at the reference pressure) and load scale,
+    the rest of the fit in ``[fit]``."""
+    g = fit.groups()
+    scale = g.load_scale if np.isfinite(g.load_scale) else None
+    pressure = fit.reference_pressure if fit.layout.physical else None
+    record = {
+        k: v for k, v in payload.items() if isinstance(v, int | float | str) and v is not None
+    }
+    record["warnings"] = "; ".join(fit.warnings)
+    return Tire(
+        name=f"fitted by tireshell fit ({fit.model} model)",
+        inflation_pressure=pressure,
+        radius=data.radius,
+        width=data.width,
+        K=g.K,
+        S=g.S if fit.model != "report" else None,
+        tread_compliance=g.tread_compliance if fit.model == "tread" else None,
+        load_scale=scale,
+        fit=record,
+    )
 
 
 def _read(path: str) -> tuple[str, tuple[Any, ...]]:
@@ -137,14 +204,18 @@ def _joined(parts: list[tuple[Any, ...]]) -> tuple[Any, ...]:
     return x, y, pressures
 
 
-def _at_nominal(args: argparse.Namespace, fit: BandFit, data: Measurements) -> dict[str, Any]:
+def _at_nominal(
+    args: argparse.Namespace, fit: BandFit, data: Measurements, nominal: float | None
+) -> dict[str, Any]:
     """The fitted band at the nominal load: deflection, tangent stiffness, contact length."""
     if "load_scale" not in fit.values:
         return {}
-    load = args.nominal_load if args.nominal_load is not None else float(np.max(data.loads[1]))
+    load = args.nominal_load if args.nominal_load is not None else nominal
+    if load is None:
+        load = float(np.max(data.loads[1]))
     at = band_at_load(fit, load, args.at_pressure)
     return {
-        "nominal_load_N": load,
+        "nominal_load_N": float(load),
         "deflection_at_nominal_load_m": at["deflection_m"],
         "vertical_stiffness_N_m": at["vertical_stiffness_N_m"],
         "contact_length_at_nominal_load_m": at["contact_length_m"],
