@@ -417,6 +417,34 @@ class BandFit:
         p = self.reference_pressure if pressure is None else float(pressure)
         return _groups(self.layout, self.values, self.data, p)
 
+    def predict(self, data: Measurements) -> dict[str, FloatArray]:
+        """The fitted band's values at the rows of other measurements of the same tire.
+
+        Parameters
+        ----------
+        data : Measurements
+            Rows to predict (with pressures when the fit was at several).
+
+        Returns
+        -------
+        dict of str to ndarray
+            Kind -> patch lengths [m], loads [N] or frequencies [Hz], for each kind given.
+        """
+        x = np.array(
+            [
+                np.log(self.values[n]) if log else self.values[n]
+                for n, log in zip(self.layout.names, self.layout.logs, strict=True)
+            ]
+        )
+        values = _Model(data, self.layout)(x)
+        out, start = {}, 0
+        for kind in _KINDS:
+            n = data.count(kind)
+            if n:
+                out[kind] = values[start : start + n]
+            start += n
+        return out
+
     def to_dict(self) -> dict[str, object]:
         """JSON of the fit: each parameter with ``_stderr``, the correlations, residuals.
 
@@ -520,8 +548,17 @@ def fit_band(
         if converged:
             break
     weights = np.repeat([1.0 / sigma[k] for k in _KINDS], counts)
-    jac = _jacobian(model_of, x, weights)
-    return _result(model_of, x, jac, measured, counts, sigma)
+    try:
+        jac = _jacobian(model_of, x, weights)
+        return _result(model_of, x, jac, measured, counts, sigma)
+    except (ParameterError, ContactSolverError) as exc:  # the fit ran to a limit of the solver
+        values = ", ".join(f"{k} = {v:.4g}" for k, v in model_of.values(x).items())
+        raise ParameterError(
+            "data",
+            "these measurements",
+            f"explained by a band the contact solver takes (the {model} fit ran to {values}, "
+            f"where {exc.args[0] if exc.args else exc}): the model cannot follow these data",
+        ) from None
 
 
 def _initial_scatter(values: FloatArray) -> float:
@@ -559,11 +596,30 @@ def _least_squares(
     def residual(x: FloatArray) -> FloatArray:
         try:
             return (model(x) - measured) * weights
-        except (ParameterError, ContactSolverError):
+        except (ParameterError, ContactSolverError, ZeroDivisionError):
             return np.full(measured.size, 1e6)  # outside the bands the solver takes
 
-    sol = optimize.least_squares(residual, start, x_scale="jac", diff_step=1e-6, xtol=1e-12)
+    low, high = _bounds(model.layout)
+    sol = optimize.least_squares(
+        residual, np.clip(start, low, high), bounds=(low, high), x_scale="jac",
+        diff_step=1e-6, xtol=1e-12,
+    )  # fmt: skip
     return np.asarray(sol.x, dtype=float)
+
+
+#: Bounds of the fitted logarithms: ``K`` and ``K_t`` within what the contact solver takes
+#: (:data:`~tireshell.contact.limits.K_MAX` with room for the Jacobian's steps), the others
+#: within 24 decades.
+_LOG_BOUNDS = {"K": (np.log(1e-3), np.log(1e11)), "K_t": (np.log(1e-3), np.log(1e11))}
+_LOG_ANY = (np.log(1e-12), np.log(1e12))
+
+
+def _bounds(layout: _Layout) -> tuple[FloatArray, FloatArray]:
+    pairs = [
+        _LOG_BOUNDS.get(name, _LOG_ANY) if log else (-np.inf, np.inf)
+        for name, log in zip(layout.names, layout.logs, strict=True)
+    ]
+    return np.array([p[0] for p in pairs]), np.array([p[1] for p in pairs])
 
 
 def _jacobian(model: _Model, x: FloatArray, weights: FloatArray) -> FloatArray:
