@@ -20,6 +20,7 @@ from .commands import (
     size,
     stress,
     tir,
+    validate,
 )
 from .options import Parser
 from .tire_options import add_tire_option
@@ -43,6 +44,7 @@ COMMANDS: dict[str, ModuleType] = {
     "reproduce": reproduce,
     "size": size,
     "tir": tir,
+    "validate": validate,
 }
 
 
