@@ -652,6 +652,25 @@ def _fit_family(rng: random.Random) -> _Draft:
     return draft
 
 
+#: Tire sizes of every family, and text that is not one.
+_SIZES = (
+    "205/55R16 91V", "LT245/75R16 120/116S", "8.00-14", "31x10.50R15 109Q", "H44.5x16.5-21",
+    "49x17", "205/5xR16", "", "R16", "x" * 300, "205/55R16 999Q",
+)  # fmt: skip
+
+
+def _tir_family(rng: random.Random) -> _Draft:
+    """``size`` and ``tir``: a size designation, a shipped or a broken property file."""
+    command = rng.choice(("size", "tir"))
+    draft = _Draft(command)
+    if command == "size":
+        draft.options.append([rng.choice(_SIZES), None])
+    else:
+        draft.options.append([rng.choice(("mf61", "fed_60psi", "mf62", "nope", "/dev/null")), None])
+    _json(rng, draft)
+    return draft
+
+
 FAMILIES: tuple[tuple[Callable[[random.Random], _Draft], float], ...] = (
     (_report_family, 0.28),
     (_calibrate_load_family, 0.1),
@@ -660,6 +679,7 @@ FAMILIES: tuple[tuple[Callable[[random.Random], _Draft], float], ...] = (
     (_folder_family, 0.01),
     (_dynamics_family, 0.15),
     (_fit_family, 0.05),
+    (_tir_family, 0.03),
 )
 
 # Mutations: each makes a valid draft hostile in one way and returns what it did.
@@ -965,7 +985,10 @@ def _options_named(argv: Sequence[str]) -> set[str]:
 
 
 def _file_values(argv: Sequence[str]) -> set[str]:
-    values = set()
+    """The files given, and the positional arguments (a message quoting one names it)."""
+    values = {a for a in argv[1:] if a.strip() and not a.startswith("-")} - {
+        v for i, v in enumerate(argv[1:], 1) if argv[i - 1].startswith("--")
+    }
     for i, arg in enumerate(argv):
         option, _, value = arg.partition("=")
         if option in _FILE_OPTIONS:

@@ -320,6 +320,7 @@ class _Model:
     def __init__(self, data: Measurements, layout: _Layout) -> None:
         self.data, self.layout = data, layout
         self._last: tuple[tuple[float, ...], FloatArray] | None = None
+        self.last: FloatArray | None = None  # the last parameters asked for
 
     def values(self, x: FloatArray) -> dict[str, float]:
         return {
@@ -329,6 +330,7 @@ class _Model:
 
     def __call__(self, x: FloatArray) -> FloatArray:
         key = tuple(float(v) for v in x)
+        self.last = np.array(key)
         if self._last is not None and self._last[0] == key:
             return self._last[1]
         values = self.values(x)
@@ -523,10 +525,40 @@ def fit_band(
             "data", f"{total} measurements", f">= {len(layout.names) + 1} for {layout.names}"
         )
     measured = np.concatenate([getattr(data, kind)[1] for kind in _KINDS])
+    model_of = _Model(data, layout)
+    try:
+        return _fit(model_of, model, inertia, scatter, progress, measured, counts)
+    except (ParameterError, ContactSolverError) as exc:
+        if isinstance(exc, ParameterError) and exc.name == "data":
+            raise
+        last = model_of.last
+        values = (
+            "?"
+            if last is None
+            else ", ".join(f"{k} = {v:.4g}" for k, v in model_of.values(last).items())
+        )
+        raise ParameterError(
+            "data",
+            "these measurements",
+            f"explained by a band the contact solver takes (the {model} fit ran to {values}, "
+            f"where {exc.args[0] if exc.args else exc}): the model cannot follow these data",
+        ) from None
+
+
+def _fit(
+    model_of: _Model,
+    model: str,
+    inertia: str,
+    scatter: dict[str, float] | None,
+    progress: Callable[[float], None] | None,
+    measured: FloatArray,
+    counts: list[int],
+) -> BandFit:
+    """The fit proper (see :func:`fit_band`)."""
+    data, layout = model_of.data, model_of.layout
     known = dict(scatter or {})
     sigma = {k: known.get(k, _initial_scatter(getattr(data, k)[1])) for k in _KINDS}
     floors = {k: _RESOLUTION / 1e-3 * sigma[k] for k in _KINDS}
-    model_of = _Model(data, layout)
     x = _start(data, layout)
     if model == "tread":  # from the bare inflated band's fit: the layer is a small change
         bare = fit_band(data, "inflated", inertia=inertia, scatter=scatter)
@@ -548,17 +580,8 @@ def fit_band(
         if converged:
             break
     weights = np.repeat([1.0 / sigma[k] for k in _KINDS], counts)
-    try:
-        jac = _jacobian(model_of, x, weights)
-        return _result(model_of, x, jac, measured, counts, sigma)
-    except (ParameterError, ContactSolverError) as exc:  # the fit ran to a limit of the solver
-        values = ", ".join(f"{k} = {v:.4g}" for k, v in model_of.values(x).items())
-        raise ParameterError(
-            "data",
-            "these measurements",
-            f"explained by a band the contact solver takes (the {model} fit ran to {values}, "
-            f"where {exc.args[0] if exc.args else exc}): the model cannot follow these data",
-        ) from None
+    jac = _jacobian(model_of, x, weights)
+    return _result(model_of, x, jac, measured, counts, sigma)
 
 
 def _initial_scatter(values: FloatArray) -> float:

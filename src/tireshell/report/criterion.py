@@ -171,7 +171,7 @@ def check_quintic_tension(K: ArrayLike, S: ArrayLike) -> BandOperator:
     (317.0, 0.0, -18.0, 0.0, 1.0)
     """
     k = check_K(K)
-    t = np.asarray(S, dtype=float) if np.ndim(S) else S
+    t = as_float_array("S", S) if np.ndim(S) else S
     op = BandOperator(k, t)
     tension, bound = np.broadcast_arrays(
         np.asarray(op.S, dtype=float), np.minimum(32.0, 12.0 + k / 6.0)
