@@ -36,7 +36,7 @@ def configure(p: Parser) -> None:
     p.add_argument(
         "--nominal-load",
         type=force("--nominal-load"),
-        help="FNOMIN (default the --merge-into file's)",
+        help="FNOMIN (default the --merge-into file's, or the nominal load of a fitted tire file)",
     )
 
 
@@ -68,8 +68,14 @@ def run(args: argparse.Namespace) -> Output:
     load = args.nominal_load
     if load is None and base is not None and isinstance(base.value("FNOMIN"), float):
         load = float(base.value("FNOMIN"))
+    if load is None and isinstance(tire.fit.get("nominal_load_N"), int | float):
+        load = float(tire.fit["nominal_load_N"])  # the load the fit reported the band at
     if load is None:
-        raise ParameterError("--nominal-load", None, "given (or a --merge-into file with FNOMIN)")
+        raise ParameterError(
+            "--nominal-load",
+            None,
+            "given (or a --merge-into file with FNOMIN, or a tire file from tireshell fit)",
+        )
     tir = tire_to_tir(tire, load, base)
     write_tir(tir, args.out, "--out")
     check = nominal_quantities(tir)  # the file is in place once the command has succeeded
