@@ -79,3 +79,25 @@ def test_the_command(tmp_path, capsys):
     ):
         assert main(["export-tir", "--tire", str(tire_path), *argv]) == 2
         assert named in capsys.readouterr().err
+
+
+def test_pfz1_is_the_band_stiffness_growth_with_pressure():
+    # one band at p_i = 2e5 Pa: S = p a b/Lambda and k(p) = k_i + 0.5 (p - p_i); the exported
+    # PFZ1 is the least-squares slope of Cz(p)/Cz(p_i) - 1 over 0.8-1.2 p_i, checked against
+    # stiffnesses of bands built here from the same relations
+    a, b, scale, p_i, k_i = 0.35, 0.2, 300.0, 2.0e5, 6.0e5
+    K, S = k_i * a * b / scale, p_i * a * b / scale
+    tire = Tire(name="p", radius=a, width=b, K=K, S=S, load_scale=scale, inflation_pressure=p_i,
+                foundation_pressure_slope=0.5)  # fmt: skip
+    pfz1 = tire_to_tir(tire, FNOMIN).sections["VERTICAL"]["PFZ1"]
+    ps = np.array([0.8, 1.0, 1.2]) * p_i
+    cz = [
+        StaticBand(a, (k_i + 0.5 * (p - p_i)) * a * b / scale, p * a * b / scale,
+                   load_scale=scale).stiffness(FNOMIN)
+        for p in ps
+    ]  # fmt: skip
+    # Cz(p) = Cz(p_i) (1 + PFZ1 (p - p_i)/p_i): the line through (x, Cz) has slope Cz(p_i) PFZ1
+    slope, intercept = np.polyfit((ps - p_i) / p_i, np.array(cz), 1)
+    expected = slope / intercept
+    assert pfz1 == pytest.approx(expected, rel=1e-6)
+    assert pfz1 > 0.0  # the tension and the air stiffen the tire

@@ -23,6 +23,7 @@ from ..fitting.mftyre import (
     LOAD_RANGE,
     StaticBand,
     contact_patch_parameters,
+    pressure_parameter,
     structural_parameters,
     vertical_parameters,
 )
@@ -30,7 +31,14 @@ from ..mf import patch, vertical
 from .tir import TirFile
 from .tir_model import vertical_parameters as file_vertical
 
-__all__ = ["SI_UNITS", "tir_measurements", "tire_band", "tire_to_tir"]
+__all__ = [
+    "PRESSURE_SPAN",
+    "SI_UNITS",
+    "band_at_pressure",
+    "tir_measurements",
+    "tire_band",
+    "tire_to_tir",
+]
 
 #: The ``[UNITS]`` of a file tireshell writes from scratch.
 SI_UNITS = {
@@ -183,7 +191,8 @@ def tire_to_tir(tire: Tire, nominal_load: float, base: TirFile | None = None) ->
     -------
     TirFile
         With ``[DIMENSION]`` (``UNLOADED_RADIUS``, ``WIDTH``), ``[VERTICAL]`` (``FNOMIN``,
-        ``VERTICAL_STIFFNESS``, ``Q_FZ2``), ``[CONTACT_PATCH]`` (``Q_RA1``, ``Q_RA2``), and
+        ``VERTICAL_STIFFNESS``, ``Q_FZ2``, and ``PFZ1`` when the tire has an inflation
+        pressure, width and load scale), ``[CONTACT_PATCH]`` (``Q_RA1``, ``Q_RA2``), and
         with the band's dimensions and density ``[INERTIA]`` (``BELT_MASS``, ``BELT_IYY``) and
         ``[STRUCTURAL]`` (``FREQ_LONG``, ``FREQ_WINDUP``); ``NOMPRES`` with the inflation.
     """
@@ -206,6 +215,9 @@ def tire_to_tir(tire: Tire, nominal_load: float, base: TirFile | None = None) ->
     )
     if tire.inflation_pressure is not None:
         tir.sections.setdefault("OPERATING_CONDITIONS", {})["NOMPRES"] = tire.inflation_pressure
+        pfz1 = _pressure_effect(tire, nominal_load)
+        if pfz1 is not None:
+            tir.sections["VERTICAL"]["PFZ1"] = pfz1
     structural = _structural(tire)
     if structural:
         tir.sections.setdefault("INERTIA", {}).update(
@@ -215,6 +227,59 @@ def tire_to_tir(tire: Tire, nominal_load: float, base: TirFile | None = None) ->
             {k: structural[k] for k in ("FREQ_LONG", "FREQ_WINDUP")}
         )
     return tir
+
+
+#: Pressures, relative to the tire's, at which the band's stiffness gives ``PFZ1``.
+PRESSURE_SPAN = (0.8, 1.0, 1.2)
+
+
+def band_at_pressure(tire: Tire, pressure: float) -> StaticBand:
+    """The tire's band at another inflation pressure: one band, its groups follow exactly.
+
+    With the load scale ``Lambda`` and the width ``b``, ``E h^3 = 12 a^2 Lambda/b``, so
+    ``S(p) = p a b/Lambda`` grows in proportion to ``p`` and ``K(p) = k(p) a b/Lambda`` with
+    ``k(p) = k(p_i) + k'(p - p_i)`` (``k' = foundation_pressure_slope``) (issue 9, point 4;
+    :mod:`tireshell.fitting.identify`).
+
+    Parameters
+    ----------
+    tire : Tire
+        The tire, with its inflation pressure (> 0), width and load scale.
+    pressure : float
+        The other pressure [Pa].
+
+    Returns
+    -------
+    StaticBand
+        The band at ``pressure``.
+
+    Raises
+    ------
+    ParameterError
+        If the tire lacks what the pressure dependence needs, or ``k(p) <= 0``.
+    """
+    band = tire_band(tire)
+    p_i = tire.inflation_pressure
+    if p_i is None or not p_i > 0.0 or tire.width is None:
+        raise ParameterError("inflation_pressure", p_i, "> 0, with the width, for another pressure")
+    per_k = band.radius * tire.width / band.load_scale  # K per unit k
+    k = band.K / per_k + tire.foundation_pressure_slope * (pressure - p_i)
+    if not k > 0.0:
+        raise ParameterError("pressure", pressure, f"such that k(p) > 0 (here {k:.6g} Pa)")
+    return StaticBand(
+        band.radius, k * per_k, band.S * pressure / p_i, band.tread_compliance, band.load_scale
+    )
+
+
+def _pressure_effect(tire: Tire, nominal_load: float) -> float | None:
+    """``PFZ1`` of the band's stiffness at :data:`PRESSURE_SPAN` times its pressure, or None
+    when the tire does not say how its band changes with the pressure."""
+    if tire.width is None or not (tire.inflation_pressure or 0.0) > 0.0:
+        return None
+    p_i = float(tire.inflation_pressure)  # type: ignore[arg-type]  # checked above
+    pressures = np.array(PRESSURE_SPAN) * p_i
+    stiffness = [band_at_pressure(tire, float(p)).stiffness(nominal_load) for p in pressures]
+    return pressure_parameter(pressures, np.array(stiffness), p_i)
 
 
 def _structural(tire: Tire) -> dict[str, float] | None:

@@ -172,6 +172,7 @@ def _tire(fit: BandFit, data: Measurements, payload: dict[str, Any]) -> Tire:
         S=g.S if fit.model != "report" else None,
         tread_compliance=g.tread_compliance if fit.model == "tread" else None,
         load_scale=scale,
+        foundation_pressure_slope=fit.values.get("foundation_pressure_slope", 0.0),
         fit=record,
     )
 
