@@ -82,3 +82,11 @@ def test_text_output(capsys):
     out = capsys.readouterr().out
     assert code == 0 and "N/m" in out and "+-" in out
     assert np.isfinite(float(out.split("K ")[1].split()[0]))
+
+
+def test_the_plot_is_written(tmp_path, capsys):
+    plot = tmp_path / "fit.svg"
+    out = run_json(
+        capsys, "--radius", "14.43in", "--data", "examples/inflated_loads.csv", "--plot", str(plot)
+    )
+    assert plot.stat().st_size > 0 and out["plot"] == str(plot)

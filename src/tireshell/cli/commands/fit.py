@@ -16,6 +16,7 @@ from ...io.tables import read_table_lines, table_columns
 from ...io.tir import find_tir, read_tir
 from ...io.tir_band import tir_measurements
 from ...io.tirefile import write_tire
+from ..contact_options import check_plot_targets
 from ..options import Parser, add_radius, force, length, pressure
 from ..output import Output, Row, Text
 from ..progress import progress_bar
@@ -63,6 +64,7 @@ def configure(p: Parser) -> None:
         "--width", type=length("--width"), help="band width b (several pressures, modes)"
     )
     p.add_argument("--out", help="write the fitted band as a tire file (.toml)")
+    p.add_argument("--plot", help="draw the fitted band against the data; .png, .svg, .pdf")
     p.add_argument(
         "--model",
         choices=FIT_MODELS,
@@ -109,6 +111,7 @@ def run(args: argparse.Namespace) -> Output:
     ParameterError
         For a missing or unreadable data file, or data the model cannot be fitted to.
     """
+    check_plot_targets(("--plot", args.plot))
     if args.out is not None:
         if not str(args.out).lower().endswith(".toml"):
             raise ParameterError("--out", args.out, "a file name ending in .toml")
@@ -122,6 +125,11 @@ def run(args: argparse.Namespace) -> Output:
     if args.out is not None:
         write_tire(_tire(fit, data, payload), args.out)
     payload["out"] = args.out
+    if args.plot is not None:
+        from ...plots.base import save_figure
+        from ...plots.fit import fit_figure
+
+        payload["plot"] = str(save_figure(fit_figure(fit, data), args.plot, "--plot"))
     return Output(payload, _title(args, data), _rows(fit, payload))
 
 
