@@ -1003,7 +1003,8 @@ def _command_options(command: str) -> set[str]:
     from tireshell.cli.parser import build_parser
 
     _, subparsers = build_parser()
-    return set(subparsers[command].options.values()) | {"--help"}
+    positional = {a.dest for a in subparsers[command]._actions if not a.option_strings}
+    return set(subparsers[command].options.values()) | {"--help"} | positional
 
 
 def _error_problems(case: Case, stderr: str) -> list[str]:
@@ -1017,7 +1018,8 @@ def _error_problems(case: Case, stderr: str) -> list[str]:
     message = lines[0][len(prefix) :]
     named = set(_OPTION.findall(message))
     known = _options_named(case.argv) | _command_options(case.command)
-    if named & known or any(v in message for v in _file_values(case.argv)):
+    subject = message.split(": error: ", 1)[-1].split(" ", 1)[0]  # a positional, by name
+    if named & known or subject in known or any(v in message for v in _file_values(case.argv)):
         return []
     stray = message.partition("unrecognized arguments: ")[2].split()
     if stray and all(token in case.argv for token in stray):

@@ -239,7 +239,9 @@ def _title(args: argparse.Namespace, data: Measurements) -> str:
 def _rows(fit: BandFit, payload: dict[str, Any]) -> list[Row | Text | str]:
     rows: list[Row | Text | str] = []
     for name in fit.names:
-        rows.append(Text(name, f"{fit.values[name]:.6g} +- {fit.stderr[name]:.3g}"))
+        error = fit.stderr[name]
+        spread = f"+- {error:.3g}" if np.isfinite(error) else "(not identified by these data)"
+        rows.append(Text(name, f"{fit.values[name]:.6g} {spread}"))
     for kind, value in fit.rms_residuals.items():
         rows.append(Text(f"rms residual, {kind}", f"{value:.4g}"))
     rows += [
