@@ -153,11 +153,19 @@ def _measurements(args: argparse.Namespace) -> tuple[Measurements, dict[str, Any
     for path in args.data:
         kind, columns = _read(path)
         series[kind].append(columns)
-    data = Measurements.of(
-        args.radius,
-        width=args.width,
-        **{kind: _joined(parts) for kind, parts in series.items() if parts},
-    )
+    try:
+        data = Measurements.of(
+            args.radius,
+            width=args.width,
+            **{kind: _joined(parts) for kind, parts in series.items() if parts},
+        )
+    except ParameterError as exc:
+        if exc.name.split()[0] not in _TABLES:
+            raise
+        # a row no band takes (a deflection beyond a/2 of this --radius): the files' fault
+        raise ParameterError(
+            "--data", f"{exc.name} {exc.value}", f"{exc.valid} (with --radius {args.radius:g} m)"
+        ) from None
     return data, {}
 
 
