@@ -62,6 +62,7 @@ from ..contact.calibration import calibrate_K_exact
 from ..contact.solution import ContactSolverError
 from ..contact.solve import solve_contact
 from ..dynamics.modes import modal_stiffness
+from .mftyre import StaticBand
 
 __all__ = ["FIT_MODELS", "BandFit", "Groups", "Measurements", "band_at_load", "fit_band"]
 
@@ -314,6 +315,16 @@ def _groups(layout: _Layout, values: dict[str, float], data: Measurements, p: fl
 # ------------------------------------------------------------------------ the model
 
 
+def _vector(layout: _Layout, values: dict[str, float]) -> FloatArray:
+    """The fitted variables (logs where the layout fits logs) of parameter values."""
+    return np.array(
+        [
+            np.log(values[name]) if log else values[name]
+            for name, log in zip(layout.names, layout.logs, strict=True)
+        ]
+    )
+
+
 class _Model:
     """Model values of every measurement for a parameter vector, the last one kept."""
 
@@ -432,13 +443,7 @@ class BandFit:
         dict of str to ndarray
             Kind -> patch lengths [m], loads [N] or frequencies [Hz], for each kind given.
         """
-        x = np.array(
-            [
-                np.log(self.values[n]) if log else self.values[n]
-                for n, log in zip(self.layout.names, self.layout.logs, strict=True)
-            ]
-        )
-        values = _Model(data, self.layout)(x)
+        values = _Model(data, self.layout)(_vector(self.layout, self.values))
         out, start = {}, 0
         for kind in _KINDS:
             n = data.count(kind)
@@ -562,12 +567,7 @@ def _fit(
     x = _start(data, layout)
     if model == "tread":  # from the bare inflated band's fit: the layer is a small change
         bare = fit_band(data, "inflated", inertia=inertia, scatter=scatter)
-        x = np.array(
-            [
-                np.log(bare.values[n]) if log and n in bare.values else bare.values.get(n, v)
-                for n, v, log in zip(layout.names, x, layout.logs, strict=True)
-            ]
-        )
+        x = _vector(layout, {**model_of.values(x), **bare.values})
     for round_ in range(_SCATTER_ROUNDS):
         weights = np.repeat([1.0 / sigma[k] for k in _KINDS], counts)
         x = _least_squares(model_of, x, measured, weights)
@@ -748,12 +748,7 @@ def _start(data: Measurements, layout: _Layout) -> FloatArray:
         lam = float(modal_stiffness(float(n[0]), K, 0.0, 0.0, model=layout.inertia))
         omega2 = (2.0 * np.pi * float(f_hz[0])) ** 2
         start["area_mass"] = scale * lam / (float(data.width or 1.0) * data.radius**2 * omega2)
-    return np.array(
-        [
-            np.log(start[name]) if log else start[name]
-            for name, log in zip(layout.names, layout.logs, strict=True)
-        ]
-    )
+    return _vector(layout, start)
 
 
 # ------------------------------------------------------------------------ the band at a load
@@ -785,22 +780,10 @@ def band_at_load(fit: BandFit, load: float, pressure: float | None = None) -> di
     g = fit.groups(pressure)
     if not np.isfinite(g.load_scale):
         raise ParameterError("fit", "without loads", "fitted with loads (a load scale)")
-    w = check_scalar_positive("load", load)
-    a = fit.data.radius
-
-    def carried(h: float) -> float:
-        sol = solve_contact(a, h, g.K, S=g.S, tread_compliance=g.tread_compliance)
-        return g.load_scale * sol.load_parameter
-
-    top = 0.5 * a
-    if carried(top) < w:
-        raise ParameterError("load", w, f"<= {carried(top):.6g} N (the load at H = a/2)")
-    h = float(optimize.brentq(lambda x: carried(x) - w, 1e-9 * a, top, xtol=1e-12 * a))
-    dh = 1e-4 * h
-    stiffness = (carried(h + dh) - carried(h - dh)) / (2.0 * dh)
-    sol = solve_contact(a, h, g.K, S=g.S, tread_compliance=g.tread_compliance)
+    band = StaticBand(fit.data.radius, g.K, g.S, g.tread_compliance, g.load_scale)
+    h = band.deflection(load)
     return {
         "deflection_m": h,
-        "vertical_stiffness_N_m": stiffness,
-        "contact_length_m": sol.patch_length,
+        "vertical_stiffness_N_m": band.slope(h),
+        "contact_length_m": band.patch_length(h),
     }

@@ -145,9 +145,23 @@ class StaticBand:
         float
             ``dW/dH`` [N/m].
         """
-        h = self.deflection(load)
-        dh = 1e-4 * h
-        return (self.load(h + dh) - self.load(h - dh)) / (2.0 * dh)
+        return self.slope(self.deflection(load))
+
+    def slope(self, deflection: float) -> float:
+        """The tangent stiffness ``dW/dH`` [N/m] at a deflection [m] (central difference).
+
+        Parameters
+        ----------
+        deflection : float
+            ``H`` [m], ``> 0``.
+
+        Returns
+        -------
+        float
+            ``dW/dH`` [N/m].
+        """
+        dh = 1e-4 * deflection
+        return (self.load(deflection + dh) - self.load(deflection - dh)) / (2.0 * dh)
 
     def _solve(self, h: float):  # type: ignore[no-untyped-def]
         return solve_contact(
