@@ -7,6 +7,7 @@ import json
 
 import numpy as np
 import pytest
+from scipy.optimize import brentq
 
 from tireshell.cli import main
 from tireshell.contact.solve import solve_contact
@@ -90,3 +91,50 @@ def test_the_plot_is_written(tmp_path, capsys):
         capsys, "--radius", "14.43in", "--data", "examples/inflated_loads.csv", "--plot", str(plot)
     )
     assert plot.stat().st_size > 0 and out["plot"] == str(plot)
+
+
+def test_a_nominal_fit_reproduces_the_file_at_fnomin(capsys):
+    # issue 9: VERTICAL_STIFFNESS and the MF contact length at FNOMIN within 2 %; the file's
+    # numbers from `tireshell tir` (checked against hand computations in test_tir.py)
+    assert main(["tir", "mf61", "--json"]) == 0
+    derived = json.loads(capsys.readouterr().out)["derived"]
+    out = run_json(capsys, "--tir", "mf61", "--range", "nominal")
+    assert out["nominal_load_N"] == derived["nominal_load_N"]
+    assert out["vertical_stiffness_N_m"] == pytest.approx(
+        derived["vertical_stiffness_N_m"], rel=0.02
+    )
+    assert out["contact_length_at_nominal_load_m"] == pytest.approx(
+        derived["contact_length_at_nominal_load_m"], rel=0.02
+    )
+    # the price: the band's curve stiffens (W ~ H^n, n > 1.10 of the MF curve at FNOMIN), so
+    # with the same tangent its deflection there, n W/Cz, is larger than the file's
+    assert out["deflection_at_nominal_load_m"] > 1.1 * derived["deflection_at_nominal_load_m"]
+    assert set(out["rms_residuals"]) == {"stiffnesses", "footprints_by_load", "frequencies"}
+
+
+def test_footprints_and_stiffnesses_by_load_from_csv(tmp_path, capsys):
+    # a band K = 336, Lambda = 300 N: its patch lengths and dW/dH at four loads
+    K, scale = 336.0, 300.0
+    feet, stiff = ["load [lbf],patch_length [in]"], ["load [N],stiffness [kN/m]"]
+    for w in (4000.0, 5000.0, 6000.0, 7000.0):
+        h = brentq(lambda x, w=w: scale * solve_contact(A, x, K).load_parameter - w, 1e-4, 0.5 * A)
+        dh = 1e-4 * h
+        slope = (
+            scale
+            * (
+                solve_contact(A, h + dh, K).load_parameter
+                - solve_contact(A, h - dh, K).load_parameter
+            )
+            / (2 * dh)
+        )
+        feet.append(f"{w / 4.4482216152605!r},{solve_contact(A, h, K).patch_length / 0.0254!r}")
+        stiff.append(f"{w!r},{slope / 1e3!r}")
+    (tmp_path / "feet.csv").write_text("\n".join(feet) + "\n")
+    (tmp_path / "stiff.csv").write_text("\n".join(stiff) + "\n")
+    out = run_json(
+        capsys, "--radius", "14.43in", "--data", str(tmp_path / "feet.csv"),
+        "--data", str(tmp_path / "stiff.csv"),
+    )  # fmt: skip
+    assert out["K"] == pytest.approx(K, rel=1e-4)
+    assert out["load_scale"] == pytest.approx(scale, rel=1e-4)
+    assert out["nominal_load_N"] == pytest.approx(7000.0)  # the largest load given

@@ -135,3 +135,47 @@ def test_bad_data_are_named():
         fit_band(Measurements.of(A, footprints=foot, loads=load), "inflated")
     with pytest.raises(ParameterError, match="model"):
         fit_band(Measurements.of(A, loads=(H, H * 1e5)), "nonsense")
+
+
+def _by_load(K: float, S: float, scale: float, loads):
+    """Patch lengths and tangent stiffnesses of the band at loads, from independent solves:
+    the deflection by bisection on the solver's load, the slope by a central difference."""
+    lengths, slopes = [], []
+    for w in loads:
+        lo, hi = 1e-6, 0.5 * A
+        for _ in range(60):
+            mid = 0.5 * (lo + hi)
+            if scale * solve_contact(A, mid, K, S=S).load_parameter < w:
+                lo = mid
+            else:
+                hi = mid
+        h = 0.5 * (lo + hi)
+        dh = 1e-4 * h
+        up = solve_contact(A, h + dh, K, S=S).load_parameter
+        down = solve_contact(A, h - dh, K, S=S).load_parameter
+        slopes.append(scale * (up - down) / (2 * dh))
+        lengths.append(solve_contact(A, h, K, S=S).patch_length)
+    return np.array(lengths), np.array(slopes)
+
+
+def test_footprints_and_stiffnesses_by_load_give_back_the_band():
+    # what a property file gives at FNOMIN: lengths and dW/dH at loads, not the deflection
+    K, S, scale = 3000.0, 40.0, 300.0
+    loads = np.array([12e3, 15e3, 18e3, 21e3, 24e3])
+    lengths, slopes = _by_load(K, S, scale, loads)
+    data = Measurements.of(A, footprints_by_load=(loads, lengths), stiffnesses=(loads, slopes))
+    fit = fit_band(data, "inflated")
+    assert fit.values["K"] == pytest.approx(K, rel=1e-3)
+    assert fit.values["S"] == pytest.approx(S, rel=1e-2)
+    assert fit.values["load_scale"] == pytest.approx(scale, rel=1e-3)
+    assert not fit.warnings
+    at = band_at_load(fit, 18e3)
+    assert at["vertical_stiffness_N_m"] == pytest.approx(slopes[2], rel=1e-3)
+    assert at["contact_length_m"] == pytest.approx(lengths[2], rel=1e-3)
+
+
+def test_a_load_of_zero_is_named():
+    with pytest.raises(ParameterError, match="stiffnesses"):
+        Measurements.of(A, stiffnesses=([0.0, 1e3], [1e5, 1e5]))
+    with pytest.raises(ParameterError, match="footprints_by_load"):
+        Measurements.of(A, footprints_by_load=([-1.0], [0.1]))

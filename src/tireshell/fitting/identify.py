@@ -64,7 +64,15 @@ from ..contact.solve import solve_contact
 from ..dynamics.modes import modal_stiffness
 from .mftyre import StaticBand
 
-__all__ = ["FIT_MODELS", "BandFit", "Groups", "Measurements", "band_at_load", "fit_band"]
+__all__ = [
+    "FIT_MODELS",
+    "MEASUREMENT_KINDS",
+    "BandFit",
+    "Groups",
+    "Measurements",
+    "band_at_load",
+    "fit_band",
+]
 
 FloatArray = NDArray[np.float64]
 
@@ -74,7 +82,11 @@ _RESOLUTION = 1e-6
 #: Rounds of re-estimating the scatter of each kind of data.
 _SCATTER_ROUNDS = 4
 #: Kinds of data, in the order of the residual vector.
-_KINDS = ("footprints", "loads", "frequencies")
+MEASUREMENT_KINDS = ("footprints", "loads", "frequencies", "footprints_by_load", "stiffnesses")
+#: Kinds whose abscissa is a load, not a deflection (the band's deflection there is solved).
+_BY_LOAD = ("footprints_by_load", "stiffnesses")
+#: Kinds that fix the load scale.
+_SCALED = ("loads", *_BY_LOAD)
 
 
 @dataclass(frozen=True)
@@ -93,6 +105,10 @@ class Measurements:
         Deflection [m], load [N], pressure [Pa].
     frequencies : tuple of ndarray
         Mode order [-], frequency [Hz], pressure [Pa].
+    footprints_by_load : tuple of ndarray
+        Load [N], patch length [m], pressure [Pa].
+    stiffnesses : tuple of ndarray
+        Load [N], tangent vertical stiffness ``dW/dH`` [N/m], pressure [Pa].
     """
 
     radius: float
@@ -100,6 +116,10 @@ class Measurements:
     footprints: tuple[FloatArray, FloatArray, FloatArray] = field(default_factory=lambda: _empty())
     loads: tuple[FloatArray, FloatArray, FloatArray] = field(default_factory=lambda: _empty())
     frequencies: tuple[FloatArray, FloatArray, FloatArray] = field(default_factory=lambda: _empty())
+    footprints_by_load: tuple[FloatArray, FloatArray, FloatArray] = field(
+        default_factory=lambda: _empty()
+    )
+    stiffnesses: tuple[FloatArray, FloatArray, FloatArray] = field(default_factory=lambda: _empty())
 
     @classmethod
     def of(
@@ -110,6 +130,8 @@ class Measurements:
         footprints: tuple[ArrayLike, ...] | None = None,
         loads: tuple[ArrayLike, ...] | None = None,
         frequencies: tuple[ArrayLike, ...] | None = None,
+        footprints_by_load: tuple[ArrayLike, ...] | None = None,
+        stiffnesses: tuple[ArrayLike, ...] | None = None,
     ) -> Measurements:
         """Checked measurements from ``(x, y)`` or ``(x, y, pressure)`` tuples.
 
@@ -125,6 +147,10 @@ class Measurements:
             Deflections [m], loads [N] (``>= 0``), pressures [Pa].
         frequencies : tuple of array_like, optional
             Mode orders (integers ``>= 0``), frequencies [Hz] (``> 0``), pressures [Pa].
+        footprints_by_load : tuple of array_like, optional
+            Loads [N] (``> 0``), patch lengths [m] (``>= 0``), pressures [Pa].
+        stiffnesses : tuple of array_like, optional
+            Loads [N] (``> 0``), tangent stiffnesses [N/m] (``> 0``), pressures [Pa].
 
         Returns
         -------
@@ -146,9 +172,11 @@ class Measurements:
         return cls(
             a,
             b,
-            _series("footprints", footprints, a, positive_y=False),
-            _series("loads", loads, a, positive_y=False),
-            _series("frequencies", frequencies, None, positive_y=True),
+            _series("footprints", footprints, "deflection", a, positive_y=False),
+            _series("loads", loads, "deflection", a, positive_y=False),
+            _series("frequencies", frequencies, "order", a, positive_y=True),
+            _series("footprints_by_load", footprints_by_load, "load", a, positive_y=False),
+            _series("stiffnesses", stiffnesses, "load", a, positive_y=True),
         )
 
     def count(self, kind: str) -> int:
@@ -156,7 +184,7 @@ class Measurements:
 
         Parameters
         ----------
-        kind : {"footprints", "loads", "frequencies"}
+        kind : {"footprints", "loads", "frequencies", "footprints_by_load", "stiffnesses"}
             The kind.
 
         Returns
@@ -169,7 +197,7 @@ class Measurements:
     @property
     def pressures(self) -> FloatArray:
         """The distinct finite pressures of the data [Pa]."""
-        every = np.concatenate([getattr(self, k)[2] for k in _KINDS])
+        every = np.concatenate([getattr(self, k)[2] for k in MEASUREMENT_KINDS])
         return np.unique(every[np.isfinite(every)])
 
 
@@ -178,7 +206,7 @@ def _empty() -> tuple[FloatArray, FloatArray, FloatArray]:
 
 
 def _series(
-    name: str, data: tuple[ArrayLike, ...] | None, radius: float | None, positive_y: bool
+    name: str, data: tuple[ArrayLike, ...] | None, x_kind: str, radius: float, positive_y: bool
 ) -> tuple[FloatArray, FloatArray, FloatArray]:
     if data is None:
         return _empty()
@@ -193,10 +221,12 @@ def _series(
         check_nonnegative(f"{name} pressure", p[given])
     if not x.shape == y.shape == p.shape or x.ndim != 1:
         raise ParameterError(name, f"columns of shapes {x.shape}, {y.shape}, {p.shape}", "equal")
-    if radius is not None and np.any((x <= 0.0) | (x > 0.5 * radius)):
+    if x_kind == "deflection" and np.any((x <= 0.0) | (x > 0.5 * radius)):
         raise ParameterError(name, "a deflection", f"in (0, {0.5 * radius:g}] m (0 < H <= a/2)")
-    if radius is None and np.any(x != np.round(x)):
+    if x_kind == "order" and np.any(x != np.round(x)):
         raise ParameterError(name, "a mode order", "a whole number >= 0")
+    if x_kind == "load" and np.any(x <= 0.0):
+        raise ParameterError(name, "a load of 0", "> 0 N")
     return x, np.asarray(y, dtype=float), p
 
 
@@ -225,7 +255,7 @@ def _layout(data: Measurements, model: str, inertia: str) -> _Layout:
     if physical:
         if data.width is None:
             raise ParameterError("width", None, "given for data at several pressures")
-        for kind in _KINDS:
+        for kind in MEASUREMENT_KINDS:
             if np.any(np.isnan(getattr(data, kind)[2])):
                 raise ParameterError(kind, "a row without pressure", "pressures on every row")
         names = ["load_scale", "foundation_modulus", "foundation_pressure_slope"]
@@ -244,20 +274,22 @@ def _layout(data: Measurements, model: str, inertia: str) -> _Layout:
         names.append("load_scale")
         logs.append(True)
     if data.count("frequencies"):
-        if data.width is None or not data.count("loads"):
+        if data.width is None or not any(data.count(k) for k in _SCALED):
             raise ParameterError(
-                "frequencies", "given", "with loads and the width (they fix the load scale)"
+                "frequencies",
+                "given",
+                "with loads or stiffnesses and the width (they fix the load scale)",
             )
         names.append("area_mass")
         logs.append(True)
         if inertia == "inextensible":
             names.append("tangential_foundation_modulus" if physical else "K_t")
             logs.append(False)
-    if not data.count("loads") and "load_scale" in names:
+    if not any(data.count(k) for k in _SCALED) and "load_scale" in names:
         i = names.index("load_scale")
         del names[i], logs[i]
         if physical:
-            raise ParameterError("loads", "none", "given with several pressures")
+            raise ParameterError("loads", "none", "given (or stiffnesses) with several pressures")
     reference = float(np.mean(pressures)) if pressures.size else 0.0
     return _Layout(tuple(names), tuple(logs), physical, model, inertia, reference)
 
@@ -345,7 +377,7 @@ class _Model:
         if self._last is not None and self._last[0] == key:
             return self._last[1]
         values = self.values(x)
-        out = np.concatenate([self._kind(kind, values) for kind in _KINDS])
+        out = np.concatenate([self._kind(kind, values) for kind in MEASUREMENT_KINDS])
         self._last = (key, out)
         return out
 
@@ -360,12 +392,18 @@ class _Model:
 
 
 def _predict(kind: str, x: FloatArray, g: Groups, data: Measurements, inertia: str) -> FloatArray:
-    """Patch lengths [m], loads [N] or frequencies [Hz] of the band ``g`` at ``x``."""
+    """Patch lengths [m], loads [N], frequencies [Hz] or stiffnesses [N/m] of the band ``g``
+    at ``x`` (deflections, mode orders or loads)."""
     if kind == "frequencies":
         lam = modal_stiffness(x, g.K, g.S, g.K_t, model=inertia)
         omega2 = g.load_scale * lam / (float(data.width) * g.area_mass * data.radius**2)  # type: ignore[arg-type]
         return np.sqrt(np.maximum(omega2, 0.0)) / (2.0 * np.pi)
     unique, back = np.unique(x, return_inverse=True)
+    if kind in _BY_LOAD:  # the band's own deflection at each load, then its length or slope
+        band = StaticBand(data.radius, g.K, g.S, g.tread_compliance, g.load_scale)
+        heights = [band.deflection(float(w)) for w in unique]
+        of = band.patch_length if kind == "footprints_by_load" else band.slope
+        return np.array([of(h) for h in heights])[back]
     sols = [
         solve_contact(data.radius, float(h), g.K, S=g.S, tread_compliance=g.tread_compliance)
         for h in unique
@@ -445,7 +483,7 @@ class BandFit:
         """
         values = _Model(data, self.layout)(_vector(self.layout, self.values))
         out, start = {}, 0
-        for kind in _KINDS:
+        for kind in MEASUREMENT_KINDS:
             n = data.count(kind)
             if n:
                 out[kind] = values[start : start + n]
@@ -523,13 +561,13 @@ def fit_band(
     (336.0, 300.0)
     """
     layout = _layout(data, model, inertia)
-    counts = [data.count(kind) for kind in _KINDS]
+    counts = [data.count(kind) for kind in MEASUREMENT_KINDS]
     total = sum(counts)
     if total < len(layout.names) + 1:
         raise ParameterError(
             "data", f"{total} measurements", f">= {len(layout.names) + 1} for {layout.names}"
         )
-    measured = np.concatenate([getattr(data, kind)[1] for kind in _KINDS])
+    measured = np.concatenate([getattr(data, kind)[1] for kind in MEASUREMENT_KINDS])
     model_of = _Model(data, layout)
     try:
         return _fit(model_of, model, inertia, scatter, progress, measured, counts)
@@ -562,24 +600,24 @@ def _fit(
     """The fit proper (see :func:`fit_band`)."""
     data, layout = model_of.data, model_of.layout
     known = dict(scatter or {})
-    sigma = {k: known.get(k, _initial_scatter(getattr(data, k)[1])) for k in _KINDS}
-    floors = {k: _RESOLUTION / 1e-3 * sigma[k] for k in _KINDS}
+    sigma = {k: known.get(k, _initial_scatter(getattr(data, k)[1])) for k in MEASUREMENT_KINDS}
+    floors = {k: _RESOLUTION / 1e-3 * sigma[k] for k in MEASUREMENT_KINDS}
     x = _start(data, layout)
     if model == "tread":  # from the bare inflated band's fit: the layer is a small change
         bare = fit_band(data, "inflated", inertia=inertia, scatter=scatter)
         x = _vector(layout, {**model_of.values(x), **bare.values})
     for round_ in range(_SCATTER_ROUNDS):
-        weights = np.repeat([1.0 / sigma[k] for k in _KINDS], counts)
+        weights = np.repeat([1.0 / sigma[k] for k in MEASUREMENT_KINDS], counts)
         x = _least_squares(model_of, x, measured, weights)
         residual = model_of(x) - measured
         updated = _estimated_scatter(residual, counts, len(layout.names), sigma, known, floors)
         if progress is not None:
             progress((round_ + 1) / _SCATTER_ROUNDS)
-        converged = all(np.isclose(updated[k], sigma[k], rtol=1e-2) for k in _KINDS)
+        converged = all(np.isclose(updated[k], sigma[k], rtol=1e-2) for k in MEASUREMENT_KINDS)
         sigma = updated
         if converged:
             break
-    weights = np.repeat([1.0 / sigma[k] for k in _KINDS], counts)
+    weights = np.repeat([1.0 / sigma[k] for k in MEASUREMENT_KINDS], counts)
     jac = _jacobian(model_of, x, weights)
     return _result(model_of, x, jac, measured, counts, sigma)
 
@@ -603,7 +641,7 @@ def _estimated_scatter(
     total = sum(counts)
     out = dict(sigma)
     start = 0
-    for kind, n in zip(_KINDS, counts, strict=True):
+    for kind, n in zip(MEASUREMENT_KINDS, counts, strict=True):
         part = residual[start : start + n]
         start += n
         if n == 0 or kind in known:
@@ -685,16 +723,22 @@ def _result(
                 f"{name} is not identified by the data given (standard error "
                 f"{stderr[name]:.3g} against {value:.3g})"
             )
+    if values.get("S", 0.0) < 0.0:
+        warnings.append(
+            f"S = {values['S']:.4g} < 0: the data ask for a band in hoop compression, not an "
+            "inflated one (its load curve then stiffens less with the load); the tension is "
+            "not what the inflation pressure gives"
+        )
     d = np.sqrt(np.abs(np.diag(cov)))
     with np.errstate(divide="ignore", invalid="ignore"):
         correlation = np.where(np.outer(separable, separable), cov / np.outer(d, d), np.nan)
     residual = model(x) - measured
     rms, start = {}, 0
-    for kind, n in zip(_KINDS, counts, strict=True):
+    for kind, n in zip(MEASUREMENT_KINDS, counts, strict=True):
         if n:
             rms[kind] = float(np.sqrt(np.mean(residual[start : start + n] ** 2)))
         start += n
-    used = {k: sigma[k] for k, n in zip(_KINDS, counts, strict=True) if n}
+    used = {k: sigma[k] for k, n in zip(MEASUREMENT_KINDS, counts, strict=True) if n}
     return BandFit(
         layout.model, layout.names, values, stderr, correlation, rms, used, tuple(warnings),
         layout.reference_pressure, layout, model.data,
@@ -737,6 +781,8 @@ def _start(data: Measurements, layout: _Layout) -> FloatArray:
     if hw.size:
         f = np.array([solve_contact(data.radius, float(x), K).load_parameter for x in hw])
         scale = float(np.dot(f, w) / np.dot(f, f)) if np.dot(f, f) > 0 else 1.0
+    elif data.count("stiffnesses"):
+        K, scale = _start_from_stiffness(data, K, with_patch.size > 0)
     start = {
         "K": K, "S": 0.0, "tread_compliance": 1e-7, "load_scale": scale, "K_t": 0.0,
         "foundation_modulus": K * scale / (data.radius * (data.width or 1.0)),
@@ -749,6 +795,44 @@ def _start(data: Measurements, layout: _Layout) -> FloatArray:
         omega2 = (2.0 * np.pi * float(f_hz[0])) ** 2
         start["area_mass"] = scale * lam / (float(data.width or 1.0) * data.radius**2 * omega2)
     return _vector(layout, start)
+
+
+def _start_from_stiffness(data: Measurements, K: float, known: bool) -> tuple[float, float]:
+    """``K`` (unless ``known`` from footprints by deflection) and the load scale from the
+    stiffnesses: the ``K`` of a coarse scan whose patch length at the median load of
+    ``footprints_by_load`` is nearest the measured one."""
+    loads, lengths, _ = data.footprints_by_load
+    if known or not np.any(lengths > 0.0):
+        return K, _scale_from_stiffness(data, K)
+    i = int(np.argsort(loads)[loads.size // 2])
+    best = (np.inf, K, 1.0)
+    for trial in np.geomspace(10.0, 1e7, 13):
+        scale = _scale_from_stiffness(data, float(trial))
+        try:
+            band = StaticBand(data.radius, float(trial), load_scale=scale)
+            miss = abs(
+                np.log(max(band.patch_length(band.deflection(float(loads[i]))), 1e-12) / lengths[i])
+            )
+        except (ParameterError, ContactSolverError):
+            continue
+        best = min(best, (miss, float(trial), scale))
+    return best[1], best[2]
+
+
+def _scale_from_stiffness(data: Measurements, K: float) -> float:
+    """The load scale at which the band ``K`` has the median measured stiffness at its load:
+    ``dW/dH / W = F'(H)/F(H)`` (the scale cancels) fixes ``H``, then ``Lambda = W/F(H)``."""
+    loads, stiffness, _ = data.stiffnesses
+    i = int(np.argsort(loads)[loads.size // 2])
+    ratio = float(stiffness[i] / loads[i])  # [1/m]
+    unit = StaticBand(data.radius, K)
+    h = np.geomspace(1e-4, 0.5, 25) * data.radius
+    f = np.array([unit.load(float(x)) for x in h])
+    slope = np.gradient(f, h)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        r = np.where(f > 0.0, slope / f, np.inf)
+    j = int(np.argmin(np.abs(np.log(r / ratio))))
+    return float(loads[i] / f[j]) if f[j] > 0.0 else 1.0
 
 
 # ------------------------------------------------------------------------ the band at a load

@@ -28,6 +28,7 @@ References
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 from numpy.typing import NDArray
@@ -91,7 +92,7 @@ class StaticBand:
         float
             ``W`` [N].
         """
-        return self.load_scale * self._solve(deflection).load_parameter
+        return self.load_scale * self._solve(deflection)[0]
 
     def patch_length(self, deflection: float) -> float:
         """The patch length [m] at a deflection [m].
@@ -106,7 +107,7 @@ class StaticBand:
         float
             ``L`` [m].
         """
-        return self._solve(deflection).patch_length
+        return self._solve(deflection)[1]
 
     def deflection(self, load: float) -> float:
         """The deflection [m] at a load [N] (``load`` within what ``H <= a/2`` carries).
@@ -163,10 +164,16 @@ class StaticBand:
         dh = 1e-4 * deflection
         return (self.load(deflection + dh) - self.load(deflection - dh)) / (2.0 * dh)
 
-    def _solve(self, h: float):  # type: ignore[no-untyped-def]
-        return solve_contact(
-            self.radius, h, self.K, S=self.S, tread_compliance=self.tread_compliance
-        )
+    def _solve(self, h: float) -> tuple[float, float]:
+        return _contact(self.radius, float(h), self.K, self.S, self.tread_compliance)
+
+
+@lru_cache(maxsize=4096)
+def _contact(radius: float, h: float, K: float, S: float, c: float) -> tuple[float, float]:
+    """Load parameter and patch length of the contact, kept: a fit asks for the same band at
+    the same deflection again (the deflection under a load, then its patch length)."""
+    sol = solve_contact(radius, h, K, S=S, tread_compliance=c)
+    return float(sol.load_parameter), float(sol.patch_length)
 
 
 def _curve(band: StaticBand, nominal_load: float) -> tuple[FloatArray, FloatArray]:

@@ -49,10 +49,12 @@ SI_UNITS = {
     "TIME": "second",
 }
 _SAMPLES = 12
+#: Loads sampled by load (``by_load``): each asks the band for its deflection, a root search.
+_SAMPLES_BY_LOAD = 5
 
 
 def tir_measurements(
-    tir: TirFile, load_range: tuple[float, float] = LOAD_RANGE
+    tir: TirFile, load_range: tuple[float, float] = LOAD_RANGE, *, by_load: bool = False
 ) -> tuple[Measurements, dict[str, Any]]:
     """What a property file says about the structure, as measurements of the band.
 
@@ -63,6 +65,14 @@ def tir_measurements(
     load_range : (float, float)
         Loads sampled from the MF formulas, in units of ``FNOMIN``; default
         :data:`~tireshell.fitting.mftyre.LOAD_RANGE`.
+    by_load : bool
+        Give the MF tangent stiffness ``dFz/drho`` and contact length at each load
+        (``stiffnesses`` and ``footprints_by_load``: the band is then asked for them at its
+        own deflection under that load) instead of the load and contact length at the MF
+        deflection.  A band whose load curve is shaped unlike the MF one (the MF curve at
+        ``FNOMIN`` is nearly linear, the band's stiffens) can match the file's
+        ``VERTICAL_STIFFNESS`` and contact length at ``FNOMIN`` this way, at the price of its
+        deflection there.
 
     Returns
     -------
@@ -95,17 +105,21 @@ def tir_measurements(
         h, w = h[keep], w[keep]
         sources["loads"] = "[DEFLECTION_LOAD_CURVE]"
     else:
-        w = np.linspace(*load_range, _SAMPLES) * fz0
+        w = np.linspace(*load_range, _SAMPLES_BY_LOAD if by_load else _SAMPLES) * fz0
         h = np.asarray(vertical.deflection_at_load(w, **_mf_args(params)))
         sources["loads"] = "the MF vertical force (VERTICAL_STIFFNESS, Q_FZ2)"
     footprints = _footprints(tir, params, h, w, sources)
     frequencies = _frequencies(tir, sources)
+    kinds: dict[str, Any] = {"loads": (h, w), "footprints": footprints}
+    if by_load:
+        stiffness = vertical.tangent_stiffness(h, **_mf_args(params))
+        sources["stiffnesses"] = sources.pop("loads").replace("force", "tangent stiffness")
+        kinds = {"stiffnesses": (w, np.asarray(stiffness))}
+        if footprints is not None:
+            kinds["footprints_by_load"] = (w, footprints[1])
+            sources["footprints_by_load"] = sources.pop("footprints")
     data = Measurements.of(
-        r0,
-        width=None if width is None else float(width),
-        loads=(h, w),
-        footprints=footprints,
-        frequencies=frequencies,
+        r0, width=None if width is None else float(width), frequencies=frequencies, **kinds
     )
     return data, {"nominal_load_N": fz0, "sources": sources}
 

@@ -30,7 +30,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ..common.errors import ParameterError
-from ..fitting.identify import FIT_MODELS, Measurements, fit_band
+from ..fitting.identify import FIT_MODELS, MEASUREMENT_KINDS, Measurements, fit_band
 from .tir import TirFile, read_tir, shipped_files
 from .tir_band import tir_measurements
 
@@ -66,7 +66,7 @@ class Case:
 def _subset(data: Measurements, keep: Callable[[str, int], NDArray[np.bool_]]) -> Measurements:
     """The rows of ``data`` that ``keep(kind, rows)`` selects."""
     parts: dict[str, tuple[FloatArray, ...]] = {}
-    for kind in ("footprints", "loads", "frequencies"):
+    for kind in MEASUREMENT_KINDS:
         columns = getattr(data, kind)
         mask = keep(kind, columns[0].size)
         parts[kind] = tuple(c[mask] for c in columns)
@@ -89,14 +89,13 @@ def _with_pressure(data: Measurements, pressure: float) -> Measurements:
     def at(columns: tuple[FloatArray, ...]) -> tuple[FloatArray, FloatArray, FloatArray]:
         return columns[0], columns[1], np.full(columns[0].size, pressure)
 
-    return Measurements(
-        data.radius, data.width, at(data.footprints), at(data.loads), at(data.frequencies)
-    )
+    parts = {kind: at(getattr(data, kind)) for kind in MEASUREMENT_KINDS}
+    return Measurements(data.radius, data.width, **parts)  # type: ignore[arg-type]
 
 
 def _joined(parts: list[Measurements]) -> Measurements:
     kinds = {}
-    for kind in ("footprints", "loads", "frequencies"):
+    for kind in MEASUREMENT_KINDS:
         kinds[kind] = tuple(np.concatenate([getattr(p, kind)[i] for p in parts]) for i in range(3))
     return Measurements(parts[0].radius, parts[0].width, **kinds)  # type: ignore[arg-type]
 

@@ -30,7 +30,13 @@ _TABLES = {
     "footprints": ("deflection", "patch_length", "length"),
     "loads": ("deflection", "load", "force"),
     "frequencies": ("n", "frequency", "frequency"),
+    "footprints_by_load": ("load", "patch_length", "length"),
+    "stiffnesses": ("load", "stiffness", "stiffness"),
 }
+#: Where each kind with loads holds them: kind -> column.
+_LOADS = (("loads", 1), ("footprints_by_load", 0), ("stiffnesses", 0))
+#: The unit kind of each x column.
+_X_KINDS = {"deflection": "length", "load": "force", "n": "dimensionless"}
 
 
 def configure(p: Parser) -> None:
@@ -46,8 +52,9 @@ def configure(p: Parser) -> None:
         "--data",
         action="append",
         help="CSV of measurements, by its columns: 'deflection, patch_length' (footprints), "
-        "'deflection, load' (a load curve) or 'n, frequency' (modes), each with an optional "
-        "'pressure' column; give --data once per file",
+        "'deflection, load' (a load curve), 'n, frequency' (modes), 'load, patch_length' "
+        "(footprints by load) or 'load, stiffness' (tangent vertical stiffness), each with an "
+        "optional 'pressure' column; give --data once per file",
     )
     p.add_argument(
         "--tir",
@@ -58,7 +65,9 @@ def configure(p: Parser) -> None:
         "--range",
         choices=("full", "nominal"),
         default="full",
-        help="with --tir: sample 0.05-1.5 FNOMIN (full) or 0.9-1.1 FNOMIN (nominal)",
+        help="with --tir: the load curve and contact length at 0.05-1.5 FNOMIN (full), or "
+        "the tangent stiffness and contact length by load at 0.9-1.1 FNOMIN (nominal: the "
+        "band matches VERTICAL_STIFFNESS and the contact length at FNOMIN, not the deflection)",
     )
     p.add_argument(
         "--width", type=length("--width"), help="band width b (several pressures, modes)"
@@ -139,7 +148,9 @@ def _measurements(args: argparse.Namespace) -> tuple[Measurements, dict[str, Any
         if args.data:
             raise ParameterError("--tir", args.tir, "given instead of --data, not with it")
         load_range = LOAD_RANGE if args.range == "full" else NOMINAL_RANGE
-        data, info = tir_measurements(read_tir(find_tir(args.tir)), load_range)
+        data, info = tir_measurements(
+            read_tir(find_tir(args.tir)), load_range, by_load=args.range == "nominal"
+        )
         if args.radius is not None or args.width is not None:
             raise ParameterError("--radius/--width", "given", "left out with --tir (the file's)")
         if data.count("frequencies") and args.inertia == "report":
@@ -198,7 +209,7 @@ def _read(path: str) -> tuple[str, tuple[Any, ...]]:
     names = set(table_columns(path))
     for kind, (x, y, y_kind) in _TABLES.items():
         if {x, y} <= names:
-            kinds = {x: "length" if x == "deflection" else "dimensionless", y: y_kind}
+            kinds = {x: _X_KINDS[x], y: y_kind}
             if "pressure" in names:
                 kinds["pressure"] = "pressure"
             cols, _ = read_table_lines(path, kinds)
@@ -207,7 +218,8 @@ def _read(path: str) -> tuple[str, tuple[Any, ...]]:
         "--data",
         path,
         "a CSV whose header names 'deflection' and 'patch_length', 'deflection' and 'load', "
-        "or 'n' and 'frequency' (with units in brackets)",
+        "'n' and 'frequency', 'load' and 'patch_length', or 'load' and 'stiffness' (with "
+        "units in brackets)",
     )
 
 
@@ -228,8 +240,8 @@ def _at_nominal(
     if "load_scale" not in fit.values:
         return {}
     load = args.nominal_load if args.nominal_load is not None else nominal
-    if load is None:
-        load = float(np.max(data.loads[1]))
+    if load is None:  # the largest load measured
+        load = max(float(np.max(getattr(data, k)[i])) for k, i in _LOADS if data.count(k))
     at = band_at_load(fit, load, args.at_pressure)
     return {
         "nominal_load_N": float(load),
