@@ -286,6 +286,14 @@ TABLES: dict[str, tuple[str, tuple[str, ...]]] = {
         ("0.25,150", "0.5,330", "0.75,520", "1.0,720", "1.25,930"),
     ),
     "profile": ("x [mm],elevation [mm]", ("-400,0", "-10,0", "0,3", "10,0", "400,0")),
+    "stiffnesses": (
+        "load [lbf],stiffness [lbf/in]",
+        ("700,900", "900,960", "1100,1010", "1300,1060"),
+    ),
+    "footprints_by_load": (
+        "load [lbf],patch_length [in]",
+        ("700,6.2", "900,7.4", "1100,8.4", "1300,9.3"),
+    ),
 }
 
 
@@ -644,8 +652,17 @@ def _fit_family(rng: random.Random) -> _Draft:
     """``fit``: a band identified from a load curve or footprints."""
     draft = _Draft("fit")
     _put(rng, draft, "--radius")
-    draft.data_file("--data", "valid", rng.choice(("loads", "footprints")))
-    if rng.random() < 0.4:
+    kinds = ("loads", "footprints", "stiffnesses", "footprints_by_load")
+    first = rng.choice(kinds)
+    draft.data_file("--data", "valid", first)
+    if rng.random() < 0.3:  # a second kind of data
+        second = rng.choice(kinds)
+        draft.fixtures[f"{second}_2.csv"] = f"data:valid:{second}"
+        draft.options.append(["--data", f"{second}_2.csv"])
+        first = second if second in kinds[2:] else first
+    # by load, every evaluation of the band is a root search: a model with S on these
+    # made-up rows wanders for minutes (issue 9 note), so those draw the report model only
+    if rng.random() < 0.4 and first not in kinds[2:]:
         draft.set("--model", rng.choice(("report", "inflated", "tread")))
     _maybe(rng, draft, 0.3, "--width")
     _json(rng, draft)
