@@ -1038,6 +1038,9 @@ def _error_problems(case: Case, stderr: str) -> list[str]:
     subject = message.split(": error: ", 1)[-1].split(" ", 1)[0]  # a positional, by name
     if named & known or subject in known or any(v in message for v in _file_values(case.argv)):
         return []
+    missing = message.partition("the following arguments are required: ")[2]
+    if missing and set(missing.replace(",", " ").split()) <= _command_options(case.command):
+        return []  # names the required arguments (a positional by its name) that are missing
     stray = message.partition("unrecognized arguments: ")[2].split()
     if stray and all(token in case.argv for token in stray):
         return []  # names the arguments the command does not take, as typed
