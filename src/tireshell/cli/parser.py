@@ -20,6 +20,7 @@ from .commands import (
     size,
     stress,
     tir,
+    transient,
     validate,
 )
 from .options import Parser
@@ -38,6 +39,7 @@ COMMANDS: dict[str, ModuleType] = {
     "export-tir": export_tir,
     "modes": modes,
     "rolling": rolling,
+    "transient": transient,
     "response": response,
     "fit": fit,
     "figures": figures,

@@ -115,6 +115,61 @@ class TransientBand:
         check_nonnegative("speed", self.speed)
         check_tread_compliance(self.tread_compliance)
 
+    @classmethod
+    def of_band(
+        cls,
+        radius: float,
+        thickness: float,
+        modulus: float,
+        density: float,
+        K: float,
+        *,
+        S: float = 0.0,
+        damping: float = 0.0,
+        speed: float = 0.0,
+        tread_compliance: float = 0.0,
+    ) -> TransientBand:
+        """The band from its dimensions: ``omega0 = alpha/(a sqrt(rho/E))`` (Section III's
+        time scale, :func:`~tireshell.band.groups.time_scale`) and ``gamma = D a/V`` with the
+        damping group of :func:`~tireshell.band.groups.damping_group`.
+
+        Parameters
+        ----------
+        radius, thickness : float
+            ``a``, ``h`` [m].
+        modulus : float
+            ``E`` [Pa].
+        density : float
+            ``rho`` [kg/m^3].
+        K : float
+            Foundation ratio [-].
+        S : float, optional
+            Tension group [-].
+        damping : float, optional
+            Foundation damping ``c`` [Pa s].
+        speed : float, optional
+            ``V`` [m/s].
+        tread_compliance : float, optional
+            Tread compliance group [-].
+
+        Returns
+        -------
+        TransientBand
+
+        Examples
+        --------
+        >>> b = TransientBand.of_band(0.3665, 0.0076, 2.07e8, 1100.0, 336.0)
+        >>> round(float(b.omega0 * np.sqrt(336.0) / (2 * np.pi)), 1)  # the n = 1 mode [Hz]
+        20.7
+        """
+        from ..band.groups import alpha_squared, damping_group, time_scale
+
+        omega0 = float(np.sqrt(alpha_squared(radius, thickness))) / float(
+            time_scale(radius, modulus, density)
+        )
+        gamma = float(damping_group(radius, thickness, modulus, damping, 1.0)) * radius
+        return cls(radius, float(K), float(S), omega0, gamma, float(speed), tread_compliance)
+
     @property
     def mu(self) -> float:
         """``1/omega0^2`` [s^2]."""
@@ -136,7 +191,18 @@ class TransientBand:
         return self.gamma * self.spin
 
     def steady_operator(self) -> BandOperator:
-        """``L_V``: the steady rolling operator (refuses a speed at a standing wave)."""
+        """``L_V``: the steady rolling operator.
+
+        Returns
+        -------
+        BandOperator
+            ``BandOperator(K, S, M, D)``.
+
+        Raises
+        ------
+        ParameterError
+            Naming ``speed`` at or above a standing wave.
+        """
         try:
             return BandOperator(self.K, self.S, self.M, self.D)
         except ParameterError as exc:
@@ -186,11 +252,33 @@ class Scheme:
         return 0.25 * (1.0 - self.alpha_m + self.alpha_f) ** 2
 
     def mass_factor(self, dt: float) -> float:
-        """``(1 - alpha_m)/((1 - alpha_f) beta dt^2)``: ``4/dt^2`` for the trapezoidal rule."""
+        """``(1 - alpha_m)/((1 - alpha_f) beta dt^2)``: ``4/dt^2`` for the trapezoidal rule.
+
+        Parameters
+        ----------
+        dt : float
+            Time step [s].
+
+        Returns
+        -------
+        float
+            The factor of ``mu`` in the step operator [1/s^2].
+        """
         return (1.0 - self.alpha_m) / ((1.0 - self.alpha_f) * self.beta * dt**2)
 
     def velocity_factor(self, dt: float) -> float:
-        """``gamma/(beta dt)``: ``2/dt`` for the trapezoidal rule."""
+        """``gamma/(beta dt)``: ``2/dt`` for the trapezoidal rule.
+
+        Parameters
+        ----------
+        dt : float
+            Time step [s].
+
+        Returns
+        -------
+        float
+            The factor of the damping and gyroscopic terms in the step operator [1/s].
+        """
         return self.gamma / (self.beta * dt)
 
 
@@ -277,7 +365,10 @@ class TransientRun:
     energy : ndarray
         ``E`` of the module docstring [-] (times ``b a`` and the pressure scale: a work).
     contact_work, dissipated : ndarray
-        The contact pressure's work and the damper's dissipation since the start [-].
+        The contact pressure's work on the band and the damper's term
+        ``gamma v . (v - Omega delta zeta)`` of the energy identity, integrated since the start
+        [-] (in the axle frame; not the material dissipation ``gamma |Dzeta/Dt|^2``, which
+        differs by the road's work through the convected damping).
     contact_nodes : ndarray
         Nodes in contact.
     zeta : ndarray

@@ -1,0 +1,249 @@
+"""``tireshell transient``: the band rolling over a surface in time (Eq. 9 with contact)."""
+
+from __future__ import annotations
+
+import argparse
+import time
+from typing import Any
+
+import numpy as np
+
+from ...band.parameters import load_scale
+from ...common.errors import ParameterError
+from ...dynamics.modes import band_groups
+from ...dynamics.speed import critical_speed
+from ...dynamics.transient import Scheme, TransientBand, TransientRun, run_transient
+from ...io.files import check_target
+from ...io.tables import write_table
+from ..contact_options import (
+    TREAD,
+    add_tread_options,
+    check_plot_targets,
+    solver_errors,
+    tread_compliance_from,
+)
+from ..dynamics_options import BAND_GROUPS, add_dynamic_band_options, dynamic_band
+from ..options import Parser, add_surface_options, count, group_errors, length, number, speed
+from ..output import Output, Row
+from ..progress import progress_bar
+
+__all__ = ["HELP", "configure", "run"]
+
+HELP = "The band rolling over a cleat, a profile or a flat road in time: axle forces, spectrum"
+
+
+def configure(p: Parser) -> None:
+    """Add the options of ``tireshell transient``.
+
+    Parameters
+    ----------
+    p : Parser
+        The command's subparser, modified in place.
+    """
+    add_dynamic_band_options(p, tangential=False)
+    p.add_argument(
+        "--model",
+        choices=("report",),
+        default="report",
+        help="report: radial inertia (the inextensible model is not yet in the time domain)",
+    )
+    p.add_argument(
+        "--deflection", required=True, type=length("--deflection"), help="axle deflection H"
+    )
+    p.add_argument("--speed", required=True, type=speed("--speed"), help="rolling speed V")
+    add_surface_options(p)
+    p.add_argument(
+        "--duration", required=True, type=number("--duration"), help="simulated time T [s]"
+    )
+    p.add_argument("--dt", type=number("--dt"), default=1e-4, help="time step [s] (1e-4)")
+    p.add_argument("--nodes", type=count("--nodes"), default=4096, help="grid (4096)")
+    p.add_argument(
+        "--rho-inf",
+        type=number("--rho-inf"),
+        default=0.8,
+        help="generalised-alpha spectral radius in [0, 1] (0.8; 1 = trapezoidal rule)",
+    )
+    p.add_argument(
+        "--axle", choices=("fixed",), default="fixed", help="fixed: the cleat test (default)"
+    )
+    add_tread_options(p)
+    p.add_argument("--out", help="write the time histories (.csv)")
+    p.add_argument("--plot", help="write the axle forces and their spectrum (.png, .svg, .pdf)")
+
+
+def run(args: argparse.Namespace) -> Output:
+    """Run the band over the surface and report the axle forces.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options (SI units).
+
+    Returns
+    -------
+    Output
+        ``static_load_N``, ``peak_vertical_load_N``, ``min_vertical_load_N``,
+        ``peak_horizontal_load_N``, ``final_vertical_load_N``, ``final_horizontal_load_N``,
+        ``dominant_frequency_Hz``, ``steps``, ``nodes``, ``simulated_seconds``,
+        ``solve_seconds``, ``realtime_factor``.
+
+    Raises
+    ------
+    ParameterError
+        For a value out of range (``--dt``, ``--duration``, a speed at a standing wave).
+    """
+    from ..options import surface_from
+
+    check_plot_targets(("--plot", args.plot))
+    if args.out is not None:
+        if not str(args.out).lower().endswith(".csv"):
+            raise ParameterError("--out", args.out, "a file name ending in .csv")
+        check_target(args.out, "--out")
+    for name, value in (("--duration", args.duration), ("--dt", args.dt)):
+        if not value > 0.0:
+            raise ParameterError(name, value, "> 0 s")
+    if args.dt > args.duration:
+        raise ParameterError("--dt", args.dt, f"<= --duration {args.duration:g} s")
+    if not 0.0 <= args.rho_inf <= 1.0:
+        raise ParameterError("--rho-inf", args.rho_inf, "in [0, 1]")
+    band = dynamic_band(args)
+    with group_errors(args, BAND_GROUPS):
+        _, K, S, _ = band_groups(**{k: v for k, v in band.items() if k != "density"})
+        wave = critical_speed(**band)
+    if not args.speed < float(wave.speed):
+        raise ParameterError(
+            "--speed",
+            args.speed,
+            f"below the standing-wave speed {float(wave.speed):.6g} m/s "
+            f"(order n = {int(wave.order)})",
+        )
+    surface, info = surface_from(args)
+    surface.validate(args.radius, args.deflection)
+    _check_reach(surface, args)
+    args.tread_compliance = tread_compliance_from(args)
+    dynamic = TransientBand.of_band(
+        args.radius, args.thickness, args.modulus, args.density, float(K), S=float(S),
+        damping=args.damping, speed=args.speed, tread_compliance=args.tread_compliance,
+    )  # fmt: skip
+    began = time.perf_counter()
+    with (
+        group_errors(args, BAND_GROUPS),
+        group_errors(args, TREAD),
+        solver_errors(),
+        progress_bar("transient") as update,
+    ):
+        history = run_transient(
+            dynamic, surface, args.deflection, args.duration, args.dt, args.nodes,
+            record_every=max(1, round(args.duration / args.dt / 200)),
+            scheme=Scheme(args.rho_inf), progress=update,
+        )  # fmt: skip
+    seconds = time.perf_counter() - began
+    scale = load_scale(args.radius, args.width, thickness=args.thickness, modulus=args.modulus)
+    payload = _payload(args, history, float(scale), seconds, info)
+    if args.out is not None:
+        payload["out"] = str(write_table(args.out, _columns(history, scale), name="--out"))
+    if args.plot is not None:
+        from ...plots.base import save_figure
+        from ...plots.transient import transient_figure
+
+        fig = transient_figure(history, float(scale), _mode_frequencies(band))
+        payload["plot"] = str(save_figure(fig, args.plot, "--plot"))
+    return Output(payload, _title(args, info), _rows())
+
+
+def _check_reach(surface: Any, args: argparse.Namespace) -> None:
+    """A profile must cover the road the tire runs over: from its start to ``V T`` on."""
+    from ...contact.surfaces import Profile
+    from ...dynamics.transient import moved_surface
+
+    if not isinstance(surface, Profile):
+        return  # a cleat may be left behind; a flat road or a drum has no end
+    travelled = args.speed * args.duration
+    try:
+        moved_surface(surface, travelled).validate(args.radius, args.deflection)
+    except ParameterError as exc:
+        raise ParameterError(
+            "--profile",
+            exc.value,
+            f"{exc.valid} after the {travelled:g} m travelled in --duration {args.duration:g} s",
+        ) from None
+
+
+def _mode_frequencies(band: dict[str, Any]) -> list[float]:
+    from ...dynamics.modes import natural_frequencies
+
+    inputs = {k: v for k, v in band.items() if k != "tangential_modulus"}
+    return [float(f) for f in np.atleast_1d(natural_frequencies(np.arange(0, 6), **inputs))]
+
+
+def dominant_frequency(time: Any, force: Any, after: float) -> float:
+    """Frequency [Hz] of the largest peak of the Hann-windowed spectrum of ``force`` (its mean
+    removed) over ``time >= after``; 0 for fewer than 8 samples."""
+    keep = time >= after
+    t, f = time[keep], force[keep]
+    if t.size < 8:
+        return 0.0
+    window = np.hanning(t.size)
+    spectrum = np.abs(np.fft.rfft((f - f.mean()) * window))
+    freqs = np.fft.rfftfreq(t.size, d=float(t[1] - t[0]))
+    return float(freqs[1 + int(np.argmax(spectrum[1:]))])
+
+
+def _payload(
+    args: argparse.Namespace, run: TransientRun, scale: float, seconds: float, info: Any
+) -> dict[str, Any]:
+    vertical, horizontal = run.vertical * scale, run.horizontal * scale
+    simulated = float(run.time[-1])
+    return {
+        "static_load_N": float(vertical[0]),
+        "peak_vertical_load_N": float(vertical.max()),
+        "min_vertical_load_N": float(vertical.min()),
+        "peak_horizontal_load_N": float(horizontal[np.argmax(np.abs(horizontal))]),
+        "final_vertical_load_N": float(vertical[-1]),
+        "final_horizontal_load_N": float(horizontal[-1]),
+        "dominant_frequency_Hz": dominant_frequency(run.time, vertical, _after(args, run)),
+        "steps": run.steps,
+        "nodes": int(run.theta.size),
+        "dt_s": args.dt,
+        "simulated_seconds": simulated,
+        "solve_seconds": seconds,
+        "realtime_factor": simulated / seconds if seconds > 0 else float("inf"),
+        "surface": info,
+    }
+
+
+def _after(args: argparse.Namespace, run: TransientRun) -> float:
+    """When the axle has passed the obstacle (its far edge), else the start."""
+    if args.cleat_position is not None or args.cleat_width is not None:
+        far = (args.cleat_position or 0.0) + 0.5 * (args.cleat_width or 0.0)
+        return min(max(far / args.speed, 0.0), float(run.time[-1])) if args.speed > 0 else 0.0
+    return 0.0
+
+
+def _columns(run: TransientRun, scale: float) -> dict[str, tuple[str, Any]]:
+    return {
+        "time": ("s", run.time),
+        "vertical_load": ("N", run.vertical * scale),
+        "horizontal_load": ("N", run.horizontal * scale),
+        "contact_nodes": ("", run.contact_nodes),
+    }
+
+
+def _title(args: argparse.Namespace, info: dict[str, Any]) -> str:
+    return (
+        f"Transient run on a {info['type']} surface at {args.speed:.4g} m/s for {args.duration:g} s"
+    )
+
+
+def _rows() -> list[Row | str]:
+    return [
+        Row("static load", "static_load_N"),
+        Row("peak vertical load", "peak_vertical_load_N"),
+        Row("least vertical load", "min_vertical_load_N"),
+        Row("peak horizontal load", "peak_horizontal_load_N"),
+        Row("final vertical load", "final_vertical_load_N"),
+        Row("final horizontal load", "final_horizontal_load_N"),
+        Row("dominant frequency", "dominant_frequency_Hz"),
+        Row("time steps", "steps"),
+        Row("real-time factor", "realtime_factor"),
+    ]

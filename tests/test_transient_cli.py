@@ -1,0 +1,85 @@
+"""``tireshell transient``: the cleat run's JSON, the band's modes, bad input named, no
+partial output."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from tireshell.cli import main
+from tireshell.cli.commands.transient import dominant_frequency
+from tireshell.dynamics.modes import natural_frequencies
+from tireshell.dynamics.transient import TransientBand
+
+BAND = ["--radius", "14.43in", "--thickness", "0.3in", "--width", "7in", "--modulus", "3e4psi",
+        "--density", "1100kg/m^3", "--K", "336", "--deflection", "1in"]  # fmt: skip
+CLEAT = ["--cleat-height", "10mm", "--cleat-width", "20mm", "--cleat-position", "200mm"]
+
+
+def status(argv: list[str]) -> int:
+    try:
+        return main(argv)
+    except SystemExit as exc:
+        return int(exc.code or 0)
+
+
+def test_the_cleat_run(tmp_path, capsys):
+    out_csv = tmp_path / "run.csv"
+    argv = ["transient", *BAND, "--damping", "200", "--speed", "40km/h", *CLEAT,
+            "--duration", "0.05", "--dt", "2e-4", "--out", str(out_csv), "--json"]  # fmt: skip
+    assert main(argv) == 0
+    out = json.loads(capsys.readouterr().out)
+    # issue 10: above the static load on the cleat, below it after, F_x of both signs
+    assert out["peak_vertical_load_N"] > 1.1 * out["static_load_N"]
+    assert out["min_vertical_load_N"] < 0.9 * out["static_load_N"]
+    rows = np.loadtxt(out_csv, delimiter=",", skiprows=1)
+    assert rows.shape == (out["steps"] + 1, 4)
+    assert rows[:, 2].max() > 0.0 > rows[:, 2].min()
+    assert out["steps"] == 250 and out["nodes"] == 4096
+    assert out["realtime_factor"] == pytest.approx(out["simulated_seconds"] / out["solve_seconds"])
+
+
+def test_the_time_scale_is_the_band_modes():
+    # omega0 sqrt(Lhat(n)) against natural_frequencies, computed from the report's time scale
+    b = TransientBand.of_band(0.3665, 0.0076, 2.07e8, 1100.0, 336.0)
+    f = natural_frequencies(
+        np.arange(4), radius=0.3665, thickness=0.0076, modulus=2.07e8, density=1100.0, K=336.0
+    )
+    lam = (np.arange(4) ** 2 - 1.0) ** 2 + 336.0
+    assert np.allclose(b.omega0 * np.sqrt(lam) / (2 * np.pi), f, rtol=1e-12)
+
+
+def test_the_dominant_frequency_of_a_known_signal():
+    t = np.arange(0, 1.0, 1e-3)
+    signal = 3.0 + np.sin(2 * np.pi * 37.0 * t) + 0.2 * np.sin(2 * np.pi * 120.0 * t)
+    assert dominant_frequency(t, signal, 0.0) == pytest.approx(37.0, abs=1.0)
+
+
+@pytest.mark.parametrize(
+    ("extra", "named"),
+    [
+        (["--dt", "0"], "--dt"),
+        (["--duration", "-1"], "--duration"),
+        (["--speed", "2000m/s"], "--speed"),
+        (["--rho-inf", "2"], "--rho-inf"),
+    ],
+)
+def test_bad_input_is_named(tmp_path, capsys, extra, named):
+    out_csv = tmp_path / "run.csv"
+    argv = ["transient", *BAND, "--speed", "10", "--duration", "0.01", *extra,
+            "--out", str(out_csv)]  # fmt: skip
+    assert status(argv) == 2
+    assert named in capsys.readouterr().err
+    assert not out_csv.exists()
+
+
+def test_a_profile_shorter_than_the_run_is_refused(tmp_path, capsys):
+    profile = tmp_path / "road.csv"
+    profile.write_text("x [m],elevation [mm]\n-0.5,0\n0.5,0\n")
+    argv = ["transient", *BAND, "--speed", "10", "--duration", "0.5",
+            "--profile", str(profile)]  # fmt: skip
+    assert status(argv) == 2
+    err = capsys.readouterr().err
+    assert "--profile" in err and "travelled" in err
