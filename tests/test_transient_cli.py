@@ -9,9 +9,8 @@ import numpy as np
 import pytest
 
 from tireshell.cli import main
-from tireshell.cli.commands.transient import dominant_frequency
 from tireshell.dynamics.modes import natural_frequencies
-from tireshell.dynamics.transient import TransientBand
+from tireshell.dynamics.transient import TransientBand, dominant_frequency
 
 BAND = ["--radius", "14.43in", "--thickness", "0.3in", "--width", "7in", "--modulus", "3e4psi",
         "--density", "1100kg/m^3", "--K", "336", "--deflection", "1in"]  # fmt: skip
@@ -61,6 +60,7 @@ def test_the_dominant_frequency_of_a_known_signal():
     ("extra", "named"),
     [
         (["--dt", "0"], "--dt"),
+        (["--dt", "0.02"], "--dt"),
         (["--duration", "-1"], "--duration"),
         (["--speed", "2000m/s"], "--speed"),
         (["--rho-inf", "2"], "--rho-inf"),

@@ -8,7 +8,7 @@ from typing import Any
 
 from ..common.errors import ParameterError
 from ..dynamics.modes import band_groups
-from ..dynamics.speed import check_groups
+from ..dynamics.speed import StandingWave, check_groups
 from .options import (
     GroupSource,
     Parser,
@@ -21,7 +21,13 @@ from .options import (
     pressure,
 )
 
-__all__ = ["BAND_ALIASES", "BAND_GROUPS", "add_dynamic_band_options", "dynamic_band"]
+__all__ = [
+    "BAND_ALIASES",
+    "BAND_GROUPS",
+    "add_dynamic_band_options",
+    "check_speed",
+    "dynamic_band",
+]
 
 #: Library parameter names of the band that are not an option's destination.
 BAND_ALIASES = {"tangential_modulus": "--tangential-foundation-modulus"}
@@ -122,3 +128,30 @@ BAND_GROUPS: dict[str, GroupSource] = {
         "K_t = 12 (k_t/E) (a/h)^3 (with --thickness, --modulus, --radius)",
     ),
 }
+
+
+def check_speed(speed: float, wave: StandingWave) -> None:
+    """Refuse a ``--speed`` below 0 or at or above the standing-wave speed, naming it.
+
+    Parameters
+    ----------
+    speed : float
+        ``--speed`` [m/s].
+    wave : StandingWave
+        The band's least standing wave (:func:`~tireshell.dynamics.speed.critical_speed`).
+
+    Raises
+    ------
+    ParameterError
+        Naming ``--speed``, the critical speed and its order.
+    """
+    if not speed >= 0.0:
+        raise ParameterError("--speed", speed, ">= 0 m/s")
+    critical = float(wave.speed)
+    if speed >= critical:
+        raise ParameterError(
+            "--speed",
+            speed,
+            f"below the standing-wave speed {critical:.6g} m/s (order n = {int(wave.order)}), "
+            "where the steady solution does not exist",
+        )

@@ -72,6 +72,8 @@ __all__ = [
     "Scheme",
     "TransientBand",
     "TransientRun",
+    "dominant_frequency",
+    "force_spectrum",
     "moved_surface",
     "run_transient",
     "step_operator",
@@ -426,7 +428,7 @@ def run_transient(
     nodes: int = 4096,
     *,
     start: FloatArray | None = None,
-    record_every: int = 1,
+    snapshots: int | None = None,
     scheme: Scheme | None = None,
     progress: Callable[[float], None] | None = None,
 ) -> TransientRun:
@@ -451,8 +453,9 @@ def run_transient(
         The band at ``t = 0``, still in the axle frame (``zeta_t = 0``), held where it
         touches the surface by the pressure of the band at rest (``L_0 zeta``, e.g. a static
         contact solution); default the steady rolling solution on the surface at ``t = 0``.
-    record_every : int, optional
-        Keep the band every this many steps; default 1.
+    snapshots : int, optional
+        Keep the band (and its pressure) at about this many times, evenly spaced, besides
+        ``t = 0``; default every step.
     scheme : Scheme, optional
         The generalised-alpha parameters; default ``Scheme()`` (``rho_inf = 0.8``: the
         trapezoidal rule, ``Scheme(1.0)``, lets the nodes that strike the surface ring).
@@ -474,7 +477,10 @@ def run_transient(
     T = check_scalar_positive("duration", duration)
     step = check_scalar_positive("dt", dt)
     n = check_nodes(nodes)
+    if step > T:
+        raise ParameterError("dt", step, f"<= the duration {T:g} s")
     count = int(np.ceil(T / step - 1e-9))
+    record_every = 1 if snapshots is None else max(1, count // max(int(snapshots), 1))
     if count > 10_000_000:
         raise ParameterError("dt", step, f">= {T / 1e7:g} s (at most 1e7 steps for {T:g} s)")
     at = height if callable(height) else (lambda _t, h=float(height): h)
@@ -536,14 +542,14 @@ def run_transient(
         reach = zeta + step * v + step**2 * (0.5 - bn) * a  # zeta_+ with a_+ = 0
         a_known = -reach / (bn * step**2)
         v_known = v + step * (1.0 - gn) * a - gn / (bn * step) * reach
-        damp_known = gamma * v_known + spectral.apply(spectral.gyro, v_known)
-        damp_now = gamma * v + spectral.apply(spectral.gyro, v)
+        blend = (1.0 - af) * v_known + af * v  # the velocity the damping and gyro act on
+        damp = gamma * blend + spectral.apply(spectral.gyro, blend)
         history = f0 + (
             af * (force / h + f0)
             - am * mu * a
             - (1.0 - am) * mu * a_known
-            - (1.0 - af) * damp_known
-            - af * (damp_now + spectral.apply(spectral.steady_symbol, zeta))
+            - damp
+            - af * spectral.apply(spectral.steady_symbol, zeta)
         ) / (1.0 - af)
         free = spectral.solve(spectral.step_symbol, history)
         result = solve_lcp(gap(t) - free, spectral.step, active, tread=tread)
@@ -581,3 +587,63 @@ def run_transient(
         steps=count,
         pressure=np.array(pressures),
     )
+
+
+def force_spectrum(time: FloatArray, force: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """Amplitude spectrum of a force history sampled at equal steps, its mean removed.
+
+    A Hann window; amplitudes scaled so that a sine of amplitude ``A`` on a bin shows ``A``.
+
+    Parameters
+    ----------
+    time : ndarray
+        Equally spaced times [s], at least 2.
+    force : ndarray
+        The force at those times [N].
+
+    Returns
+    -------
+    frequency, amplitude : ndarray
+        Frequencies [Hz] from 0 to Nyquist, and amplitudes [N].
+
+    Examples
+    --------
+    >>> t = np.arange(0.0, 1.0, 1e-3)
+    >>> f, amp = force_spectrum(t, 5.0 + 2.0 * np.sin(2 * np.pi * 50.0 * t))
+    >>> float(f[np.argmax(amp)]), round(float(amp.max()), 2)
+    (50.0, 2.0)
+    """
+    window = np.hanning(force.size)
+    amplitude = 2.0 * np.abs(np.fft.rfft((force - force.mean()) * window)) / window.sum()
+    frequency = np.fft.rfftfreq(force.size, d=float(time[1] - time[0]))
+    return np.asarray(frequency, dtype=float), np.asarray(amplitude, dtype=float)
+
+
+def dominant_frequency(time: FloatArray, force: FloatArray, after: float = 0.0) -> float:
+    """Frequency [Hz] of the largest peak of :func:`force_spectrum` over ``time >= after``.
+
+    Parameters
+    ----------
+    time : ndarray
+        Equally spaced times [s].
+    force : ndarray
+        The force [N].
+    after : float, optional
+        Start of the part analysed [s] (after an obstacle); default 0.
+
+    Returns
+    -------
+    float
+        The frequency of the highest non-zero bin [Hz]; 0 for fewer than 8 samples.
+
+    Examples
+    --------
+    >>> t = np.arange(0.0, 1.0, 1e-3)
+    >>> dominant_frequency(t, np.sin(2 * np.pi * 37.0 * t))
+    37.0
+    """
+    keep = time >= after
+    if np.count_nonzero(keep) < 8:
+        return 0.0
+    frequency, amplitude = force_spectrum(time[keep], force[keep])
+    return float(frequency[1 + int(np.argmax(amplitude[1:]))])

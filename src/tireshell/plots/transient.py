@@ -5,8 +5,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import TYPE_CHECKING, Any
 
-import numpy as np
-
+from ..dynamics.transient import force_spectrum
 from .base import BLUE, GREY, legend, new_canvas, style_axes
 
 if TYPE_CHECKING:
@@ -55,9 +54,7 @@ def transient_figure(run: Any, scale: float, modes: Sequence[float] = ()) -> Fig
     style_axes(spectrum, "Spectrum of F_z")
     f = run.vertical * scale
     if f.size >= 8:
-        window = np.hanning(f.size)
-        amplitude = 2.0 * np.abs(np.fft.rfft((f - f.mean()) * window)) / window.sum()
-        freqs = np.fft.rfftfreq(f.size, d=float(run.time[1] - run.time[0]))
+        freqs, amplitude = force_spectrum(run.time, f)
         spectrum.plot(freqs[1:], amplitude[1:], color=BLUE)
         top = float(freqs[-1])
         for i, mode in enumerate(m for m in modes if m <= top):

@@ -22,7 +22,7 @@ from ..contact_options import (
     solver_errors,
     tread_compliance_from,
 )
-from ..dynamics_options import BAND_GROUPS, add_dynamic_band_options, dynamic_band
+from ..dynamics_options import BAND_GROUPS, add_dynamic_band_options, check_speed, dynamic_band
 from ..options import Parser, count, group_errors, length, speed
 from ..output import Output, Row, Text
 from ..progress import progress_bar
@@ -103,7 +103,7 @@ def run(args: argparse.Namespace) -> Output:
     with group_errors(args, BAND_GROUPS):
         _, K, S, _ = band_groups(**{k: v for k, v in band.items() if k != "density"})
         wave = critical_speed(**band)
-    _check_speed(args.speed, wave)
+    check_speed(args.speed, wave)
     surface = _surface(args)
     args.tread_compliance = tread_compliance_from(args)
     with (
@@ -124,20 +124,6 @@ def run(args: argparse.Namespace) -> Output:
             plots.append(_speed_plot(args, float(K), float(S), surface, wave))
     payload["plots"] = [str(p) for p in plots]
     return Output(payload, _title(args, surface), _rows(payload))
-
-
-def _check_speed(speed: float, wave: StandingWave) -> None:
-    """Refuse a speed at or above the standing-wave speed, naming it."""
-    if not speed >= 0.0:
-        raise ParameterError("--speed", speed, ">= 0 m/s")
-    critical = float(wave.speed)
-    if speed >= critical:
-        raise ParameterError(
-            "--speed",
-            speed,
-            f"below the standing-wave speed {critical:.6g} m/s (order n = {int(wave.order)}), "
-            "where the steady solution does not exist",
-        )
 
 
 def _surface(args: argparse.Namespace) -> Surface:

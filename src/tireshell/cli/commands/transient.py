@@ -12,7 +12,13 @@ from ...band.parameters import load_scale
 from ...common.errors import ParameterError
 from ...dynamics.modes import band_groups
 from ...dynamics.speed import critical_speed
-from ...dynamics.transient import Scheme, TransientBand, TransientRun, run_transient
+from ...dynamics.transient import (
+    Scheme,
+    TransientBand,
+    TransientRun,
+    dominant_frequency,
+    run_transient,
+)
 from ...io.files import check_target
 from ...io.tables import write_table
 from ..contact_options import (
@@ -22,7 +28,7 @@ from ..contact_options import (
     solver_errors,
     tread_compliance_from,
 )
-from ..dynamics_options import BAND_GROUPS, add_dynamic_band_options, dynamic_band
+from ..dynamics_options import BAND_GROUPS, add_dynamic_band_options, check_speed, dynamic_band
 from ..options import Parser, add_surface_options, count, group_errors, length, number, speed
 from ..output import Output, Row
 from ..progress import progress_bar
@@ -99,24 +105,12 @@ def run(args: argparse.Namespace) -> Output:
         if not str(args.out).lower().endswith(".csv"):
             raise ParameterError("--out", args.out, "a file name ending in .csv")
         check_target(args.out, "--out")
-    for name, value in (("--duration", args.duration), ("--dt", args.dt)):
-        if not value > 0.0:
-            raise ParameterError(name, value, "> 0 s")
-    if args.dt > args.duration:
-        raise ParameterError("--dt", args.dt, f"<= --duration {args.duration:g} s")
-    if not 0.0 <= args.rho_inf <= 1.0:
-        raise ParameterError("--rho-inf", args.rho_inf, "in [0, 1]")
+    scheme = Scheme(args.rho_inf)  # checked before any work; dt and duration by the run
     band = dynamic_band(args)
     with group_errors(args, BAND_GROUPS):
         _, K, S, _ = band_groups(**{k: v for k, v in band.items() if k != "density"})
         wave = critical_speed(**band)
-    if not args.speed < float(wave.speed):
-        raise ParameterError(
-            "--speed",
-            args.speed,
-            f"below the standing-wave speed {float(wave.speed):.6g} m/s "
-            f"(order n = {int(wave.order)})",
-        )
+    check_speed(args.speed, wave)
     surface, info = surface_from(args)
     surface.validate(args.radius, args.deflection)
     _check_reach(surface, args)
@@ -134,8 +128,8 @@ def run(args: argparse.Namespace) -> Output:
     ):
         history = run_transient(
             dynamic, surface, args.deflection, args.duration, args.dt, args.nodes,
-            record_every=max(1, round(args.duration / args.dt / 200)),
-            scheme=Scheme(args.rho_inf), progress=update,
+            snapshots=200,
+            scheme=scheme, progress=update,
         )  # fmt: skip
     seconds = time.perf_counter() - began
     scale = load_scale(args.radius, args.width, thickness=args.thickness, modulus=args.modulus)
@@ -174,19 +168,6 @@ def _mode_frequencies(band: dict[str, Any]) -> list[float]:
 
     inputs = {k: v for k, v in band.items() if k != "tangential_modulus"}
     return [float(f) for f in np.atleast_1d(natural_frequencies(np.arange(0, 6), **inputs))]
-
-
-def dominant_frequency(time: Any, force: Any, after: float) -> float:
-    """Frequency [Hz] of the largest peak of the Hann-windowed spectrum of ``force`` (its mean
-    removed) over ``time >= after``; 0 for fewer than 8 samples."""
-    keep = time >= after
-    t, f = time[keep], force[keep]
-    if t.size < 8:
-        return 0.0
-    window = np.hanning(t.size)
-    spectrum = np.abs(np.fft.rfft((f - f.mean()) * window))
-    freqs = np.fft.rfftfreq(t.size, d=float(t[1] - t[0]))
-    return float(freqs[1 + int(np.argmax(spectrum[1:]))])
 
 
 def _payload(
