@@ -226,7 +226,7 @@ def _series(
     if x_kind == "order" and np.any(x != np.round(x)):
         raise ParameterError(name, "a mode order", "a whole number >= 0")
     if x_kind == "load" and np.any(x <= 0.0):
-        raise ParameterError(name, "a load of 0", "> 0 N")
+        raise ParameterError(name, "a load", "> 0 N")
     return x, np.asarray(y, dtype=float), p
 
 
@@ -804,7 +804,7 @@ def _start_from_stiffness(data: Measurements, K: float, known: bool) -> tuple[fl
     loads, lengths, _ = data.footprints_by_load
     if known or not np.any(lengths > 0.0):
         return K, _scale_from_stiffness(data, K)
-    i = int(np.argsort(loads)[loads.size // 2])
+    i = _median_row(loads)
     best = (np.inf, K, 1.0)
     for trial in np.geomspace(10.0, 1e7, 13):
         scale = _scale_from_stiffness(data, float(trial))
@@ -819,11 +819,16 @@ def _start_from_stiffness(data: Measurements, K: float, known: bool) -> tuple[fl
     return best[1], best[2]
 
 
+def _median_row(values: FloatArray) -> int:
+    """The row of the median of ``values`` (the upper one of an even count)."""
+    return int(np.argsort(values)[values.size // 2])
+
+
 def _scale_from_stiffness(data: Measurements, K: float) -> float:
     """The load scale at which the band ``K`` has the median measured stiffness at its load:
     ``dW/dH / W = F'(H)/F(H)`` (the scale cancels) fixes ``H``, then ``Lambda = W/F(H)``."""
     loads, stiffness, _ = data.stiffnesses
-    i = int(np.argsort(loads)[loads.size // 2])
+    i = _median_row(loads)
     ratio = float(stiffness[i] / loads[i])  # [1/m]
     unit = StaticBand(data.radius, K)
     h = np.geomspace(1e-4, 0.5, 25) * data.radius

@@ -66,7 +66,8 @@ def tir_measurements(
         Loads sampled from the MF formulas, in units of ``FNOMIN``; default
         :data:`~tireshell.fitting.mftyre.LOAD_RANGE`.
     by_load : bool
-        Give the MF tangent stiffness ``dFz/drho`` and contact length at each load
+        Give the MF tangent stiffness (from the MF formula even where the file has a measured
+        table) ``dFz/drho`` and contact length at each load
         (``stiffnesses`` and ``footprints_by_load``: the band is then asked for them at its
         own deflection under that load) instead of the load and contact length at the MF
         deflection.  A band whose load curve is shaped unlike the MF one (the MF curve at
@@ -99,7 +100,7 @@ def tir_measurements(
     width = tir.value("WIDTH")
     sources: dict[str, str] = {}
     table = tir.tables.get("DEFLECTION_LOAD_CURVE")
-    if table is not None and table.rows.shape[0] >= 2 and load_range == LOAD_RANGE:
+    if table is not None and table.rows.shape[0] >= 2 and load_range == LOAD_RANGE and not by_load:
         h, w = table.rows[:, 0], table.rows[:, 1]
         keep = h > 0.0
         h, w = h[keep], w[keep]
@@ -113,7 +114,8 @@ def tir_measurements(
     kinds: dict[str, Any] = {"loads": (h, w), "footprints": footprints}
     if by_load:
         stiffness = vertical.tangent_stiffness(h, **_mf_args(params))
-        sources["stiffnesses"] = sources.pop("loads").replace("force", "tangent stiffness")
+        sources.pop("loads")
+        sources["stiffnesses"] = "the MF vertical tangent stiffness (VERTICAL_STIFFNESS, Q_FZ2)"
         kinds = {"stiffnesses": (w, np.asarray(stiffness))}
         if footprints is not None:
             kinds["footprints_by_load"] = (w, footprints[1])
