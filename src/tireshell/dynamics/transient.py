@@ -66,6 +66,7 @@ from ..contact.grid import check_nodes, grid
 from ..contact.lcp import solve_lcp
 from ..contact.limits import check_resolution, check_tread_compliance
 from ..contact.solution import resultants
+from ..contact.stepping import SteppingLcp
 from ..contact.surfaces import Cleat, Drum, FlatRoad, Profile, Surface
 
 __all__ = [
@@ -379,6 +380,11 @@ class TransientRun:
         Node angles [rad].
     steps : int
         Time steps taken.
+    pressure : ndarray
+        The contact pressure at the recorded times [-].
+    general_solves : int
+        Steps whose contact did not settle from the previous step's set and went to the
+        general solver (:class:`~tireshell.contact.stepping.SteppingLcp`).
     """
 
     time: FloatArray
@@ -392,10 +398,12 @@ class TransientRun:
     theta: FloatArray
     steps: int
     pressure: FloatArray = field(default_factory=lambda: np.zeros((0, 0)))
+    general_solves: int = 0
 
 
 class _Spectral:
-    """The difference forms on the grid as rfft multipliers."""
+    """The difference forms on the grid as ``rfft`` multipliers, and inner products by
+    Parseval's identity (the state of a run is kept as ``rfft`` coefficients)."""
 
     def __init__(self, band: TransientBand, dt: float, nodes: int, scheme: Scheme) -> None:
         h = 2.0 * np.pi / nodes
@@ -411,12 +419,27 @@ class _Spectral:
         slope = np.sin(m * h) / h  # the central difference, i s_h
         self.delta = 1j * slope
         self.gyro = -2.0 * band.mu * band.spin * self.delta
+        # x . y = sum(weights * Re(X conj(Y))) for real x, y of rfft X, Y
+        self.weights = np.full(m.size, 2.0 / nodes)
+        self.weights[0] = 1.0 / nodes
+        if nodes % 2 == 0:
+            self.weights[-1] = 1.0 / nodes
 
     def apply(self, multiplier: NDArray[np.complex128], values: FloatArray) -> FloatArray:
         return np.fft.irfft(np.fft.rfft(values) * multiplier, n=self.nodes)
 
     def solve(self, multiplier: NDArray[np.complex128], values: FloatArray) -> FloatArray:
         return np.fft.irfft(np.fft.rfft(values) / multiplier, n=self.nodes)
+
+    def dot(self, x: NDArray[np.complex128], y: NDArray[np.complex128]) -> float:
+        return float(np.sum(self.weights * (x.real * y.real + x.imag * y.imag)))
+
+    def energy(
+        self, z: NDArray[np.complex128], v: NDArray[np.complex128], mu: float, f0: float
+    ) -> float:
+        """``E`` of the module docstring from the coefficients of ``zeta`` and ``zeta_t``."""
+        stiff = float(np.sum(self.weights * self.even * (z.real**2 + z.imag**2)))
+        return 0.5 * self.h * (mu * self.dot(v, v) + stiff) - self.h * f0 * float(z[0].real)
 
 
 def run_transient(
@@ -498,6 +521,9 @@ def run_transient(
     mu, gamma, omega = band.mu, band.gamma, band.spin
     tread = band.tread_compliance
     f0 = -band.M  # the uniform part of the centrifugal pressure, in units of q
+    f0_hat = np.zeros(n // 2 + 1, dtype=complex)
+    f0_hat[0] = f0 * n  # rfft of the constant f0
+    contact = SteppingLcp.of_operator(spectral.step, n, tread=tread)
 
     def gap(t: float) -> FloatArray:
         seen = moved_surface(surface, band.speed * t)
@@ -514,18 +540,17 @@ def run_transient(
         touching = zeta - gap(0.0) <= 1e-9 * max(float(np.max(np.abs(zeta))), 1e-300)
         at_rest = spectral.apply(spectral.rest, zeta)
         force = np.where(touching, np.maximum(at_rest, 0.0), 0.0) * h
-    v = np.zeros(n)
     # the acceleration the equation gives at t = 0 (zero for a steady start)
     a = (force / h + f0 - spectral.apply(spectral.steady_symbol, zeta)) / mu
     if start is None:
         a[:] = 0.0
+    Z, A, F = np.fft.rfft(zeta), np.fft.rfft(a), np.fft.rfft(force)
+    V = np.zeros_like(Z)
     active = np.flatnonzero(force > 0.0)
 
-    def energy(z: FloatArray, vel: FloatArray) -> float:
-        return 0.5 * h * (mu * vel @ vel + z @ spectral.apply(spectral.even, z)) - h * f0 * z.sum()
-
     records: dict[str, list[float]] = {
-        "time": [0.0], "vertical": [], "horizontal": [], "energy": [energy(zeta, v)],
+        "time": [0.0], "vertical": [], "horizontal": [],
+        "energy": [spectral.energy(Z, V, mu, f0)],
         "contact_work": [0.0], "dissipated": [0.0], "contact": [active.size],
     }  # fmt: skip
     fz, fx = resultants(theta, force)
@@ -534,43 +559,42 @@ def run_transient(
     shapes = [zeta.copy()]
     pressures = [force / h]
     work = lost = 0.0
+    am, af, gn, bn = plan.alpha_m, plan.alpha_f, plan.gamma, plan.beta
+    damper = gamma + spectral.gyro  # on the velocity: the damping and the gyroscopic term
     for k in range(1, count + 1):
         t = k * step
         # everything of the generalised-alpha equation at t + (1 - alpha) dt but L_step zeta_+
-        # and q_+, divided by 1 - alpha_f (module docstring)
-        am, af, gn, bn = plan.alpha_m, plan.alpha_f, plan.gamma, plan.beta
-        reach = zeta + step * v + step**2 * (0.5 - bn) * a  # zeta_+ with a_+ = 0
+        # and q_+, divided by 1 - alpha_f (module docstring), for the rfft coefficients
+        reach = Z + step * V + step**2 * (0.5 - bn) * A  # zeta_+ with a_+ = 0
         a_known = -reach / (bn * step**2)
-        v_known = v + step * (1.0 - gn) * a - gn / (bn * step) * reach
-        blend = (1.0 - af) * v_known + af * v  # the velocity the damping and gyro act on
-        damp = gamma * blend + spectral.apply(spectral.gyro, blend)
-        history = f0 + (
-            af * (force / h + f0)
-            - am * mu * a
+        v_known = V + step * (1.0 - gn) * A - gn / (bn * step) * reach
+        blend = (1.0 - af) * v_known + af * V  # the velocity the damping and gyro act on
+        history = f0_hat + (
+            af * (F / h + f0_hat)
+            - am * mu * A
             - (1.0 - am) * mu * a_known
-            - damp
-            - af * spectral.apply(spectral.steady_symbol, zeta)
+            - damper * blend
+            - af * spectral.steady_symbol * Z
         ) / (1.0 - af)
-        free = spectral.solve(spectral.step_symbol, history)
-        result = solve_lcp(gap(t) - free, spectral.step, active, tread=tread)
-        new = free + result.deflection
+        free_hat = history / spectral.step_symbol
+        free = np.fft.irfft(free_hat, n=n)
+        result = contact.solve(gap(t) - free, active)
+        new = free_hat + result.force_hat * contact.symbol
         a_new = (new - reach) / (bn * step**2)
-        v_new = v + step * ((1.0 - gn) * a + gn * a_new)
-        a = a_new
-        v_mid, q_mid = 0.5 * (v + v_new), 0.5 * (force + result.force) / h
-        z_mid = 0.5 * (zeta + new)
-        work += step * h * float(q_mid @ v_mid)
-        material = v_mid - omega * spectral.apply(spectral.delta, z_mid)
-        lost += step * h * gamma * float(v_mid @ material)
-        zeta, v, force = new, v_new, result.force
+        v_new = V + step * ((1.0 - gn) * A + gn * a_new)
+        v_mid, z_mid = 0.5 * (V + v_new), 0.5 * (Z + new)
+        work += step * spectral.dot(0.5 * (F + result.force_hat), v_mid)
+        material = v_mid - omega * spectral.delta * z_mid
+        lost += step * h * gamma * spectral.dot(v_mid, material)
+        Z, V, A, F, force = new, v_new, a_new, result.force_hat, result.force
         active = np.flatnonzero(force > 0.0)
         fz, fx = resultants(theta, force)
         for key, value in (("time", t), ("vertical", fz), ("horizontal", fx),
-                           ("energy", energy(zeta, v)), ("contact_work", work),
+                           ("energy", spectral.energy(Z, V, mu, f0)), ("contact_work", work),
                            ("dissipated", lost), ("contact", active.size)):  # fmt: skip
             records[key].append(value)
         if k % record_every == 0:
-            shapes.append(zeta.copy())
+            shapes.append(free + result.deflection)
             pressures.append(force / h)
         if progress is not None and (k % 64 == 0 or k == count):
             progress(k / count)
@@ -586,6 +610,7 @@ def run_transient(
         theta=theta,
         steps=count,
         pressure=np.array(pressures),
+        general_solves=contact.general_solves,
     )
 
 
