@@ -54,7 +54,7 @@ References
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import NDArray
@@ -67,7 +67,7 @@ from ..contact.lcp import solve_lcp
 from ..contact.limits import check_resolution, check_tread_compliance
 from ..contact.solution import resultants
 from ..contact.stepping import SteppingLcp
-from ..contact.surfaces import Cleat, Drum, FlatRoad, Profile, Surface
+from ..contact.surfaces import Surface
 
 __all__ = [
     "Scheme",
@@ -339,20 +339,17 @@ def moved_surface(surface: Surface, distance: float) -> Surface:
     Raises
     ------
     ParameterError
-        For a surface that does not move with the road.
+        For a surface that does not move with the road (:meth:`Surface.travelled`).
 
     Examples
     --------
+    >>> from tireshell.contact.surfaces import Cleat
     >>> moved_surface(Cleat(0.01, 0.02, position=0.5), 0.2).position
     0.3
     """
-    if distance == 0.0 or isinstance(surface, FlatRoad | Drum):
+    if distance == 0.0:
         return surface
-    if isinstance(surface, Cleat):
-        return replace(surface, position=surface.position - distance)
-    if isinstance(surface, Profile):
-        return Profile(surface.x - distance, surface.elevation_m)
-    raise ParameterError("surface", type(surface).__name__, "a flat road, drum, cleat or profile")
+    return surface.travelled(distance)
 
 
 @dataclass

@@ -194,6 +194,32 @@ class Surface(ABC):
         hit = np.isfinite(self.distance(radius, deflection, theta))
         return np.where(hit, 0, -1)
 
+    def travelled(self, distance: float) -> Surface:
+        """The surface seen from the axle after the tire has rolled ``distance`` forward.
+
+        A surface fixed to the road moves back under the axle; one that turns under it (a
+        drum) or looks the same everywhere (a level road) does not change.  The base class has
+        no motion defined.
+
+        Parameters
+        ----------
+        distance : float
+            Distance rolled [m].
+
+        Returns
+        -------
+        Surface
+            The surface in the axle frame after that distance.
+
+        Raises
+        ------
+        ParameterError
+            For a surface whose motion is not defined.
+        """
+        raise ParameterError(
+            "surface", type(self).__name__, "a surface that moves with the road or a drum"
+        )
+
     def validate(self, radius: float, deflection: float) -> None:  # noqa: B027 (optional hook)
         """Raise :class:`ParameterError` when the surface does not fit the tire.
 

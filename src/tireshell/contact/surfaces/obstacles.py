@@ -13,7 +13,7 @@ References
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -92,6 +92,26 @@ class Cleat(Surface):
                 f"< 2 (radius - |position|) = {2 * (radius - abs(self.position)):g}"
                 ": the band reaches no further than one radius from the axle",
             )
+
+    def travelled(self, distance: float) -> Surface:
+        """The cleat after the tire has rolled ``distance`` forward: that much nearer.
+
+        Parameters
+        ----------
+        distance : float
+            Distance rolled [m].
+
+        Returns
+        -------
+        Surface
+            The cleat at ``position - distance``.
+
+        Examples
+        --------
+        >>> Cleat(0.01, 0.02, position=0.5).travelled(0.2).position
+        0.3
+        """
+        return replace(self, position=self.position - distance)
 
     def elevation(self, x: ArrayLike) -> FloatArray:
         """Height of the cleat above the level road at road position ``x`` [m] (for plots).
@@ -258,6 +278,21 @@ class Profile(Surface):
                 f"[{self.x[0]:g}, {self.x[-1]:g}]",
                 f"covering the contact region [-{need:g}, {need:g}]",
             )
+
+    def travelled(self, distance: float) -> Surface:
+        """The profile after the tire has rolled ``distance`` forward: shifted back.
+
+        Parameters
+        ----------
+        distance : float
+            Distance rolled [m].
+
+        Returns
+        -------
+        Surface
+            The profile with ``x - distance``.
+        """
+        return Profile(self.x - distance, self.elevation_m)
 
     def elevation(self, x: ArrayLike) -> FloatArray:
         """Height of the profile above the level road at road position ``x`` [m] (for plots).

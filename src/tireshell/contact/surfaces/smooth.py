@@ -41,6 +41,21 @@ class FlatRoad(Surface):
 
     symmetric_smooth = True
 
+    def travelled(self, distance: float) -> Surface:
+        """The level road looks the same after any distance: itself.
+
+        Parameters
+        ----------
+        distance : float
+            Distance rolled [m].
+
+        Returns
+        -------
+        Surface
+            This surface.
+        """
+        return self
+
     def intersection_half_angle(self, radius: float, deflection: float) -> float:
         """``theta0`` of Eq. (14).
 
@@ -128,6 +143,21 @@ class Drum(Surface):
                 f"in [{LENGTH_MIN:g}, {LENGTH_MAX:g}] m (use the flat road beyond)",
             )
         object.__setattr__(self, "radius", radius)
+
+    def travelled(self, distance: float) -> Surface:
+        """The drum turns under the fixed axle: itself.
+
+        Parameters
+        ----------
+        distance : float
+            Distance rolled [m].
+
+        Returns
+        -------
+        Surface
+            This surface.
+        """
+        return self
 
     def elevation(self, x: ArrayLike) -> FloatArray:
         """Height of the drum surface relative to its top, ``sqrt(R^2 - x^2) - R`` [m].
