@@ -55,6 +55,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from functools import partial
 
 import numpy as np
 from numpy.typing import NDArray
@@ -65,9 +66,11 @@ from ..common.errors import ParameterError
 from ..contact.grid import check_nodes, grid
 from ..contact.lcp import solve_lcp
 from ..contact.limits import check_resolution, check_tread_compliance
-from ..contact.solution import resultants
+from ..contact.solution import ContactSolverError, resultants
 from ..contact.stepping import SteppingLcp
 from ..contact.surfaces import Surface
+from .axle import AxleState, QuarterCar
+from .scheme import Scheme
 
 __all__ = [
     "Scheme",
@@ -216,75 +219,6 @@ class TransientBand:
             ) from None
 
 
-@dataclass(frozen=True)
-class Scheme:
-    """Generalised-alpha parameters (Chung and Hulbert) of a spectral radius ``rho_inf``.
-
-    ``rho_inf = 1`` is the average-acceleration (trapezoidal) rule: no numerical damping,
-    the energy identity of the module docstring exact.  Below 1 the modes beyond the step
-    (``omega dt >> 1``) are damped towards ``rho_inf`` per step, which keeps the nodes that
-    strike the surface from ringing; the scheme stays second order and A-stable.
-
-    Attributes
-    ----------
-    rho_inf : float
-        Spectral radius at infinite ``omega dt``, in ``[0, 1]``.
-    """
-
-    rho_inf: float = 0.8
-
-    def __post_init__(self) -> None:
-        r = float(self.rho_inf)
-        if not 0.0 <= r <= 1.0:
-            raise ParameterError("rho_inf", self.rho_inf, "in [0, 1]")
-
-    @property
-    def alpha_m(self) -> float:
-        return (2.0 * self.rho_inf - 1.0) / (self.rho_inf + 1.0)
-
-    @property
-    def alpha_f(self) -> float:
-        return self.rho_inf / (self.rho_inf + 1.0)
-
-    @property
-    def gamma(self) -> float:
-        return 0.5 - self.alpha_m + self.alpha_f
-
-    @property
-    def beta(self) -> float:
-        return 0.25 * (1.0 - self.alpha_m + self.alpha_f) ** 2
-
-    def mass_factor(self, dt: float) -> float:
-        """``(1 - alpha_m)/((1 - alpha_f) beta dt^2)``: ``4/dt^2`` for the trapezoidal rule.
-
-        Parameters
-        ----------
-        dt : float
-            Time step [s].
-
-        Returns
-        -------
-        float
-            The factor of ``mu`` in the step operator [1/s^2].
-        """
-        return (1.0 - self.alpha_m) / ((1.0 - self.alpha_f) * self.beta * dt**2)
-
-    def velocity_factor(self, dt: float) -> float:
-        """``gamma/(beta dt)``: ``2/dt`` for the trapezoidal rule.
-
-        Parameters
-        ----------
-        dt : float
-            Time step [s].
-
-        Returns
-        -------
-        float
-            The factor of the damping and gyroscopic terms in the step operator [1/s].
-        """
-        return self.gamma / (self.beta * dt)
-
-
 def step_operator(band: TransientBand, dt: float, scheme: Scheme | None = None) -> BandOperator:
     """``L_step`` of a generalised-alpha step ``dt`` (module docstring).
 
@@ -382,6 +316,16 @@ class TransientRun:
     general_solves : int
         Steps whose contact did not settle from the previous step's set and went to the
         general solver (:class:`~tireshell.contact.stepping.SteppingLcp`).
+    deflection : ndarray
+        The axle's deflection ``H`` against the level road at every time [m].
+    sprung_height : ndarray
+        The sprung mass's height from its start [m] (zero without a quarter car).
+    axle_vertical, axle_horizontal : ndarray
+        The force the band's foundation puts on the hub [-]: the resultant of
+        ``K zeta + gamma (zeta_t - Omega zeta')``.  The road's force (``vertical``,
+        ``horizontal``) less the band's inertia; in steady rolling they differ by the
+        ``n = 1`` part of the report's radial-only inertia, ``-2 M zeta_1`` (a translated
+        band spinning feels no net centrifugal force when its tangential inertia is kept).
     """
 
     time: FloatArray
@@ -396,6 +340,10 @@ class TransientRun:
     steps: int
     pressure: FloatArray = field(default_factory=lambda: np.zeros((0, 0)))
     general_solves: int = 0
+    deflection: FloatArray = field(default_factory=lambda: np.zeros(0))
+    sprung_height: FloatArray = field(default_factory=lambda: np.zeros(0))
+    axle_vertical: FloatArray = field(default_factory=lambda: np.zeros(0))
+    axle_horizontal: FloatArray = field(default_factory=lambda: np.zeros(0))
 
 
 class _Spectral:
@@ -451,6 +399,8 @@ def run_transient(
     snapshots: int | None = None,
     scheme: Scheme | None = None,
     progress: Callable[[float], None] | None = None,
+    axle: QuarterCar | None = None,
+    load_scale: float | None = None,
 ) -> TransientRun:
     """Integrate Eq. (9) with the unilateral contact (module docstring).
 
@@ -481,6 +431,14 @@ def run_transient(
         trapezoidal rule, ``Scheme(1.0)``, lets the nodes that strike the surface ring).
     progress : callable, optional
         Called with the fraction of the run done.
+    axle : QuarterCar, optional
+        A free axle carried by a quarter car (:mod:`tireshell.dynamics.axle`), from the
+        deflection ``height`` (a number) at ``t = 0``; default the axle held at ``height``.
+        Each step's contact and the axle's motion are solved together (by a secant
+        iteration on the axle height, to ``1e-12 a``).
+    load_scale : float, optional
+        Force per unit dimensionless load [N] (:func:`~tireshell.band.groups.load_scale`);
+        needed with ``axle``.
 
     Returns
     -------
@@ -504,6 +462,14 @@ def run_transient(
     if count > 10_000_000:
         raise ParameterError("dt", step, f">= {T / 1e7:g} s (at most 1e7 steps for {T:g} s)")
     at = height if callable(height) else (lambda _t, h=float(height): h)
+    if axle is not None:
+        if callable(height):
+            raise ParameterError("height", height, "a number (the start) with a quarter car")
+        if load_scale is None:
+            raise ParameterError(
+                "load_scale", None, "the force per unit load [N] with a quarter car"
+            )
+        scale = check_scalar_positive("load_scale", load_scale)
     plan = scheme or Scheme()
     spectral = _Spectral(band, step, n, plan)
     check_resolution(n, band.K, band.S)
@@ -514,85 +480,60 @@ def run_transient(
             "nodes", n, f"{exc.valid} (the step operator of dt = {step:g} s), or a larger dt"
         ) from None
     theta = grid(n)
-    h = spectral.h
-    mu, gamma, omega = band.mu, band.gamma, band.spin
-    tread = band.tread_compliance
-    f0 = -band.M  # the uniform part of the centrifugal pressure, in units of q
-    f0_hat = np.zeros(n // 2 + 1, dtype=complex)
-    f0_hat[0] = f0 * n  # rfft of the constant f0
-    contact = SteppingLcp.of_operator(spectral.step, n, tread=tread)
+    stepper = _Stepper(
+        band,
+        spectral,
+        plan,
+        step,
+        SteppingLcp.of_operator(spectral.step, n, tread=band.tread_compliance),
+    )
 
-    def gap(t: float) -> FloatArray:
+    def gap(t: float, deflection: float) -> FloatArray:
         seen = moved_surface(surface, band.speed * t)
-        return seen.gap_values(band.radius, at(t), theta)
+        return seen.gap_values(band.radius, deflection, theta)
 
-    # the start: at rest in the axle frame, steady under the pressure it carries
-    growth = spectral.solve(spectral.steady_symbol, np.full(n, f0))
-    if start is None:
-        first = solve_lcp(gap(0.0) - growth, spectral.steady, tread=tread)
-        zeta = growth + first.deflection
-        force = first.force
-    else:  # held at rest by the pressure of the band at rest where it touches the surface
-        zeta = np.asarray(start, dtype=float)
-        touching = zeta - gap(0.0) <= 1e-9 * max(float(np.max(np.abs(zeta))), 1e-300)
-        at_rest = spectral.apply(spectral.rest, zeta)
-        force = np.where(touching, np.maximum(at_rest, 0.0), 0.0) * h
-    # the acceleration the equation gives at t = 0 (zero for a steady start)
-    a = (force / h + f0 - spectral.apply(spectral.steady_symbol, zeta)) / mu
-    if start is None:
-        a[:] = 0.0
-    Z, A, F = np.fft.rfft(zeta), np.fft.rfft(a), np.fft.rfft(force)
-    V = np.zeros_like(Z)
-    active = np.flatnonzero(force > 0.0)
-
+    start_deflection = float(at(0.0))
+    state = stepper.start(gap(0.0, start_deflection), start)
+    fz, fx = resultants(theta, state.force)
+    hz, hx = stepper.axle_force(state)
     records: dict[str, list[float]] = {
-        "time": [0.0], "vertical": [], "horizontal": [],
-        "energy": [spectral.energy(Z, V, mu, f0)],
-        "contact_work": [0.0], "dissipated": [0.0], "contact": [active.size],
+        "time": [0.0], "vertical": [fz], "horizontal": [fx], "axle_vertical": [hz],
+        "axle_horizontal": [hx], "energy": [stepper.energy(state)], "contact_work": [0.0],
+        "dissipated": [0.0], "contact": [int(np.count_nonzero(state.force))],
+        "deflection": [start_deflection], "sprung": [0.0],
     }  # fmt: skip
-    fz, fx = resultants(theta, force)
-    records["vertical"].append(fz)
-    records["horizontal"].append(fx)
-    shapes = [zeta.copy()]
-    pressures = [force / h]
+    car = axle.start(hz * scale) if axle is not None else None
+    lift = 0.0 if car is None else float(car.a[0])  # the axle's upward acceleration [m/s^2]
+    state.A = state.A + lift * stepper.lift_hat / band.mu  # a released axle pulls the band
+    shapes, pressures = [state.zeta.copy()], [state.force / spectral.h]
     work = lost = 0.0
-    am, af, gn, bn = plan.alpha_m, plan.alpha_f, plan.gamma, plan.beta
-    damper = gamma + spectral.gyro  # on the velocity: the damping and the gyroscopic term
     for k in range(1, count + 1):
         t = k * step
-        # everything of the generalised-alpha equation at t + (1 - alpha) dt but L_step zeta_+
-        # and q_+, divided by 1 - alpha_f (module docstring), for the rfft coefficients
-        reach = Z + step * V + step**2 * (0.5 - bn) * A  # zeta_+ with a_+ = 0
-        a_known = -reach / (bn * step**2)
-        v_known = V + step * (1.0 - gn) * A - gn / (bn * step) * reach
-        blend = (1.0 - af) * v_known + af * V  # the velocity the damping and gyro act on
-        history = f0_hat + (
-            af * (F / h + f0_hat)
-            - am * mu * A
-            - (1.0 - am) * mu * a_known
-            - damper * blend
-            - af * spectral.steady_symbol * Z
-        ) / (1.0 - af)
-        free_hat = history / spectral.step_symbol
-        free = np.fft.irfft(free_hat, n=n)
-        result = contact.solve(gap(t) - free, active)
-        new = free_hat + result.force_hat * contact.symbol
-        a_new = (new - reach) / (bn * step**2)
-        v_new = V + step * ((1.0 - gn) * A + gn * a_new)
-        v_mid, z_mid = 0.5 * (V + v_new), 0.5 * (Z + new)
-        work += step * spectral.dot(0.5 * (F + result.force_hat), v_mid)
-        material = v_mid - omega * spectral.delta * z_mid
-        lost += step * h * gamma * spectral.dot(v_mid, material)
-        Z, V, A, F, force = new, v_new, a_new, result.force_hat, result.force
-        active = np.flatnonzero(force > 0.0)
-        fz, fx = resultants(theta, force)
+        known = stepper.known(state, lift)
+        if axle is None or car is None:
+            deflection = float(at(t))
+            lift_next = -_second_difference(at, t, step)
+            new = stepper.advance(known, gap(t, deflection), lift_next)
+        else:
+            new, car = _axle_step(
+                stepper, known, partial(gap, t), axle, car, hz * scale, scale, start_deflection
+            )
+            deflection, lift_next = start_deflection - float(car.y[0]), float(car.a[0])
+        w, d = stepper.powers(state, new)
+        work, lost = work + w, lost + d
+        state, lift = new, lift_next
+        fz, fx = resultants(theta, state.force)
+        hz, hx = stepper.axle_force(state)
         for key, value in (("time", t), ("vertical", fz), ("horizontal", fx),
-                           ("energy", spectral.energy(Z, V, mu, f0)), ("contact_work", work),
-                           ("dissipated", lost), ("contact", active.size)):  # fmt: skip
+                           ("axle_vertical", hz), ("axle_horizontal", hx),
+                           ("energy", stepper.energy(state)), ("contact_work", work),
+                           ("dissipated", lost), ("contact", int(np.count_nonzero(state.force))),
+                           ("deflection", deflection),
+                           ("sprung", 0.0 if car is None else float(car.y[1]))):  # fmt: skip
             records[key].append(value)
         if k % record_every == 0:
-            shapes.append(free + result.deflection)
-            pressures.append(force / h)
+            shapes.append(state.zeta)
+            pressures.append(state.force / spectral.h)
         if progress is not None and (k % 64 == 0 or k == count):
             progress(k / count)
     return TransientRun(
@@ -607,7 +548,181 @@ def run_transient(
         theta=theta,
         steps=count,
         pressure=np.array(pressures),
-        general_solves=contact.general_solves,
+        general_solves=stepper.contact.general_solves,
+        deflection=np.array(records["deflection"]),
+        sprung_height=np.array(records["sprung"]),
+        axle_vertical=np.array(records["axle_vertical"]),
+        axle_horizontal=np.array(records["axle_horizontal"]),
+    )
+
+
+def _second_difference(at: Callable[[float], float], t: float, dt: float) -> float:
+    """``H''(t)`` of a prescribed deflection by the central difference (0 at the start)."""
+    before = float(at(max(t - dt, 0.0)))
+    return (float(at(t + dt)) - 2.0 * float(at(t)) + before) / dt**2
+
+
+@dataclass
+class _State:
+    """The band at a time: ``rfft`` coefficients of ``zeta``, ``zeta_t``, ``zeta_tt`` and of
+    the nodal contact forces, the forces and ``zeta`` on the grid."""
+
+    Z: NDArray[np.complex128]
+    V: NDArray[np.complex128]
+    A: NDArray[np.complex128]
+    F: NDArray[np.complex128]
+    force: FloatArray
+    zeta: FloatArray
+
+
+@dataclass
+class _Known:
+    """What a step knows before its contact: the predictors and the free motion."""
+
+    reach: NDArray[np.complex128]
+    free_hat: NDArray[np.complex128]
+    free: FloatArray
+    previous: _State
+
+
+class _Stepper:
+    """The generalised-alpha step of the band (module docstring) on the ``rfft``
+    coefficients, its contact by the stepping LCP, the axle force and the energy terms."""
+
+    def __init__(
+        self, band: TransientBand, spectral: _Spectral, scheme: Scheme, dt: float,
+        contact: SteppingLcp,
+    ) -> None:  # fmt: skip
+        self.band, self.spectral, self.scheme, self.dt = band, spectral, scheme, dt
+        self.contact = contact
+        n = spectral.nodes
+        self.f0 = -band.M  # the uniform part of the centrifugal pressure, in units of q
+        self.f0_hat = np.zeros(n // 2 + 1, dtype=complex)
+        self.f0_hat[0] = self.f0 * n  # rfft of the constant f0
+        self.damper = band.gamma + spectral.gyro  # the damping and the gyroscopic term
+        # an axle accelerating up at 1 m/s^2 pulls the band by -mu cos(theta)/a (the inertia
+        # of its absolute motion, radial part): its rfft, and the free motion it causes
+        self.lift_hat = np.zeros(n // 2 + 1, dtype=complex)
+        self.lift_hat[1] = -band.mu / band.radius * n / 2.0
+        self.lift_free_hat = (
+            self.lift_hat / spectral.step_symbol * (1.0 - scheme.alpha_m) / (1.0 - scheme.alpha_f)
+        )
+        self.lift_free = np.fft.irfft(self.lift_free_hat, n=n)
+
+    def start(self, g: FloatArray, start: FloatArray | None) -> _State:
+        """At rest in the axle frame: steady rolling, or ``start`` held by its pressure."""
+        sp, n, h = self.spectral, self.spectral.nodes, self.spectral.h
+        growth = sp.solve(sp.steady_symbol, np.full(n, self.f0))
+        if start is None:
+            first = solve_lcp(g - growth, sp.steady, tread=self.band.tread_compliance)
+            zeta, force = growth + first.deflection, first.force
+            a = np.zeros(n)
+        else:  # held at rest by the pressure of the band at rest where it touches the surface
+            zeta = np.asarray(start, dtype=float)
+            touching = zeta - g <= 1e-9 * max(float(np.max(np.abs(zeta))), 1e-300)
+            at_rest = sp.apply(sp.rest, zeta)
+            force = np.where(touching, np.maximum(at_rest, 0.0), 0.0) * h
+            a = (force / h + self.f0 - sp.apply(sp.steady_symbol, zeta)) / self.band.mu
+        Z = np.fft.rfft(zeta)
+        return _State(Z, np.zeros_like(Z), np.fft.rfft(a), np.fft.rfft(force), force, zeta)
+
+    def known(self, s: _State, lift: float) -> _Known:
+        """Everything of the equation at ``t + (1 - alpha) dt`` but ``L_step zeta_+``, ``q_+``
+        and the axle's acceleration at the end of the step, divided by ``1 - alpha_f``."""
+        am, af, gn, bn = (self.scheme.alpha_m, self.scheme.alpha_f, self.scheme.gamma,
+                          self.scheme.beta)  # fmt: skip
+        dt, mu, h = self.dt, self.band.mu, self.spectral.h
+        reach = s.Z + dt * s.V + dt**2 * (0.5 - bn) * s.A  # zeta_+ with a_+ = 0
+        a_known = -reach / (bn * dt**2)
+        v_known = s.V + dt * (1.0 - gn) * s.A - gn / (bn * dt) * reach
+        blend = (1.0 - af) * v_known + af * s.V  # the velocity the damping and gyro act on
+        history = self.f0_hat + (
+            af * (s.F / h + self.f0_hat)
+            + am * lift * self.lift_hat
+            - am * mu * s.A
+            - (1.0 - am) * mu * a_known
+            - self.damper * blend
+            - af * self.spectral.steady_symbol * s.Z
+        ) / (1.0 - af)
+        free_hat = history / self.spectral.step_symbol
+        return _Known(reach, free_hat, np.fft.irfft(free_hat, n=self.spectral.nodes), s)
+
+    def advance(self, known: _Known, g: FloatArray, lift: float) -> _State:
+        """The band at the end of the step against the gap ``g``, the axle accelerating up
+        by ``lift`` [m/s^2] then."""
+        free = known.free + lift * self.lift_free
+        result = self.contact.solve(g - free, np.flatnonzero(known.previous.force))
+        Z = known.free_hat + lift * self.lift_free_hat + result.force_hat * self.contact.symbol
+        gn, bn, dt = self.scheme.gamma, self.scheme.beta, self.dt
+        A = (Z - known.reach) / (bn * dt**2)
+        V = known.previous.V + dt * ((1.0 - gn) * known.previous.A + gn * A)
+        return _State(Z, V, A, result.force_hat, result.force, free + result.deflection)
+
+    def axle_force(self, s: _State) -> tuple[float, float]:
+        """``(F_z, F_x)`` of the foundation on the hub [-]: the resultant of
+        ``K zeta + gamma (zeta_t - Omega zeta')`` (the band's inertia does not reach it)."""
+        b, sp = self.band, self.spectral
+        hub = sp.h * (b.K * s.Z[1] + b.gamma * (s.V[1] - b.spin * sp.delta[1] * s.Z[1]))
+        # sum x cos(theta) = Re X_1 and -sum x sin(theta) = Im X_1 (resultants' signs)
+        return float(hub.real) + 0.0, float(hub.imag) + 0.0
+
+    def energy(self, s: _State) -> float:
+        return self.spectral.energy(s.Z, s.V, self.band.mu, self.f0)
+
+    def powers(self, s: _State, new: _State) -> tuple[float, float]:
+        """The contact's work and the damper's term of the energy identity over the step."""
+        sp, dt = self.spectral, self.dt
+        v_mid, z_mid = 0.5 * (s.V + new.V), 0.5 * (s.Z + new.Z)
+        work = dt * sp.dot(0.5 * (s.F + new.F), v_mid)
+        material = v_mid - self.band.spin * sp.delta * z_mid
+        return work, dt * sp.h * self.band.gamma * sp.dot(v_mid, material)
+
+
+def _axle_step(
+    stepper: _Stepper,
+    known: _Known,
+    gap_at: Callable[[float], FloatArray],
+    car: QuarterCar,
+    state: AxleState,
+    force_now: float,
+    scale: float,
+    start_deflection: float,
+) -> tuple[_State, AxleState]:
+    """One step of the band and the quarter car together.
+
+    The axle height ``y`` at the end of the step fixes the gap and the axle's acceleration,
+    hence the band, the hub force and (by the scheme's step of the quarter car) ``y`` again:
+    a scalar fixed point, found by the secant method from the axle's predicted height.
+    """
+    matrices = car.matrices()
+    scheme, dt = stepper.scheme, stepper.dt
+    y_known = float(state.y[0] + dt * state.v[0] + dt**2 * (0.5 - scheme.beta) * state.a[0])
+
+    def image(y: float) -> tuple[float, _State, AxleState]:
+        lift = (y - y_known) / (scheme.beta * dt**2)
+        band = stepper.advance(known, gap_at(start_deflection - y), lift)
+        fz = stepper.axle_force(band)[0] * scale
+        y1, v1, a1 = scheme.step(
+            matrices, state.y, state.v, state.a, car.load(force_now), car.load(fz), dt
+        )
+        return float(y1[0]), band, AxleState(y1, v1, a1)
+
+    guess = float(state.y[0] + dt * state.v[0] + 0.5 * dt**2 * state.a[0])
+    tolerance = 1e-12 * stepper.band.radius
+    previous: tuple[float, float] | None = None
+    for _ in range(30):
+        y_new, band, new_state = image(guess)
+        residual = y_new - guess
+        if abs(residual) <= tolerance:
+            return band, new_state
+        if previous is not None and residual != previous[1]:  # the secant's root
+            step = -residual * (guess - previous[0]) / (residual - previous[1])
+        else:  # the fixed point's image
+            step = residual
+        previous = (guess, residual)
+        guess += step
+    raise ContactSolverError(
+        "the axle and the contact did not agree on the axle height in 30 iterations"
     )
 
 
