@@ -34,7 +34,7 @@ def test_the_cleat_run(tmp_path, capsys):
     assert out["peak_vertical_load_N"] > 1.1 * out["static_load_N"]
     assert out["min_vertical_load_N"] < 0.9 * out["static_load_N"]
     rows = np.loadtxt(out_csv, delimiter=",", skiprows=1)
-    assert rows.shape == (out["steps"] + 1, 4)
+    assert rows.shape == (out["steps"] + 1, 7)
     assert rows[:, 2].max() > 0.0 > rows[:, 2].min()
     assert out["steps"] == 250 and out["nodes"] == 4096
     assert out["realtime_factor"] == pytest.approx(out["simulated_seconds"] / out["solve_seconds"])
@@ -83,3 +83,74 @@ def test_a_profile_shorter_than_the_run_is_refused(tmp_path, capsys):
     assert status(argv) == 2
     err = capsys.readouterr().err
     assert "--profile" in err and "travelled" in err
+
+
+def test_a_quarter_car_starts_at_rest_and_rides_over_the_cleat(capsys):
+    argv = ["transient", *BAND, "--damping", "200", "--speed", "40km/h", *CLEAT,
+            "--duration", "0.03", "--dt", "2e-4", "--axle", "quarter-car",
+            "--unsprung-mass", "10kg", "--suspension-stiffness", "20kN/m",
+            "--suspension-damping", "1000N*s/m", "--json"]  # fmt: skip
+    assert main(argv) == 0
+    out = json.loads(capsys.readouterr().out)
+    axle = out["axle"]
+    # the sprung mass makes the car's weight the tire's load at the start: at rest there
+    assert axle["weight_N"] == pytest.approx(axle["start_load_N"], rel=1e-12)
+    assert axle["start_load_N"] == pytest.approx(out["static_load_N"], rel=1e-12)
+    assert axle["sprung_mass_kg"] == pytest.approx(axle["start_load_N"] / 9.80665 - 10.0)
+    # the cleat lifts the axle: the deflection against the level road falls
+    assert out["min_deflection_m"] < 0.0254 - 1e-4
+    assert out["max_deflection_m"] == pytest.approx(0.0254, abs=1e-6)
+
+
+def test_a_prescribed_axle_follows_its_file(tmp_path, capsys):
+    motion = tmp_path / "axle.csv"
+    motion.write_text("time [ms],height [mm]\n0,0\n10,5\n20,0\n")
+    argv = ["transient", *BAND, "--speed", "10km/h", "--duration", "0.03", "--dt", "5e-4",
+            "--axle", "prescribed", "--axle-motion", str(motion), "--json"]  # fmt: skip
+    assert main(argv) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["min_deflection_m"] == pytest.approx(0.0254 - 0.005, abs=1e-12)
+    assert out["axle"]["type"] == "prescribed" and out["axle"]["rows"] == 3
+    # lifted by 5 mm the tire carries less (the static load curve), back after 20 ms
+    assert out["min_vertical_load_N"] < 0.8 * out["static_load_N"]
+
+
+@pytest.mark.parametrize(
+    ("extra", "named"),
+    [
+        (["--axle", "quarter-car"], "--unsprung-mass"),
+        (["--unsprung-mass", "10kg"], "--unsprung-mass"),
+        (["--axle", "quarter-car", "--unsprung-mass", "500kg"], "--unsprung-mass"),
+        (
+            ["--axle", "quarter-car", "--unsprung-mass", "10kg", "--sprung-mass", "-1kg"],
+            "--sprung-mass",
+        ),
+        (
+            [
+                "--axle",
+                "quarter-car",
+                "--unsprung-mass",
+                "10kg",
+                "--suspension-stiffness",
+                "-5kN/m",
+            ],
+            "--suspension-stiffness",
+        ),
+        (["--axle", "prescribed"], "--axle-motion"),
+        (["--axle", "prescribed", "--axle-motion", "missing.csv"], "--axle-motion"),
+    ],
+)
+def test_bad_axle_input_is_named(capsys, extra, named):
+    argv = ["transient", *BAND, "--speed", "10", "--duration", "0.01", *extra]
+    assert status(argv) == 2
+    assert named in capsys.readouterr().err
+
+
+def test_an_axle_motion_with_falling_times_names_its_line(tmp_path, capsys):
+    motion = tmp_path / "axle.csv"
+    motion.write_text("time [s],height [mm]\n0,0\n0.02,1\n0.01,0\n")
+    argv = ["transient", *BAND, "--speed", "10", "--duration", "0.01",
+            "--axle", "prescribed", "--axle-motion", str(motion)]  # fmt: skip
+    assert status(argv) == 2
+    err = capsys.readouterr().err
+    assert "--axle-motion" in err and "line 4" in err

@@ -738,3 +738,26 @@ _KINDS: dict[str, str] = {}
 
 def _option_kind(option: str) -> str:
     return _KINDS.get(option, "")
+
+def quantity(kind: str, name: str) -> Callable[[str], float]:
+    """Option type: a quantity of any kind of :data:`~tireshell.io.units.KINDS` (SI result).
+
+    Parameters
+    ----------
+    kind : str
+        The kind (``"mass"``, ``"stiffness"``, ...).
+    name : str
+        Option name, used in the error message.
+
+    Returns
+    -------
+    callable
+        Converter from the option's text to the value in SI units; raises
+        ``argparse.ArgumentTypeError`` for bad text.
+
+    Examples
+    --------
+    >>> quantity("mass", "--unsprung-mass")("88lb") > 39.9
+    True
+    """
+    return _quantity(kind, name)

@@ -62,28 +62,29 @@ class QuarterCar:
         ``m_s`` [kg], ``>= 0`` (0: the wheel alone).
     unsprung_mass : float
         ``m_u`` [kg], ``> 0``: the axle, wheel and the parts of the tire off the band.
-    spring : float
+    suspension_stiffness : float
         ``k_s`` [N/m], ``>= 0``.
-    damper : float
+    suspension_damping : float
         ``c_s`` [N s/m], ``>= 0``.
 
     Examples
     --------
-    >>> car = QuarterCar(sprung_mass=400.0, unsprung_mass=40.0, spring=2.5e4, damper=1.5e3)
+    >>> car = QuarterCar(sprung_mass=400.0, unsprung_mass=40.0, suspension_stiffness=2.5e4,
+    ...                  suspension_damping=1.5e3)
     >>> round(car.weight, 1)  # [N]
     4314.9
     """
 
     sprung_mass: float
     unsprung_mass: float
-    spring: float = 0.0
-    damper: float = 0.0
+    suspension_stiffness: float = 0.0
+    suspension_damping: float = 0.0
 
     def __post_init__(self) -> None:
         check_nonnegative("sprung_mass", self.sprung_mass)
         check_scalar_positive("unsprung_mass", self.unsprung_mass)
-        check_nonnegative("spring", self.spring)
-        check_nonnegative("damper", self.damper)
+        check_nonnegative("suspension_stiffness", self.suspension_stiffness)
+        check_nonnegative("suspension_damping", self.suspension_damping)
 
     @property
     def weight(self) -> float:
@@ -100,7 +101,7 @@ class QuarterCar:
             ``m_s = 0`` (a massless sprung point on no spring stays put).
         """
         ms = self.sprung_mass if self.sprung_mass > 0.0 else 1.0
-        k, c = self.spring, self.damper
+        k, c = self.suspension_stiffness, self.suspension_damping
         mass = np.diag([self.unsprung_mass, ms])
         damping = np.array([[c, -c], [-c, c]])
         stiffness = np.array([[k, -k], [-k, k]])

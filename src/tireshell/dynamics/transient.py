@@ -80,6 +80,7 @@ __all__ = [
     "force_spectrum",
     "moved_surface",
     "run_transient",
+    "start_axle_load",
     "step_operator",
 ]
 
@@ -321,11 +322,9 @@ class TransientRun:
     sprung_height : ndarray
         The sprung mass's height from its start [m] (zero without a quarter car).
     axle_vertical, axle_horizontal : ndarray
-        The force the band's foundation puts on the hub [-]: the resultant of
-        ``K zeta + gamma (zeta_t - Omega zeta')``.  The road's force (``vertical``,
-        ``horizontal``) less the band's inertia; in steady rolling they differ by the
-        ``n = 1`` part of the report's radial-only inertia, ``-2 M zeta_1`` (a translated
-        band spinning feels no net centrifugal force when its tangential inertia is kept).
+        The force on the hub [-]: the road's force (``vertical``, ``horizontal``) less the
+        rate of the band's momentum (:meth:`_Stepper.axle_force`); equal to the road's in
+        steady rolling.
     """
 
     time: FloatArray
@@ -480,13 +479,8 @@ def run_transient(
             "nodes", n, f"{exc.valid} (the step operator of dt = {step:g} s), or a larger dt"
         ) from None
     theta = grid(n)
-    stepper = _Stepper(
-        band,
-        spectral,
-        plan,
-        step,
-        SteppingLcp.of_operator(spectral.step, n, tread=band.tread_compliance),
-    )
+    contact = SteppingLcp.of_operator(spectral.step, n, tread=band.tread_compliance)
+    stepper = _Stepper(band, spectral, plan, step, contact, theta)
 
     def gap(t: float, deflection: float) -> FloatArray:
         seen = moved_surface(surface, band.speed * t)
@@ -495,7 +489,7 @@ def run_transient(
     start_deflection = float(at(0.0))
     state = stepper.start(gap(0.0, start_deflection), start)
     fz, fx = resultants(theta, state.force)
-    hz, hx = stepper.axle_force(state)
+    hz, hx = fz, fx  # at rest in the axle frame: the hub carries the road's load
     records: dict[str, list[float]] = {
         "time": [0.0], "vertical": [fz], "horizontal": [fx], "axle_vertical": [hz],
         "axle_horizontal": [hx], "energy": [stepper.energy(state)], "contact_work": [0.0],
@@ -523,7 +517,7 @@ def run_transient(
         work, lost = work + w, lost + d
         state, lift = new, lift_next
         fz, fx = resultants(theta, state.force)
-        hz, hx = stepper.axle_force(state)
+        hz, hx = stepper.axle_force(state, lift)
         for key, value in (("time", t), ("vertical", fz), ("horizontal", fx),
                            ("axle_vertical", hz), ("axle_horizontal", hx),
                            ("energy", stepper.energy(state)), ("contact_work", work),
@@ -554,6 +548,53 @@ def run_transient(
         axle_vertical=np.array(records["axle_vertical"]),
         axle_horizontal=np.array(records["axle_horizontal"]),
     )
+
+
+def start_axle_load(
+    band: TransientBand, surface: Surface, deflection: float, nodes: int = 4096
+) -> float:
+    """The vertical force on the hub at the start of a run [-]: the road's, steady.
+
+    The band rolling steadily on ``surface`` at ``t = 0`` (the default start of
+    :func:`run_transient`); in units of the load scale.
+
+    Parameters
+    ----------
+    band : TransientBand
+        The band.
+    surface : Surface
+        The surface at ``t = 0``.
+    deflection : float
+        ``H`` [m].
+    nodes : int, optional
+        Grid size; default 4096.
+
+    Returns
+    -------
+    float
+        ``F_z`` on the hub [-].
+
+    Examples
+    --------
+    >>> from tireshell.contact.surfaces import FlatRoad
+    >>> from tireshell.contact.solve import solve_contact
+    >>> b = TransientBand(0.3665, 336.0)
+    >>> load = start_axle_load(b, FlatRoad(), 0.0254, 2048)
+    >>> static = solve_contact(0.3665, 0.0254, 336.0, method="discrete", nodes=2048)
+    >>> round(load / static.load_parameter, 9)  # at rest: the road's load
+    1.0
+    """
+    theta = grid(check_nodes(nodes))
+    _, force = _steady_start(band, surface.gap_values(band.radius, deflection, theta))
+    return resultants(theta, force)[0]
+
+
+def _steady_start(band: TransientBand, g: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """The band rolling steadily against the gap ``g``: ``zeta`` and the nodal forces."""
+    steady = band.steady_operator()
+    growth = steady.fd_solve(np.full(g.size, -band.M))  # the centrifugal growth
+    first = solve_lcp(g - growth, steady, tread=band.tread_compliance)
+    return growth + first.deflection, first.force
 
 
 def _second_difference(at: Callable[[float], float], t: float, dt: float) -> float:
@@ -591,10 +632,10 @@ class _Stepper:
 
     def __init__(
         self, band: TransientBand, spectral: _Spectral, scheme: Scheme, dt: float,
-        contact: SteppingLcp,
+        contact: SteppingLcp, theta: FloatArray,
     ) -> None:  # fmt: skip
         self.band, self.spectral, self.scheme, self.dt = band, spectral, scheme, dt
-        self.contact = contact
+        self.contact, self.theta = contact, theta
         n = spectral.nodes
         self.f0 = -band.M  # the uniform part of the centrifugal pressure, in units of q
         self.f0_hat = np.zeros(n // 2 + 1, dtype=complex)
@@ -612,10 +653,8 @@ class _Stepper:
     def start(self, g: FloatArray, start: FloatArray | None) -> _State:
         """At rest in the axle frame: steady rolling, or ``start`` held by its pressure."""
         sp, n, h = self.spectral, self.spectral.nodes, self.spectral.h
-        growth = sp.solve(sp.steady_symbol, np.full(n, self.f0))
         if start is None:
-            first = solve_lcp(g - growth, sp.steady, tread=self.band.tread_compliance)
-            zeta, force = growth + first.deflection, first.force
+            zeta, force = _steady_start(self.band, g)
             a = np.zeros(n)
         else:  # held at rest by the pressure of the band at rest where it touches the surface
             zeta = np.asarray(start, dtype=float)
@@ -647,24 +686,37 @@ class _Stepper:
         free_hat = history / self.spectral.step_symbol
         return _Known(reach, free_hat, np.fft.irfft(free_hat, n=self.spectral.nodes), s)
 
-    def advance(self, known: _Known, g: FloatArray, lift: float) -> _State:
+    def advance(
+        self, known: _Known, g: FloatArray, lift: float, start: _State | None = None
+    ) -> _State:
         """The band at the end of the step against the gap ``g``, the axle accelerating up
-        by ``lift`` [m/s^2] then."""
+        by ``lift`` [m/s^2] then; the contact from the set of ``start`` (default the step
+        before's)."""
         free = known.free + lift * self.lift_free
-        result = self.contact.solve(g - free, np.flatnonzero(known.previous.force))
+        begin = known.previous if start is None else start
+        result = self.contact.solve(g - free, np.flatnonzero(begin.force))
         Z = known.free_hat + lift * self.lift_free_hat + result.force_hat * self.contact.symbol
         gn, bn, dt = self.scheme.gamma, self.scheme.beta, self.dt
         A = (Z - known.reach) / (bn * dt**2)
         V = known.previous.V + dt * ((1.0 - gn) * known.previous.A + gn * A)
         return _State(Z, V, A, result.force_hat, result.force, free + result.deflection)
 
-    def axle_force(self, s: _State) -> tuple[float, float]:
-        """``(F_z, F_x)`` of the foundation on the hub [-]: the resultant of
-        ``K zeta + gamma (zeta_t - Omega zeta')`` (the band's inertia does not reach it)."""
-        b, sp = self.band, self.spectral
-        hub = sp.h * (b.K * s.Z[1] + b.gamma * (s.V[1] - b.spin * sp.delta[1] * s.Z[1]))
-        # sum x cos(theta) = Re X_1 and -sum x sin(theta) = Im X_1 (resultants' signs)
-        return float(hub.real) + 0.0, float(hub.imag) + 0.0
+    def axle_force(self, s: _State, lift: float) -> tuple[float, float]:
+        """``(F_z, F_x)`` on the hub [-]: the road's force less the rate of the band's momentum.
+
+        The band's absolute radial acceleration is ``zeta_tt + (y''/a) cos(theta)`` (``y''``
+        the axle's, up); its ``n = 1`` part, times ``mu``, is the band's momentum rate in the
+        report's radial inertia.  The convected parts of Eq. (9) in the axle frame
+        (``-2 mu Omega zeta_t'``, ``mu Omega^2 zeta''`` and the centrifugal ``-M zeta``) are
+        left out of it: a band translated while it spins carries no net inertial force (its
+        tangential inertia, which the report leaves out, cancels them), so in steady rolling
+        the hub carries the road's load.
+        """
+        n, h = self.spectral.nodes, self.spectral.h
+        fz, fx = resultants(self.theta, s.force)
+        rate = self.band.mu * (s.A[1] + lift * n / (2.0 * self.band.radius))
+        # sum x cos(theta) = Re X_1 and -sum x sin(theta) = Im X_1 (the signs of resultants)
+        return fz - h * float(np.real(rate)) + 0.0, fx - h * float(np.imag(rate)) + 0.0
 
     def energy(self, s: _State) -> float:
         return self.spectral.energy(s.Z, s.V, self.band.mu, self.f0)
@@ -698,10 +750,15 @@ def _axle_step(
     scheme, dt = stepper.scheme, stepper.dt
     y_known = float(state.y[0] + dt * state.v[0] + dt**2 * (0.5 - scheme.beta) * state.a[0])
 
+    latest: list[_State] = []  # the last iterate's band: its contact set starts the next
+
     def image(y: float) -> tuple[float, _State, AxleState]:
         lift = (y - y_known) / (scheme.beta * dt**2)
-        band = stepper.advance(known, gap_at(start_deflection - y), lift)
-        fz = stepper.axle_force(band)[0] * scale
+        band = stepper.advance(
+            known, gap_at(start_deflection - y), lift, latest[-1] if latest else None
+        )
+        latest[:] = [band]
+        fz = stepper.axle_force(band, lift)[0] * scale
         y1, v1, a1 = scheme.step(
             matrices, state.y, state.v, state.a, car.load(force_now), car.load(fz), dt
         )

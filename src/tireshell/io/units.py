@@ -52,6 +52,9 @@ KINDS: dict[str, tuple[str, str]] = {
     "layer_stiffness": ("[mass] / [length] ** 2 / [time] ** 2", "500MPa/m or 1800psi/in"),
     "frequency": ("1 / [time]", "80Hz, 1.2kHz or 80"),
     "angle": (_ANGLE, "90deg, 1.5rad or 1.5"),
+    "mass": ("[mass]", "40kg or 88lb"),
+    "time": ("[time]", "0.5s or 20ms"),
+    "line_damping": ("[mass] / [time]", "1500N*s/m or 8.6lbf*s/in"),
 }
 
 

@@ -10,6 +10,7 @@ import numpy as np
 
 from ...band.parameters import load_scale
 from ...common.errors import ParameterError
+from ...dynamics.axle import GRAVITY, QuarterCar
 from ...dynamics.modes import band_groups
 from ...dynamics.speed import critical_speed
 from ...dynamics.transient import (
@@ -19,6 +20,7 @@ from ...dynamics.transient import (
     dominant_frequency,
     run_transient,
 )
+from ...io.axle_motion import read_axle_motion
 from ...io.files import check_target
 from ...io.tables import write_table
 from ..contact_options import (
@@ -29,11 +31,23 @@ from ..contact_options import (
     tread_compliance_from,
 )
 from ..dynamics_options import BAND_GROUPS, add_dynamic_band_options, check_speed, dynamic_band
-from ..options import Parser, add_surface_options, count, group_errors, length, number, speed
+from ..options import (
+    Parser,
+    add_surface_options,
+    count,
+    group_errors,
+    length,
+    number,
+    quantity,
+    speed,
+)
 from ..output import Output, Row
 from ..progress import progress_bar
 
-__all__ = ["HELP", "configure", "run"]
+__all__ = ["AXLES", "HELP", "configure", "run"]
+
+#: The axle conditions of ``--axle``.
+AXLES = ("fixed", "prescribed", "quarter-car")
 
 HELP = "The band rolling over a cleat, a profile or a flat road in time: axle forces, spectrum"
 
@@ -69,12 +83,46 @@ def configure(p: Parser) -> None:
         default=0.8,
         help="generalised-alpha spectral radius in [0, 1] (0.8; 1 = trapezoidal rule)",
     )
-    p.add_argument(
-        "--axle", choices=("fixed",), default="fixed", help="fixed: the cleat test (default)"
-    )
+    _add_axle_options(p)
     add_tread_options(p)
     p.add_argument("--out", help="write the time histories (.csv)")
     p.add_argument("--plot", help="write the axle forces and their spectrum (.png, .svg, .pdf)")
+
+
+def _add_axle_options(p: Parser) -> None:
+    p.add_argument(
+        "--axle",
+        choices=AXLES,
+        default="fixed",
+        help="fixed: held at --deflection (the cleat test, default); prescribed: moved by "
+        "--axle-motion; quarter-car: carried by a quarter car from rest at --deflection",
+    )
+    p.add_argument(
+        "--axle-motion",
+        help="prescribed axle: CSV of 'time [s]' and 'height [mm]' (up, from the start), "
+        "linear between rows, held after the last",
+    )
+    p.add_argument(
+        "--unsprung-mass", type=quantity("mass", "--unsprung-mass"), help="quarter car: m_u"
+    )
+    p.add_argument(
+        "--sprung-mass",
+        type=quantity("mass", "--sprung-mass"),
+        help="quarter car: m_s (default: the tire's load at --deflection over g, less m_u, "
+        "so that the car starts at rest)",
+    )
+    p.add_argument(
+        "--suspension-stiffness",
+        type=quantity("stiffness", "--suspension-stiffness"),
+        default=0.0,
+        help="quarter car: spring k_s (0)",
+    )
+    p.add_argument(
+        "--suspension-damping",
+        type=quantity("line_damping", "--suspension-damping"),
+        default=0.0,
+        help="quarter car: damper c_s (0)",
+    )
 
 
 def run(args: argparse.Namespace) -> Output:
@@ -119,6 +167,8 @@ def run(args: argparse.Namespace) -> Output:
         args.radius, args.thickness, args.modulus, args.density, float(K), S=float(S),
         damping=args.damping, speed=args.speed, tread_compliance=args.tread_compliance,
     )  # fmt: skip
+    scale = load_scale(args.radius, args.width, thickness=args.thickness, modulus=args.modulus)
+    height, car, axle_info = _axle(args, dynamic, surface, float(scale))
     began = time.perf_counter()
     with (
         group_errors(args, BAND_GROUPS),
@@ -127,13 +177,12 @@ def run(args: argparse.Namespace) -> Output:
         progress_bar("transient") as update,
     ):
         history = run_transient(
-            dynamic, surface, args.deflection, args.duration, args.dt, args.nodes,
-            snapshots=200,
-            scheme=scheme, progress=update,
+            dynamic, surface, height, args.duration, args.dt, args.nodes,
+            snapshots=200, scheme=scheme, progress=update, axle=car, load_scale=float(scale),
         )  # fmt: skip
     seconds = time.perf_counter() - began
-    scale = load_scale(args.radius, args.width, thickness=args.thickness, modulus=args.modulus)
     payload = _payload(args, history, float(scale), seconds, info)
+    payload["axle"] = axle_info
     if args.out is not None:
         payload["out"] = str(write_table(args.out, _columns(history, scale), name="--out"))
     if args.plot is not None:
@@ -143,6 +192,58 @@ def run(args: argparse.Namespace) -> Output:
         fig = transient_figure(history, float(scale), _mode_frequencies(band))
         payload["plot"] = str(save_figure(fig, args.plot, "--plot"))
     return Output(payload, _title(args, info), _rows())
+
+
+def _axle(
+    args: argparse.Namespace, band: TransientBand, surface: Any, scale: float
+) -> tuple[Any, QuarterCar | None, dict[str, Any]]:
+    """The deflection (a number or a function of time), the quarter car, and their record."""
+    given = {
+        "--axle-motion": args.axle_motion, "--unsprung-mass": args.unsprung_mass,
+        "--sprung-mass": args.sprung_mass,
+    }  # fmt: skip
+    needs = {"prescribed": ("--axle-motion",), "quarter-car": ("--unsprung-mass",)}
+    for option in needs.get(args.axle, ()):
+        if given[option] is None:
+            raise ParameterError(option, None, f"given with --axle {args.axle}")
+    for option, value in given.items():
+        allowed = option in needs.get(args.axle, ()) or (
+            option == "--sprung-mass" and args.axle == "quarter-car"
+        )
+        if value is not None and not allowed:
+            raise ParameterError(option, value, f"not given with --axle {args.axle}")
+    if args.axle == "prescribed":
+        motion = read_axle_motion(args.axle_motion)
+        return motion.deflection(args.deflection), None, {"type": "prescribed", **motion.info()}
+    if args.axle == "fixed":
+        return args.deflection, None, {"type": "fixed"}
+    load = _start_load(band, surface, args.deflection, args.nodes) * scale
+    sprung = args.sprung_mass
+    if sprung is None:
+        sprung = load / GRAVITY - args.unsprung_mass
+        if sprung < 0.0:
+            raise ParameterError(
+                "--unsprung-mass", args.unsprung_mass,
+                f"below the tire's load at --deflection over g, {load / GRAVITY:.4g} kg "
+                "(or give --sprung-mass: the car is then released)",
+            )  # fmt: skip
+    car = QuarterCar(  # its errors name sprung_mass etc.: the options' destinations
+        sprung, args.unsprung_mass, args.suspension_stiffness, args.suspension_damping
+    )
+    return args.deflection, car, {
+        "type": "quarter-car", "sprung_mass_kg": sprung, "unsprung_mass_kg": args.unsprung_mass,
+        "suspension_stiffness_N_per_m": args.suspension_stiffness,
+        "suspension_damping_Ns_per_m": args.suspension_damping, "start_load_N": load,
+        "weight_N": car.weight,
+    }  # fmt: skip
+
+
+def _start_load(band: TransientBand, surface: Any, deflection: float, nodes: int) -> float:
+    """The tire's axle load at the start (steady rolling at ``t = 0``) [-]."""
+    from ...dynamics.transient import start_axle_load
+
+    with solver_errors():
+        return start_axle_load(band, surface, deflection, nodes)
 
 
 def _check_reach(surface: Any, args: argparse.Namespace) -> None:
@@ -174,6 +275,7 @@ def _payload(
     args: argparse.Namespace, run: TransientRun, scale: float, seconds: float, info: Any
 ) -> dict[str, Any]:
     vertical, horizontal = run.vertical * scale, run.horizontal * scale
+    axle_z, axle_x = run.axle_vertical * scale, run.axle_horizontal * scale
     simulated = float(run.time[-1])
     return {
         "static_load_N": float(vertical[0]),
@@ -183,6 +285,14 @@ def _payload(
         "final_vertical_load_N": float(vertical[-1]),
         "final_horizontal_load_N": float(horizontal[-1]),
         "dominant_frequency_Hz": dominant_frequency(run.time, vertical, _after(args, run)),
+        "peak_axle_vertical_load_N": float(axle_z.max()),
+        "min_axle_vertical_load_N": float(axle_z.min()),
+        "peak_axle_horizontal_load_N": float(axle_x[np.argmax(np.abs(axle_x))]),
+        "final_axle_vertical_load_N": float(axle_z[-1]),
+        "axle_dominant_frequency_Hz": dominant_frequency(run.time, axle_z, _after(args, run)),
+        "min_deflection_m": float(run.deflection.min()),
+        "max_deflection_m": float(run.deflection.max()),
+        "general_solves": run.general_solves,
         "steps": run.steps,
         "nodes": int(run.theta.size),
         "dt_s": args.dt,
@@ -206,6 +316,9 @@ def _columns(run: TransientRun, scale: float) -> dict[str, tuple[str, Any]]:
         "time": ("s", run.time),
         "vertical_load": ("N", run.vertical * scale),
         "horizontal_load": ("N", run.horizontal * scale),
+        "axle_vertical_load": ("N", run.axle_vertical * scale),
+        "axle_horizontal_load": ("N", run.axle_horizontal * scale),
+        "deflection": ("m", run.deflection),
         "contact_nodes": ("", run.contact_nodes),
     }
 
@@ -225,6 +338,9 @@ def _rows() -> list[Row | str]:
         Row("final vertical load", "final_vertical_load_N"),
         Row("final horizontal load", "final_horizontal_load_N"),
         Row("dominant frequency", "dominant_frequency_Hz"),
+        Row("peak axle vertical load", "peak_axle_vertical_load_N"),
+        Row("least axle vertical load", "min_axle_vertical_load_N"),
+        Row("peak axle horizontal load", "peak_axle_horizontal_load_N"),
         Row("time steps", "steps"),
         Row("real-time factor", "realtime_factor"),
     ]
