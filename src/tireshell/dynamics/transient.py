@@ -501,35 +501,41 @@ def run_transient(
     state.A = state.A + lift * stepper.lift_hat / band.mu  # a released axle pulls the band
     shapes, pressures = [state.zeta.copy()], [state.force / spectral.h]
     work = lost = 0.0
-    for k in range(1, count + 1):
-        t = k * step
-        known = stepper.known(state, lift)
-        if axle is None or car is None:
-            deflection = float(at(t))
-            lift_next = -_second_difference(at, t, step)
-            new = stepper.advance(known, gap(t, deflection), lift_next)
-        else:
-            new, car = _axle_step(
-                stepper, known, partial(gap, t), axle, car, hz * scale, scale, start_deflection
-            )
-            deflection, lift_next = start_deflection - float(car.y[0]), float(car.a[0])
-        w, d = stepper.powers(state, new)
-        work, lost = work + w, lost + d
-        state, lift = new, lift_next
-        fz, fx = resultants(theta, state.force)
-        hz, hx = stepper.axle_force(state, lift)
-        for key, value in (("time", t), ("vertical", fz), ("horizontal", fx),
-                           ("axle_vertical", hz), ("axle_horizontal", hx),
-                           ("energy", stepper.energy(state)), ("contact_work", work),
-                           ("dissipated", lost), ("contact", int(np.count_nonzero(state.force))),
-                           ("deflection", deflection),
-                           ("sprung", 0.0 if car is None else float(car.y[1]))):  # fmt: skip
-            records[key].append(value)
-        if k % record_every == 0:
-            shapes.append(state.zeta)
-            pressures.append(state.force / spectral.h)
-        if progress is not None and (k % 64 == 0 or k == count):
-            progress(k / count)
+    # the dense blocks of a step's contact are a few hundred nodes: BLAS threads on them only
+    # contend (on a loaded machine a factorisation took 100x longer with two threads)
+    from threadpoolctl import threadpool_limits
+
+    with threadpool_limits(1, user_api="blas"):
+        for k in range(1, count + 1):
+            t = k * step
+            known = stepper.known(state, lift)
+            if axle is None or car is None:
+                deflection = float(at(t))
+                lift_next = -_second_difference(at, t, step)
+                new = stepper.advance(known, gap(t, deflection), lift_next)
+            else:
+                new, car = _axle_step(
+                    stepper, known, partial(gap, t), axle, car, hz * scale, scale, start_deflection
+                )
+                deflection, lift_next = start_deflection - float(car.y[0]), float(car.a[0])
+            w, d = stepper.powers(state, new)
+            work, lost = work + w, lost + d
+            state, lift = new, lift_next
+            fz, fx = resultants(theta, state.force)
+            hz, hx = stepper.axle_force(state, lift)
+            touching = float(np.count_nonzero(state.force))
+            for key, value in (("time", t), ("vertical", fz), ("horizontal", fx),
+                               ("axle_vertical", hz), ("axle_horizontal", hx),
+                               ("energy", stepper.energy(state)), ("contact_work", work),
+                               ("dissipated", lost), ("contact", touching),
+                               ("deflection", deflection),
+                               ("sprung", 0.0 if car is None else float(car.y[1]))):  # fmt: skip
+                records[key].append(value)
+            if k % record_every == 0:
+                shapes.append(state.zeta)
+                pressures.append(state.force / spectral.h)
+            if progress is not None and (k % 64 == 0 or k == count):
+                progress(k / count)
     return TransientRun(
         time=np.array(records["time"]),
         vertical=np.array(records["vertical"]),
