@@ -21,8 +21,16 @@ from numpy.typing import ArrayLike, NDArray
 
 from ...common.checks import as_float_array, check_deflection, check_scalar_positive, check_single
 from ...common.errors import ParameterError
+from .rays import nearest_hits
 
-__all__ = ["LENGTH_MAX", "LENGTH_MIN", "Surface", "check_setting", "surface_point"]
+__all__ = [
+    "LENGTH_MAX",
+    "LENGTH_MIN",
+    "PiecewiseSurface",
+    "Surface",
+    "check_setting",
+    "surface_point",
+]
 
 FloatArray = NDArray[np.float64]
 
@@ -287,6 +295,45 @@ class Surface(ABC):
             have closed-form derivatives.
         """
         raise ParameterError("surface", type(self).__name__, "a flat road or a drum for this")
+
+
+class PiecewiseSurface(Surface):
+    """A surface of several smooth pieces (a road and its obstacles): the nearest along a ray.
+
+    A subclass gives the distance along the rays to each of its pieces (:meth:`piece_hits`);
+    :meth:`distance` is the nearest of them and :meth:`pieces` the index of that piece.
+    """
+
+    @abstractmethod
+    def piece_hits(
+        self, radius: float, deflection: float, theta: FloatArray
+    ) -> list[tuple[FloatArray, ArrayLike]]:
+        """Distance along each ray to each piece of the surface, with the piece's index.
+
+        Parameters
+        ----------
+        radius : float
+            Band radius ``a`` [m].
+        deflection : float
+            Deflection ``H`` against the level road [m]; the level road is ``a - H`` below the
+            axle.
+        theta : ndarray
+            Ray angles from the downward vertical through the axle (the centre of the contact
+            patch on the level road), positive forward [rad].
+
+        Returns
+        -------
+        list of (ndarray, array_like)
+            For each piece, or group of pieces, the distance from the axle along each ray [m]
+            (``inf`` where the ray misses it) and its piece index (an int, or an int array
+            shaped like ``theta``); on a tie the earlier entry is the piece hit.
+        """
+
+    def distance(self, radius: float, deflection: float, theta: FloatArray) -> FloatArray:
+        return nearest_hits(self.piece_hits(radius, deflection, theta))[0]
+
+    def pieces(self, radius: float, deflection: float, theta: FloatArray) -> NDArray[np.intp]:
+        return nearest_hits(self.piece_hits(radius, deflection, theta))[1]
 
 
 def surface_point(

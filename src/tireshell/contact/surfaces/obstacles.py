@@ -20,11 +20,18 @@ from numpy.typing import ArrayLike, NDArray
 
 from ...common.checks import as_float_array, check_scalar_positive, check_single
 from ...common.errors import ParameterError
-from .base import LENGTH_MAX, Surface
-from .rays import ray_polyline_hits
+from .base import LENGTH_MAX, PiecewiseSurface, Surface
+from .rays import ray_circle_distance, ray_polyline_hits
 from .smooth import FlatRoad
 
-__all__ = ["CLEAT_SHAPES", "Cleat", "Profile"]
+__all__ = [
+    "CLEAT_SHAPES",
+    "Cleat",
+    "Profile",
+    "check_below_axle",
+    "check_cleat_section",
+    "segment_radius",
+]
 
 FloatArray = NDArray[np.float64]
 
@@ -32,8 +39,97 @@ FloatArray = NDArray[np.float64]
 CLEAT_SHAPES = ("rect", "round")
 
 
+def check_cleat_section(height: float, width: float, shape: str) -> tuple[float, float]:
+    """A cleat's cross-section, checked: its height and width > 0 and a shape of
+    :data:`CLEAT_SHAPES`.
+
+    Parameters
+    ----------
+    height : float
+        Height of the bar [m], > 0.
+    width : float
+        Width of the bar [m], > 0.
+    shape : str
+        ``"rect"`` or ``"round"``.
+
+    Returns
+    -------
+    height, width : float
+        The same as Python floats [m].
+
+    Raises
+    ------
+    ParameterError
+        Naming ``cleat_shape``, ``cleat_height`` or ``cleat_width``.
+
+    Examples
+    --------
+    >>> check_cleat_section(0.01, 0.02, "round")
+    (0.01, 0.02)
+    """
+    if not (isinstance(shape, str) and shape in CLEAT_SHAPES):
+        raise ParameterError("cleat_shape", shape, " or ".join(map(repr, CLEAT_SHAPES)))
+    return check_scalar_positive("cleat_height", height), check_scalar_positive(
+        "cleat_width", width
+    )
+
+
+def check_below_axle(name: str, height: float, radius: float, deflection: float) -> None:
+    """Refuse an obstacle ``height`` [m] above the level road that reaches the axle's height.
+
+    Parameters
+    ----------
+    name : str
+        Parameter name, used in the error message (``"cleat_height"``).
+    height : float
+        Height of the obstacle's top above the level road [m].
+    radius : float
+        Band radius ``a`` [m].
+    deflection : float
+        Deflection ``H`` against the level road [m]; the level road is ``a - H`` below the
+        axle.
+
+    Raises
+    ------
+    ParameterError
+        If ``height >= a - H``.
+
+    Examples
+    --------
+    >>> check_below_axle("cleat_height", 0.01, 0.3, 0.02)
+    """
+    if height >= radius - deflection:
+        raise ParameterError(
+            name, height, f"< radius - deflection = {radius - deflection:g} (below the axle)"
+        )
+
+
+def segment_radius(half_chord: float, sagitta: float) -> float:
+    """Radius [m] of the circular arc over a chord of half-length ``half_chord`` rising
+    ``sagitta`` [m] in its middle: ``(half_chord^2 + sagitta^2) / (2 sagitta)``.
+
+    Parameters
+    ----------
+    half_chord : float
+        Half the chord [m].
+    sagitta : float
+        Height of the arc above the chord's middle [m], > 0.
+
+    Returns
+    -------
+    float
+        Radius of the arc [m].
+
+    Examples
+    --------
+    >>> segment_radius(1.0, 1.0)  # a half circle
+    1.0
+    """
+    return (half_chord**2 + sagitta**2) / (2.0 * sagitta)
+
+
 @dataclass(frozen=True)
-class Cleat(Surface):
+class Cleat(PiecewiseSurface):
     """A bar of height ``height`` and width ``width`` across a flat road [m].
 
     ``position`` is the horizontal distance of its centre ahead of the axle [m].  ``shape``
@@ -53,10 +149,9 @@ class Cleat(Surface):
     shape: str = "rect"
 
     def __post_init__(self) -> None:
-        if not (isinstance(self.shape, str) and self.shape in CLEAT_SHAPES):
-            raise ParameterError("cleat_shape", self.shape, " or ".join(map(repr, CLEAT_SHAPES)))
-        object.__setattr__(self, "height", check_scalar_positive("cleat_height", self.height))
-        object.__setattr__(self, "width", check_scalar_positive("cleat_width", self.width))
+        height, width = check_cleat_section(self.height, self.width, self.shape)
+        object.__setattr__(self, "height", height)
+        object.__setattr__(self, "width", width)
         position = as_float_array("cleat_position", self.position)
         object.__setattr__(
             self, "position", check_single("cleat_position", self.position, position)
@@ -79,12 +174,7 @@ class Cleat(Surface):
             If the cleat reaches the axle height (``height >= a - H``), or reaches one radius
             from the axle or further along the road (``|position| + width/2 >= a``).
         """
-        if self.height >= radius - deflection:
-            raise ParameterError(
-                "cleat_height",
-                self.height,
-                f"< radius - deflection = {radius - deflection:g} (below the axle)",
-            )
+        check_below_axle("cleat_height", self.height, radius, deflection)
         if abs(self.position) + 0.5 * self.width >= radius:
             raise ParameterError(
                 "cleat_width",
@@ -93,7 +183,7 @@ class Cleat(Surface):
                 ": the band reaches no further than one radius from the axle",
             )
 
-    def travelled(self, distance: float) -> Surface:
+    def travelled(self, distance: float) -> Cleat:
         """The cleat after the tire has rolled ``distance`` forward: that much nearer.
 
         Parameters
@@ -103,7 +193,7 @@ class Cleat(Surface):
 
         Returns
         -------
-        Surface
+        Cleat
             The cleat at ``position - distance``.
 
         Examples
@@ -135,9 +225,30 @@ class Cleat(Surface):
         inside = np.abs(u) <= half
         return np.where(inside, np.sqrt(np.maximum(rho**2 - u**2, 0.0)) - (rho - self.height), 0.0)
 
-    def distance(self, radius: float, deflection: float, theta: FloatArray) -> FloatArray:
-        road, bump, _ = self._road_and_bump(radius, deflection, theta)
-        return np.minimum(road, bump)
+    def piece_hits(
+        self, radius: float, deflection: float, theta: FloatArray
+    ) -> list[tuple[FloatArray, ArrayLike]]:
+        """The level road (piece 0) and the cleat (:meth:`pieces`) along each ray.
+
+        Parameters
+        ----------
+        radius : float
+            Band radius ``a`` [m].
+        deflection : float
+            Deflection ``H`` against the level road [m]; the level road is ``a - H`` below the
+            axle.
+        theta : ndarray
+            Ray angles from the downward vertical through the axle (the centre of the contact
+            patch on the level road), positive forward [rad].
+
+        Returns
+        -------
+        list of (ndarray, array_like)
+            The distances from the axle to the road and to the cleat [m] (``inf`` where
+            missed), each with its piece index.
+        """
+        road = FlatRoad().distance(radius, deflection, theta)
+        return [(road, 0), self._bump(radius, deflection, theta)]
 
     def pieces(self, radius: float, deflection: float, theta: FloatArray) -> NDArray[np.intp]:
         """0 for the road, 1-3 for the walls and top of a rectangular cleat, 1 for a round one.
@@ -160,19 +271,17 @@ class Cleat(Surface):
             at ``position - width/2``, 2 its top, 3 its wall at ``position + width/2``; 1 a
             round cleat; -1 where the ray misses the surface.
         """
-        road, bump, part = self._road_and_bump(radius, deflection, theta)
-        return np.where(bump < road, part, np.where(np.isfinite(road), 0, -1))
+        return super().pieces(radius, deflection, theta)
 
-    def _road_and_bump(
+    def _bump(
         self, radius: float, deflection: float, theta: FloatArray
-    ) -> tuple[FloatArray, FloatArray, NDArray[np.intp]]:
-        """Distances to the level road and to the cleat, and the cleat's piece (1-3) hit."""
-        road = FlatRoad().distance(radius, deflection, theta)
+    ) -> tuple[FloatArray, NDArray[np.intp]]:
+        """Distance to the cleat alone along each ray, and its piece (1-3) hit."""
         base = -(radius - deflection)
         if self.shape == "rect":
             bump, segment = ray_polyline_hits(theta, *self._outline(base))
-            return road, bump, segment + 1
-        return road, self._arc_distance(theta, base), np.ones(np.shape(theta), dtype=np.intp)
+            return bump, segment + 1
+        return self._arc_distance(theta, base), np.ones(np.shape(theta), dtype=np.intp)
 
     def _outline(self, base: float) -> tuple[FloatArray, FloatArray]:
         half = 0.5 * self.width
@@ -183,24 +292,16 @@ class Cleat(Surface):
     @property
     def _arc_radius(self) -> float:
         """Radius of the round cleat's arc through its chord ends and top [m]."""
-        half = 0.5 * self.width
-        return (half**2 + self.height**2) / (2.0 * self.height)
+        return segment_radius(0.5 * self.width, self.height)
 
     def _arc_distance(self, theta: FloatArray, base: float) -> FloatArray:
         rho = self._arc_radius
         top = base + self.height
-        cx, cy = self.position, top - rho
-        dx, dy = np.sin(theta), -np.cos(theta)
-        b = dx * cx + dy * cy
         # |C|^2 - rho^2 with cy^2 - rho^2 = top^2 - 2 top rho: no cancellation for flat arcs
-        c = cx**2 + top**2 - 2.0 * top * rho
-        disc = b**2 - c
-        root = np.sqrt(np.where(disc >= 0.0, disc, 0.0))
-        with np.errstate(divide="ignore", invalid="ignore"):
-            s = c / (b + root)  # the near root b - sqrt(disc), in a form that keeps its digits
-        y = s * dy
-        hit = (disc >= 0.0) & (s > 0.0) & (y >= base)
-        return np.where(hit, s, np.inf)
+        power = self.position**2 + top**2 - 2.0 * top * rho
+        s = ray_circle_distance(theta, self.position, top - rho, rho, power)
+        with np.errstate(invalid="ignore"):
+            return np.where(-s * np.cos(theta) >= base, s, np.inf)
 
 
 class Profile(Surface):
