@@ -59,3 +59,22 @@ def test_no_contact_gives_no_force():
     lcp = SteppingLcp.of_operator(STEP_OPS[0], NODES)
     step = lcp.solve(FlatRoad().gap_values(0.35, -0.01, THETA), np.arange(5))
     assert not step.force.any() and not step.deflection.any()
+
+
+@pytest.mark.parametrize("steps", [1, 2])
+def test_the_fallbacks_give_the_same_answer(monkeypatch, steps):
+    # pivoting cut short: the penetrated nodes' LCP by Lemke (few of them: a band pressed on
+    # the cleat's edge) or the general solver (a whole patch) take over, with the same result
+    import tireshell.contact.stepping as stepping
+
+    monkeypatch.setattr(stepping, "PIVOT_STEPS", steps)
+    operator = STEP_OPS[1]
+    lcp = SteppingLcp.of_operator(operator, NODES)
+    for g in [
+        Cleat(0.01, 0.02, position=0.06).gap_values(0.35, -0.005, THETA),  # the cleat alone
+        FlatRoad().gap_values(0.35, 0.02, THETA),
+    ]:
+        step = lcp.solve(g)
+        reference = solve_lcp(g, operator)
+        assert np.allclose(step.force, reference.force, atol=1e-7 * reference.force.max())
+    assert lcp.candidate_solves + lcp.general_solves >= 1

@@ -13,12 +13,20 @@ any grid the step operator resolves.
 
 :class:`SteppingLcp` keeps what does not change: the compliance symbol (applied by FFT, any
 real symbol with a positive definite symmetric part, not only a band operator's), and the LU
-factors of the blocks ``C_AA + (c/h) I`` of the last few contact sets ``A`` (a flat road's
-contact set stays the same for many steps).  Each solve is block principal pivoting
-(Judice and Pires) from the previous step's set: one dense solve on the set and one FFT pair
-over the whole grid per pivoting step, which from the previous step's set settles in one or
-two.  A set that does not settle in :data:`PIVOT_STEPS` is handed to the general solver
-(:func:`~tireshell.contact.lcp.solve_lcp`) when the symbol is a band operator's.
+factors of the block ``C_BB + (c/h) I`` of one base contact set ``B``; the sets near it are
+solved from those factors by bordering.  Each solve is block principal pivoting (Judice and
+Pires), one bordered dense solve and one FFT pair over the whole grid per pivoting step:
+
+* it starts from the previous step's set less the nodes the free band clears;
+* nodes pulling on the band leave together;
+* penetrated nodes enter: all of them where the tread layer is more compliant than the band
+  under one node (the contact is then local, as on a Winkler foundation); otherwise the
+  deepest of each run of them, since the bare band bends, and a run of penetrated nodes is
+  often held by a few of its nodes (its ends, for the stiff step operator).
+
+A set that does not settle in :data:`PIVOT_STEPS`, or comes back (pivoting can cycle), is
+solved exactly on the penetrated nodes by Lemke's method when they are few
+(:data:`LEMKE_MAX`), else by the general solver (:func:`~tireshell.contact.lcp.solve_lcp`).
 
 References
 ----------
@@ -26,6 +34,8 @@ References
    strictly monotone linear complementarity problems", Comput. Oper. Res. 21 (1994) 587-596.
 .. [2] Golub, G. H. and Van Loan, C. F., "Matrix Computations", 4th ed., Johns Hopkins, 2013,
    Section 4.8 (circulant systems by FFT), 3.2 (LU).
+.. [3] Lemke, C. E., "Bimatrix equilibrium points and mathematical programming",
+   Management Science 11 (1965) 681-689.
 """
 
 from __future__ import annotations
@@ -38,17 +48,22 @@ from scipy.linalg import LinAlgError, lu_factor, lu_solve
 
 from ..band.operator import BandOperator
 from .complementarity import GAP_TOLERANCE
+from .grid import runs
 from .lcp import solve_lcp
+from .lemke import lemke
 from .solution import ContactSolverError
 
-__all__ = ["MODIFIED_MAX", "PIVOT_STEPS", "StepContact", "SteppingLcp"]
+__all__ = ["LEMKE_MAX", "MODIFIED_MAX", "PIVOT_STEPS", "StepContact", "SteppingLcp"]
 
 FloatArray = NDArray[np.float64]
 ComplexArray = NDArray[np.complex128]
 IntArray = NDArray[np.intp]
 
-#: Pivoting steps before a step's contact is handed to the general solver.
-PIVOT_STEPS = 40
+#: Pivoting steps before a step's contact is solved on its candidates.
+PIVOT_STEPS = 16
+#: Most penetrated nodes whose LCP is solved densely (Lemke) when pivoting does not settle;
+#: beyond, the general solver (a Lemke pivot costs O(n^2), 0.3 ms for 50 nodes, 50 ms for 300).
+LEMKE_MAX = 160
 #: Nodes a contact set may differ from the factorised base set before it is refactorised.
 MODIFIED_MAX = 48
 #: Relative rounding allowed in the forces of a dense solve (the condition number of the
@@ -116,7 +131,11 @@ class SteppingLcp:
         self._base_mask = np.zeros(self.nodes, dtype=bool)
         self._lu: tuple[FloatArray, IntArray] | None = None
         self._columns: dict[int, FloatArray] = {}
+        # a tread layer more compliant than the band under a node makes the contact local
+        # (as on a Winkler foundation): the penetrated nodes are then the contact set, nearly
+        self._local = self.tread / self.h > float(self.column[0])
         self.general_solves = 0
+        self.candidate_solves = 0
         self.factorisations = 0
 
     @classmethod
@@ -176,36 +195,73 @@ class SteppingLcp:
             the general solver fails too.
         """
         finite = np.isfinite(g)
-        in_set = np.zeros(self.nodes, dtype=bool)
-        if start is None:
-            in_set[:] = finite & (g > 0.0)
-        else:
-            in_set[start] = True
-            in_set &= finite
         reach = max(float(np.max(g[finite], initial=0.0)), 0.0)  # the gaps that can close
+        in_set = np.zeros(self.nodes, dtype=bool)
+        if start is not None:
+            in_set[start] = True
+        # a node the free band clears starts free; with no start, the penetrated ones
+        in_set = (in_set if start is not None else True) & finite & (g > 0.0)
         base_gap: FloatArray | None = None
+        seen: set[bytes] = set()
         for pivots in range(1, PIVOT_STEPS + 1):
+            key = np.packbits(in_set).tobytes()
+            if key in seen:
+                break  # block pivoting cycles: the candidates' LCP is solved exactly instead
+            seen.add(key)
             if not self._based or np.count_nonzero(in_set != self._base_mask) > MODIFIED_MAX:
                 self._rebase(in_set)
                 base_gap = None
             if base_gap is None:
                 base_gap = self._base_solve(g[self._base])
-            force = self._forces(in_set, g, base_gap)
-            tol_f = _FORCE_ROUNDING * float(np.max(np.abs(force), initial=0.0))
-            leave = in_set & (force < -tol_f)
-            force = np.maximum(force, 0.0)
-            force_hat, deflection = self.deflection_of(force)
-            w = deflection + (self.tread / self.h) * force - g
-            tol_w = GAP_TOLERANCE * reach + 8.0 * np.finfo(float).eps * float(
-                np.max(np.abs(deflection), initial=0.0)
-            )
-            enter = ~in_set & finite & (w < -tol_w)
+            check = self._check(self._forces(in_set, g, base_gap), in_set, g, finite, reach)
+            leave, enter = check[3], check[4]
             if not (leave.any() or enter.any()):
-                return StepContact(force, force_hat, deflection, pivots)
+                return StepContact(check[0], check[1], check[2], pivots)
             if leave.any():  # as in pivoting: the pulling nodes leave first
                 in_set &= ~leave
-            else:
+            elif self._local:  # each node on its own layer: the penetrated ones carry load
                 in_set |= enter
+            else:  # of each run of penetrated nodes the deepest: bending spreads its force
+                for run in runs(enter):
+                    in_set[run[np.argmin(check[5][run])]] = True
+        return self._candidates(g, start, finite, reach)
+
+    def _check(
+        self, force: FloatArray, in_set: NDArray[np.bool_], g: FloatArray,
+        finite: NDArray[np.bool_], reach: float,
+    ) -> tuple[FloatArray, ComplexArray, FloatArray, NDArray[np.bool_], NDArray[np.bool_],
+               FloatArray]:  # fmt: skip
+        """The forces clipped at zero, their transform and deflection, the nodes that pull
+        (to leave), the nodes penetrated (to enter) and the gaps ``w``."""
+        tol_f = _FORCE_ROUNDING * float(np.max(np.abs(force), initial=0.0))
+        leave = in_set & (force < -tol_f)
+        force = np.maximum(force, 0.0)
+        force_hat, deflection = self.deflection_of(force)
+        w = deflection + (self.tread / self.h) * force - g
+        tol_w = GAP_TOLERANCE * reach + 8.0 * np.finfo(float).eps * float(
+            np.max(np.abs(deflection), initial=0.0)
+        )
+        enter = ~in_set & finite & (w < -tol_w)
+        return force, force_hat, deflection, leave, enter, w
+
+    def _candidates(
+        self, g: FloatArray, start: IntArray | None, finite: NDArray[np.bool_], reach: float
+    ) -> StepContact:
+        """The LCP on the penetrated nodes solved exactly (Lemke), grown where the answer
+        penetrates elsewhere; the general solver when they are too many."""
+        candidates = finite & (g > 0.0)
+        for _ in range(3):
+            at = np.flatnonzero(candidates)
+            if at.size > LEMKE_MAX:
+                break
+            force = np.zeros(self.nodes)
+            if at.size:
+                force[at] = lemke(self._block(at, at), -g[at])
+            check = self._check(force, candidates, g, finite, reach)
+            if not check[4].any():
+                self.candidate_solves += 1
+                return StepContact(check[0], check[1], check[2], 0)
+            candidates |= check[4]
         return self._general(g, start)
 
     # The dense solves on a contact set A are made from one factorised base set B: with
