@@ -47,7 +47,7 @@ from .contact.loaddeflection import LoadDeflectionCurve, load_deflection
 from .contact.problem import ContactProblem
 from .contact.solution import ContactSolution, ContactSolverError, LineLoad
 from .contact.solve import solve_contact
-from .contact.surfaces import Cleat, Drum, FlatRoad, Profile, Surface
+from .contact.surfaces import Cleat, Cleats, Drum, DrumCleat, FlatRoad, Profile, Step, Surface
 from .io.profiles import read_profile
 from .report.calibration import KFit, calibrate_K, fit_K, footprint_length_parameter, radius_for_K
 from .report.criterion import (
@@ -74,10 +74,12 @@ __all__ = [
     "BandOperator",
     "BandParameters",
     "Cleat",
+    "Cleats",
     "ContactProblem",
     "ContactSolution",
     "ContactSolverError",
     "Drum",
+    "DrumCleat",
     "ExactKFit",
     "FlatRoad",
     "KFit",
@@ -87,6 +89,7 @@ __all__ = [
     "ParameterError",
     "PatchEnd",
     "Profile",
+    "Step",
     "Surface",
     "__version__",
     "alpha_squared",

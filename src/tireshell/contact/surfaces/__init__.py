@@ -1,7 +1,8 @@
 """Rigid surfaces the band can touch, described by one gap function.
 
 The base class and its helpers are in :mod:`.base`, the flat road and the drum in
-:mod:`.smooth`, cleats and measured profiles in :mod:`.obstacles`.
+:mod:`.smooth`, cleats and measured profiles in :mod:`.obstacles`, the step in :mod:`.step` and
+the drum with a cleat in :mod:`.drum_cleat`.
 
 A band point at angle ``theta`` (from the downward vertical through the axle, positive forward)
 moves along its ray; the surface crosses that ray at distance ``s(theta)`` from the axle.  The band
@@ -15,7 +16,14 @@ Surfaces:
 * :class:`FlatRoad`: ``g = 1 - cos(theta0)/cos(theta)`` (Eq. 13 of the report).
 * :class:`Drum`: a convex test wheel of radius ``R_d`` under the tire.
 * :class:`Cleat`: a rectangular or rounded bar across a flat road.
+* :class:`Cleats`: several such bars across a flat road (a row for transient cleat tests).
+* :class:`Step`: the road steps up or down by a height, at a vertical wall or along a ramp.
+* :class:`DrumCleat`: a test drum with a bar across its surface, which the turning drum brings
+  under the tire.
 * :class:`Profile`: a measured road profile (elevation against ``x``), linear between points.
+
+The surfaces fixed to the road move back under the axle as the tire rolls forward, the drum's
+cleat turns toward it (:meth:`Surface.travelled`).
 
 References
 ----------
@@ -24,14 +32,19 @@ References
 """
 
 from .base import Surface, check_setting, surface_point
-from .obstacles import Cleat, Profile
+from .drum_cleat import DrumCleat
+from .obstacles import Cleat, Cleats, Profile
 from .smooth import Drum, FlatRoad, check_surface
+from .step import Step
 
 __all__ = [
     "Cleat",
+    "Cleats",
     "Drum",
+    "DrumCleat",
     "FlatRoad",
     "Profile",
+    "Step",
     "Surface",
     "check_setting",
     "check_surface",

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
+from itertools import pairwise
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -27,6 +28,7 @@ from .smooth import FlatRoad
 __all__ = [
     "CLEAT_SHAPES",
     "Cleat",
+    "Cleats",
     "Profile",
     "check_below_axle",
     "check_cleat_section",
@@ -302,6 +304,199 @@ class Cleat(PiecewiseSurface):
         s = ray_circle_distance(theta, self.position, top - rho, rho, power)
         with np.errstate(invalid="ignore"):
             return np.where(-s * np.cos(theta) >= base, s, np.inf)
+
+
+@dataclass(frozen=True)
+class Cleats(PiecewiseSurface):
+    """Several cleats across a flat road (a row of bars for a transient test), in road order.
+
+    The cleats may differ in height, width and shape; they must not overlap (they may touch).
+    The surface is the road between them and each cleat as a :class:`Cleat`: along each ray
+    the nearest of them.  Unlike a single cleat, a cleat of the row may lie beyond the band's
+    reach (``|x| >= a``): it comes into reach, or has passed, as the tire rolls
+    (:meth:`travelled`).
+
+    Parameters
+    ----------
+    cleats : sequence of Cleat
+        The cleats, at least one, in any order (kept sorted by position).
+
+    Examples
+    --------
+    >>> row = Cleats.across([0.0, 0.5], height=0.01, width=0.02)
+    >>> [c.position for c in row.cleats]
+    [0.0, 0.5]
+    >>> float(row.gap(0.3, 0.0, 0.0)[()]) == float(Cleat(0.01, 0.02).gap(0.3, 0.0, 0.0)[()])
+    True
+    """
+
+    cleats: tuple[Cleat, ...]
+
+    def __post_init__(self) -> None:
+        try:
+            given = tuple(self.cleats)
+        except TypeError:
+            given = ()
+        if not given or not all(isinstance(c, Cleat) for c in given):
+            raise ParameterError("cleats", self.cleats, "a sequence of one or more Cleat")
+        order = sorted(range(len(given)), key=lambda i: given[i].position)
+        for before, after in pairwise(order):
+            left, right = given[before], given[after]
+            reach = left.position + 0.5 * (left.width + right.width)
+            if right.position < reach:
+                raise ParameterError(
+                    "cleat_positions",
+                    right.position,
+                    f">= {reach:g}: cleats that do not overlap (the cleat at {left.position:g} "
+                    f"reaches {left.position + 0.5 * left.width:g})",
+                    where=f"element {after}",
+                )
+        object.__setattr__(self, "cleats", tuple(given[i] for i in order))
+
+    @classmethod
+    def across(
+        cls, positions: ArrayLike, height: float, width: float, shape: str = "rect"
+    ) -> Cleats:
+        """Equal cleats at ``positions`` ahead of the axle.
+
+        Parameters
+        ----------
+        positions : array_like
+            Horizontal distances of the cleats' centres ahead of the axle [m], one or more.
+        height : float
+            Height of each cleat [m], > 0.
+        width : float
+            Width of each cleat [m], > 0.
+        shape : str, optional
+            ``"rect"`` (default) or ``"round"``, as :class:`Cleat`.
+
+        Returns
+        -------
+        Cleats
+            The row of cleats.
+
+        Raises
+        ------
+        ParameterError
+            If ``positions`` is not a list of finite numbers (``cleat_positions``), the cleats
+            overlap, or the cross-section is bad (:class:`Cleat`).
+
+        Examples
+        --------
+        >>> len(Cleats.across([0.2, 0.4, 0.6], 0.01, 0.02).cleats)
+        3
+        """
+        xs = as_float_array("cleat_positions", positions)
+        if xs.ndim != 1 or xs.size == 0:
+            raise ParameterError("cleat_positions", positions, "a list of one or more positions")
+        return cls(tuple(Cleat(height, width, float(x), shape) for x in xs))
+
+    def validate(self, radius: float, deflection: float) -> None:
+        """Raise :class:`ParameterError` when a cleat reaches the axle's height.
+
+        Parameters
+        ----------
+        radius : float
+            Band radius ``a`` [m].
+        deflection : float
+            Deflection ``H`` against the level road [m]; the level road is ``a - H`` below the
+            axle.
+
+        Raises
+        ------
+        ParameterError
+            If a cleat is as high as the axle (``height >= a - H``, ``cleat_height``).
+        """
+        for cleat in self.cleats:
+            check_below_axle("cleat_height", cleat.height, radius, deflection)
+
+    def travelled(self, distance: float) -> Cleats:
+        """The row after the tire has rolled ``distance`` forward: every cleat that much nearer.
+
+        Parameters
+        ----------
+        distance : float
+            Distance rolled [m].
+
+        Returns
+        -------
+        Cleats
+            The cleats at ``position - distance``.
+
+        Examples
+        --------
+        >>> [c.position for c in Cleats.across([0.5, 1.0], 0.01, 0.02).travelled(0.5).cleats]
+        [0.0, 0.5]
+        """
+        return Cleats(tuple(c.travelled(distance) for c in self.cleats))
+
+    def elevation(self, x: ArrayLike) -> FloatArray:
+        """Height of the cleats above the level road at road position ``x`` [m] (for plots).
+
+        Parameters
+        ----------
+        x : array_like
+            Position along the road from below the axle, positive forward [m].
+
+        Returns
+        -------
+        ndarray
+            Height above the level road [m], shaped like ``x``: that of the cleat there
+            (:meth:`Cleat.elevation`), 0 between them.
+        """
+        return np.max([c.elevation(x) for c in self.cleats], axis=0)
+
+    def piece_hits(
+        self, radius: float, deflection: float, theta: FloatArray
+    ) -> list[tuple[FloatArray, ArrayLike]]:
+        """The level road (piece 0) and each cleat (:meth:`pieces`) along each ray.
+
+        Parameters
+        ----------
+        radius : float
+            Band radius ``a`` [m].
+        deflection : float
+            Deflection ``H`` against the level road [m]; the level road is ``a - H`` below the
+            axle.
+        theta : ndarray
+            Ray angles from the downward vertical through the axle (the centre of the contact
+            patch on the level road), positive forward [rad].
+
+        Returns
+        -------
+        list of (ndarray, array_like)
+            The distances from the axle to the road and to each cleat [m] (``inf`` where
+            missed), each with its piece index.
+        """
+        road = FlatRoad().distance(radius, deflection, theta)
+        hits: list[tuple[FloatArray, ArrayLike]] = [(road, 0)]
+        for k, cleat in enumerate(self.cleats):
+            bump, part = cleat._bump(radius, deflection, theta)
+            hits.append((bump, part + 3 * k))
+        return hits
+
+    def pieces(self, radius: float, deflection: float, theta: FloatArray) -> NDArray[np.intp]:
+        """0 for the road, ``3 k + 1`` to ``3 k + 3`` for the pieces of cleat ``k``.
+
+        Parameters
+        ----------
+        radius : float
+            Band radius ``a`` [m].
+        deflection : float
+            Deflection ``H`` against the level road [m]; the level road is ``a - H`` below the
+            axle.
+        theta : ndarray
+            Ray angles from the downward vertical through the axle (the centre of the contact
+            patch on the level road), positive forward [rad].
+
+        Returns
+        -------
+        ndarray of int
+            Piece index, shaped like ``theta``: 0 the road; ``3 k + p`` piece ``p`` of cleat
+            ``k`` (counted from 0 in road order; ``p`` as :meth:`Cleat.pieces`); -1 where the
+            ray misses the surface.
+        """
+        return super().pieces(radius, deflection, theta)
 
 
 class Profile(Surface):
