@@ -146,3 +146,38 @@ def test_bad_input_is_named():
     with pytest.raises(ParameterError, match="speed"):
         fast = TransientBand(A, K, omega0=OMEGA0, speed=1e4)
         run_transient(fast, FlatRoad(), H, 0.1, 1e-3)
+
+
+def test_observed_order_in_nodes_is_two_for_a_free_band():
+    # a smooth shape released at speed, damped, the road out of reach: the difference forms
+    # are second order in h, so zeta at the end converges at order 2 against a 16384-node run
+    # (the same dt everywhere: the time error is common to all grids to leading order)
+    band = TransientBand(A, K, omega0=OMEGA0, gamma=0.01, speed=10.0)
+    shapes = {}
+    for nodes in (512, 1024, 2048, 4096, 16384):
+        theta = 2 * np.pi * np.arange(nodes) / nodes
+        start = 1e-3 * np.exp(np.cos(theta)) * np.cos(3 * theta)
+        run = run_transient(band, FlatRoad(), -0.05, 0.02, 2e-3, nodes, start=start, snapshots=1)
+        shapes[nodes] = run.zeta[-1]
+    reference = shapes.pop(16384)
+    errors = [np.abs(z - reference[:: 16384 // z.size]).max() for z in shapes.values()]
+    orders = np.log2(np.array(errors[:-1]) / np.array(errors[1:]))
+    assert np.all(np.abs(orders - 2.0) < 0.15), orders
+
+
+def test_the_peak_load_over_a_round_cleat_converges_in_nodes():
+    # with a tread layer (the contact of each node local) the peak vertical load over a
+    # round cleat converges with the grid; the contact edges move node by node, so the
+    # observed order scatters about 2: a fit over 1024..8192 against 16384 nodes, in [1.5, 3.5]
+    band = TransientBand(A, K, omega0=OMEGA0, gamma=0.05, speed=10.0, tread_compliance=1e-5)
+    cleat = Cleat(0.005, 0.02, position=0.05, shape="round")
+    peaks = {
+        nodes: run_transient(band, cleat, H, 0.01, 2e-4, nodes, snapshots=1).vertical.max()
+        for nodes in (1024, 2048, 4096, 8192, 16384)
+    }
+    reference = peaks.pop(16384)
+    sizes = np.array(list(peaks))
+    errors = np.abs(np.array(list(peaks.values())) - reference)
+    order = -np.polyfit(np.log(sizes), np.log(errors), 1)[0]
+    assert 1.5 < order < 3.5, order
+    assert errors[-1] < 1e-4 * reference

@@ -154,3 +154,28 @@ def test_an_axle_motion_with_falling_times_names_its_line(tmp_path, capsys):
     assert status(argv) == 2
     err = capsys.readouterr().err
     assert "--axle-motion" in err and "line 4" in err
+
+
+def test_an_interrupted_run_leaves_no_file(tmp_path, capsys, monkeypatch):
+    # Ctrl-C half way through the run (the progress callback raises KeyboardInterrupt, as
+    # the signal would between two steps): exit status 130, no CSV, no plot
+    import tireshell.cli.commands.transient as command
+
+    real = command.run_transient
+
+    def interrupted(*args, **kwargs):
+        def progress(done: float) -> None:
+            if done >= 0.5:
+                raise KeyboardInterrupt
+
+        kwargs["progress"] = progress
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(command, "run_transient", interrupted)
+    out_csv, plot = tmp_path / "run.csv", tmp_path / "run.png"
+    argv = ["transient", *BAND, "--speed", "10", "--duration", "0.02", "--dt", "1e-4",
+            "--out", str(out_csv), "--plot", str(plot)]  # fmt: skip
+    assert status(argv) == 130
+    assert "interrupted" in capsys.readouterr().err.lower()
+    assert not out_csv.exists() and not plot.exists()
+    assert list(tmp_path.iterdir()) == []
