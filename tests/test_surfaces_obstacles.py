@@ -8,12 +8,16 @@ against a point-in-solid test of each surface, and the single :class:`Cleat` and
 
 from __future__ import annotations
 
+import json
 import math
 
 import numpy as np
 import pytest
+from test_contact_cli import BASE, run_json, status
 from test_surfaces import march
 
+from tireshell.cli.options import surface_from
+from tireshell.cli.parser import build_parser
 from tireshell.common.errors import ParameterError
 from tireshell.contact.solve import solve_contact
 from tireshell.contact.surfaces import Cleat, Cleats, Drum, DrumCleat, FlatRoad, Step
@@ -404,3 +408,191 @@ def test_a_drum_cleat_up_to_the_axle_is_rejected_wherever_it_is() -> None:
         with pytest.raises(ParameterError) as info:
             DrumCleat(R, ROAD, 0.03, angle).gap(A, H, 0.0)
         assert info.value.name == "cleat_height"
+
+
+# --------------------------------------------------------------------------------------------
+# The command line
+# --------------------------------------------------------------------------------------------
+
+STEP = ["--surface", "step", "--step-height", "10mm", "--step-position", "30mm"]
+ROW = ["--cleat-positions", "-40mm,0,2in", "--cleat-height", "5mm", "--cleat-width", "20mm"]
+ON_DRUM = ["--drum-radius", "33.6in", "--cleat-height", "5mm", "--cleat-width", "20mm"]
+
+
+@pytest.mark.parametrize(
+    ("extra", "surface"),
+    [
+        (STEP, {"type": "step", "step_height_m": 0.01, "step_position_m": 0.03, "step_ramp_m": 0}),
+        (
+            ["--step-height", "-0.5in", "--step-ramp", "1in"],
+            {"type": "step", "step_height_m": -0.0127, "step_position_m": 0, "step_ramp_m": 0.0254},
+        ),
+        (
+            ROW,
+            {
+                "type": "cleats",
+                "cleat_positions_m": [-0.04, 0.0, 0.0508],
+                "cleat_height_m": 0.005,
+                "cleat_width_m": 0.02,
+                "cleat_shape": "rect",
+            },
+        ),
+        (
+            [*ON_DRUM, "--cleat-angle", "2deg", "--cleat-shape", "round"],
+            {
+                "type": "drum-cleat",
+                "drum_radius_m": 0.85344,
+                "cleat_height_m": 0.005,
+                "cleat_width_m": 0.02,
+                "cleat_angle_rad": math.radians(2.0),
+                "cleat_shape": "round",
+            },
+        ),
+    ],
+    ids=["step", "ramp down", "cleats", "drum-cleat"],
+)
+def test_contact_on_the_new_surfaces(capsys, extra: list[str], surface: dict) -> None:
+    out = run_json(capsys, "contact", *BASE, *extra)
+    assert out["surface"].keys() == surface.keys()
+    for key, value in surface.items():
+        assert out["surface"][key] == (value if isinstance(value, str) else pytest.approx(value))
+    assert out["regime"] in ("point", "patch", "multiple") and out["load_parameter"] > 0
+
+
+def test_contact_on_a_drum_cleat_on_top_is_symmetric(capsys) -> None:
+    out = run_json(capsys, "contact", *BASE, "--surface", "drum-cleat", *ON_DRUM)
+    assert out["surface"]["cleat_angle_rad"] == 0.0
+    assert abs(out["horizontal_load_parameter"]) < 1e-9 * out["load_parameter"]
+    drum = run_json(capsys, "contact", *BASE, "--drum-radius", "33.6in", "--method", "discrete")
+    assert out["load_parameter"] > drum["load_parameter"]  # the cleat presses it further in
+
+
+def test_load_deflection_on_a_step(capsys, tmp_path) -> None:
+    argv = ["load-deflection", "--radius", "14.43in", "--K", "336", *STEP,
+            "--deflections", "5mm,10mm,15mm", "--out", str(tmp_path / "step.csv")]  # fmt: skip
+    out = run_json(capsys, *argv)
+    assert out["surface"]["type"] == "step"
+
+
+TRANSIENT = [
+    "transient", "--radius", "14.43in", "--thickness", "0.3in", "--width", "7in",
+    "--modulus", "3e4psi", "--density", "1100kg/m^3", "--K", "336", "--deflection", "1in",
+    "--speed", "40km/h", "--duration", "0.01", "--dt", "5e-4", "--nodes", "2048",
+]  # fmt: skip
+
+
+@pytest.mark.parametrize(
+    "extra",
+    [
+        ["--surface", "step", "--step-height", "10mm", "--step-position", "100mm"],
+        ["--cleat-positions", "100mm,150mm", "--cleat-height", "10mm", "--cleat-width", "20mm"],
+        [*ON_DRUM, "--cleat-angle", "6deg"],
+    ],
+    ids=["step", "cleats", "drum-cleat"],
+)
+def test_transient_on_the_new_surfaces(capsys, extra: list[str]) -> None:
+    out = run_json(capsys, *TRANSIENT, *extra)
+    assert out["steps"] == 20 and out["static_load_N"] > 0
+    assert json.dumps(out)  # plain JSON
+
+
+@pytest.mark.parametrize(
+    ("extra", "name"),
+    [
+        (["--surface", "step"], "--step-height"),
+        (["--step-height", "40cm"], "--step-height"),  # to the axle
+        (["--step-height", "1cm", "--step-ramp", "-1cm"], "--step-ramp"),
+        (["--step-height", "1cm", "--drum-radius", "1m"], "--step-height"),
+        (["--surface", "step", "--step-height", "1cm", "--cleat-height", "1cm"], "--cleat-height"),
+        (
+            ["--cleat-positions", "0,10mm", "--cleat-height", "5mm", "--cleat-width", "2cm"],
+            "--cleat-positions",
+        ),
+        (
+            ["--cleat-positions", ",", "--cleat-height", "5mm", "--cleat-width", "2cm"],
+            "--cleat-positions",
+        ),
+        (
+            ["--cleat-positions", "0,1psi", "--cleat-height", "5mm", "--cleat-width", "2cm"],
+            "--cleat-positions",
+        ),
+        (
+            ["--surface", "cleats", "--cleat-height", "5mm", "--cleat-width", "2cm"],
+            "--cleat-positions",
+        ),
+        (["--cleat-positions", "0", "--cleat-width", "2cm"], "--cleat-height"),
+        (
+            [
+                "--cleat-positions",
+                "0",
+                "--cleat-height",
+                "5mm",
+                "--cleat-width",
+                "2cm",
+                "--cleat-position",
+                "1cm",
+            ],
+            "--cleat-position",
+        ),
+        (
+            ["--cleat-angle", "1deg", "--cleat-height", "5mm", "--cleat-width", "2cm"],
+            "--drum-radius",
+        ),
+        ([*ON_DRUM, "--cleat-angle", "1psi"], "--cleat-angle"),
+        (
+            [
+                "--surface",
+                "drum-cleat",
+                "--drum-radius",
+                "1cm",
+                "--cleat-height",
+                "5mm",
+                "--cleat-width",
+                "4cm",
+            ],
+            "--cleat-width",
+        ),
+        (
+            [
+                "--surface",
+                "drum-cleat",
+                *ON_DRUM[:2],
+                "--cleat-height",
+                "40cm",
+                "--cleat-width",
+                "2cm",
+            ],
+            "--cleat-height",
+        ),
+        (["--surface", "cleat", "--cleat-angle", "1deg"], "--cleat-angle"),
+        (["--cleat-positions", "0", "--cleat-angle", "1deg"], "--cleat-angle"),
+    ],
+)
+def test_bad_new_surface_options_are_named(capsys, extra: list[str], name: str) -> None:
+    assert status(["contact", *BASE, *extra]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "Traceback" not in err
+    assert err.split(": error: ", 1)[1].startswith(f"{name} "), err
+
+
+@pytest.mark.parametrize(
+    ("extra", "name"),
+    [
+        (["--surface", "step"], "--step-height"),
+        (
+            ["--surface", "cleats", "--cleat-height", "5mm", "--cleat-width", "2cm"],
+            "--cleat-positions",
+        ),
+        (
+            ["--surface", "drum-cleat", "--drum-radius", "1m", "--cleat-width", "2cm"],
+            "--cleat-height",
+        ),
+        (["--surface", "flat", "--step-ramp", "1cm"], "--step-ramp"),
+    ],
+)
+def test_surface_from_names_the_option(extra: list[str], name: str) -> None:
+    parser, _ = build_parser()
+    args = parser.parse_args(["contact", *BASE, *extra])
+    with pytest.raises(ParameterError) as info:
+        surface_from(args)
+    assert info.value.name == name

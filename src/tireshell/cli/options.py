@@ -14,7 +14,7 @@ from contextlib import contextmanager
 from typing import Any, NoReturn
 
 from ..common.errors import ParameterError
-from ..contact.surfaces import Cleat, Drum, FlatRoad, Profile, Surface
+from ..contact.surfaces import Cleat, Cleats, Drum, DrumCleat, FlatRoad, Profile, Step, Surface
 from ..io.profiles import read_profile
 
 __all__ = [
@@ -37,6 +37,7 @@ __all__ = [
     "in_user_units",
     "layer_stiffness",
     "length",
+    "lengths",
     "number",
     "option_name",
     "pressure",
@@ -45,11 +46,20 @@ __all__ = [
     "surface_from",
 ]
 
-SURFACES = ("flat", "drum", "cleat", "profile")
+SURFACES = ("flat", "drum", "cleat", "profile", "step", "cleats", "drum-cleat")
+#: The options of each surface that no other takes: one given names the surface.
 _SURFACE_OPTIONS = {
     "drum": ("drum_radius",),
     "cleat": ("cleat_height", "cleat_width", "cleat_position", "cleat_shape"),
     "profile": ("profile",),
+    "step": ("step_height", "step_position", "step_ramp"),
+    "cleats": ("cleat_positions",),
+    "drum-cleat": ("cleat_angle",),
+}
+#: The options a surface takes from another: the cleat's cross-section, the drum's radius.
+_SHARED_OPTIONS = {
+    "cleats": ("cleat_height", "cleat_width", "cleat_shape"),
+    "drum-cleat": ("drum_radius", "cleat_height", "cleat_width", "cleat_shape"),
 }
 
 
@@ -102,7 +112,7 @@ def _with_unit_hint(kwargs: dict[str, Any]) -> dict[str, Any]:
 
 
 #: Converter made by :func:`_quantity` -> the kind of quantity it reads.
-_KINDS_OF_CONVERTERS: dict[Callable[[str], float], str] = {}
+_KINDS_OF_CONVERTERS: dict[Callable[[str], Any], str] = {}
 
 
 def _quantity(kind: str, name: str) -> Callable[[str], float]:
@@ -136,6 +146,35 @@ def length(name: str) -> Callable[[str], float]:
         ``argparse.ArgumentTypeError`` for bad text.
     """
     return _quantity("length", name)
+
+
+def lengths(name: str) -> Callable[[str], list[float]]:
+    """Option type: comma-separated lengths (``5mm,10mm,0.75in``; bare numbers in metres).
+
+    Parameters
+    ----------
+    name : str
+        Option name (``"--cleat-positions"``), used in the error message.
+
+    Returns
+    -------
+    callable
+        Converter from the option's text to the list of lengths [m] (empty items skipped, so
+        possibly empty); raises ``argparse.ArgumentTypeError`` for a bad item.
+
+    Examples
+    --------
+    >>> lengths("--cleat-positions")("0.2,50cm")
+    [0.2, 0.5]
+    """
+    item = length(name)
+
+    def convert(text: str) -> list[float]:
+        return [item(part) for part in text.split(",") if part.strip()]
+
+    convert.__name__ = "lengths"
+    _KINDS_OF_CONVERTERS[convert] = "length"
+    return convert
 
 
 def pressure(name: str) -> Callable[[str], float]:
@@ -389,17 +428,53 @@ def add_surface_options(p: argparse.ArgumentParser) -> None:
         The command's subparser, modified in place.
     """
     p.add_argument(
-        "--surface", choices=SURFACES, help="default: the one whose options are given, else flat"
+        "--surface",
+        choices=SURFACES,
+        help="default: the one whose options are given, else flat (a drum-cleat needs "
+        "--cleat-angle or --surface, cleats --cleat-positions)",
     )
     p.add_argument("--drum-radius", type=length("--drum-radius"), help="test wheel under the tire")
-    p.add_argument("--cleat-height", type=length("--cleat-height"), help="bar across the road")
-    p.add_argument("--cleat-width", type=length("--cleat-width"), help="its width")
+    p.add_argument(
+        "--cleat-height", type=length("--cleat-height"), help="bar across the road or the drum"
+    )
+    p.add_argument(
+        "--cleat-width",
+        type=length("--cleat-width"),
+        help="its width (on a drum, the arc it covers, less than half the drum)",
+    )
     p.add_argument(
         "--cleat-position",
         type=length("--cleat-position"),
         help="centre of the cleat ahead of the axle (default 0)",
     )
     p.add_argument("--cleat-shape", choices=("rect", "round"), help="default rect")
+    p.add_argument(
+        "--cleat-positions",
+        type=lengths("--cleat-positions"),
+        help="--surface cleats: centres of the cleats ahead of the axle, comma-separated, "
+        "e.g. 0.2,0.5,0.8 (each --cleat-height by --cleat-width; they must not overlap)",
+    )
+    p.add_argument(
+        "--cleat-angle",
+        type=angle("--cleat-angle"),
+        help="--surface drum-cleat: the cleat's centre on the drum, the angle from the drum's "
+        "top at its centre, positive ahead (the arc --drum-radius x angle ahead; default 0)",
+    )
+    p.add_argument(
+        "--step-height",
+        type=length("--step-height"),
+        help="--surface step: the road beyond the step is this much higher (negative: lower)",
+    )
+    p.add_argument(
+        "--step-position",
+        type=length("--step-position"),
+        help="the step (the middle of its ramp) ahead of the axle (default 0)",
+    )
+    p.add_argument(
+        "--step-ramp",
+        type=length("--step-ramp"),
+        help="horizontal length of a straight ramp instead of a vertical wall (default 0)",
+    )
     p.add_argument("--profile", help="CSV with columns 'x [unit]' and 'elevation [unit]'")
 
 
@@ -476,24 +551,42 @@ def _surface_kind(args: argparse.Namespace) -> str:
         for kind, opts in _SURFACE_OPTIONS.items()
     }
     kinds = [k for k, opts in given.items() if opts]
-    if args.surface is None:
-        if len(kinds) > 1:
-            dest = given[kinds[1]][0]
-            raise ParameterError(
-                option_name(dest),
-                getattr(args, dest),
-                f"not mixed with {option_name(given[kinds[0]][0])} (options of another surface)",
-            )
+    if args.surface is not None:
+        kind = str(args.surface)
+    elif any(k in _SHARED_OPTIONS for k in kinds):  # one that also takes another's options
+        kind = next(k for k in kinds if k in _SHARED_OPTIONS)
+    elif len(kinds) > 1:
+        dest = given[kinds[1]][0]
+        raise ParameterError(
+            option_name(dest),
+            getattr(args, dest),
+            f"not mixed with {option_name(given[kinds[0]][0])} (options of another surface)",
+        )
+    else:
         return kinds[0] if kinds else "flat"
-    for kind in kinds:
-        if kind != args.surface:
-            dest = given[kind][0]
-            raise ParameterError(
-                option_name(dest),
-                getattr(args, dest),
-                f"used only with --surface {kind}, not --surface {args.surface}",
-            )
-    return str(args.surface)
+    takes = _surface_takes(kind)
+    for dest in (o for k in kinds for o in given[k]):
+        if dest in takes:
+            continue
+        if args.surface is None:
+            valid = f"not mixed with {option_name(given[kind][0])} (options of another surface)"
+        else:
+            users = " or ".join(k for k in SURFACES if dest in _surface_takes(k))
+            valid = f"used only with --surface {users}, not --surface {kind}"
+        raise ParameterError(option_name(dest), getattr(args, dest), valid)
+    return kind
+
+
+def _surface_takes(kind: str) -> tuple[str, ...]:
+    """The destinations of the options of surface ``kind``."""
+    return _SURFACE_OPTIONS.get(kind, ()) + _SHARED_OPTIONS.get(kind, ())
+
+
+def _need(args: argparse.Namespace, kind: str, *dests: str) -> None:
+    """Refuse a missing option that surface ``kind`` needs."""
+    for dest in dests:
+        if getattr(args, dest) is None:
+            raise ParameterError(option_name(dest), None, f"given with --surface {kind}")
 
 
 def surface_from(args: argparse.Namespace) -> tuple[Surface, dict[str, Any]]:
@@ -504,7 +597,8 @@ def surface_from(args: argparse.Namespace) -> tuple[Surface, dict[str, Any]]:
     args : argparse.Namespace
         The parsed options: ``surface`` and the options of each kind (``drum_radius``,
         ``cleat_height``, ``cleat_width``, ``cleat_position`` [m], ``cleat_shape``,
-        ``profile``).
+        ``cleat_positions`` (a list [m]), ``cleat_angle`` [rad], ``step_height``,
+        ``step_position``, ``step_ramp`` [m], ``profile``).
 
     Returns
     -------
@@ -512,7 +606,7 @@ def surface_from(args: argparse.Namespace) -> tuple[Surface, dict[str, Any]]:
         The road surface (lengths [m]).
     info : dict
         Its description for the JSON payload: ``"type"`` and its dimensions (keys suffixed
-        ``_m`` [m]), or the profile's file and number of points.
+        ``_m`` [m], ``_rad`` [rad]), or the profile's file and number of points.
 
     Raises
     ------
@@ -524,29 +618,49 @@ def surface_from(args: argparse.Namespace) -> tuple[Surface, dict[str, Any]]:
     if kind == "flat":
         return FlatRoad(), info
     if kind == "drum":
-        if args.drum_radius is None:
-            raise ParameterError("--drum-radius", None, "given with --surface drum")
+        _need(args, kind, "drum_radius")
         info["drum_radius_m"] = args.drum_radius
         return Drum(args.drum_radius), info
-    if kind == "cleat":
-        for dest in ("cleat_height", "cleat_width"):
-            if getattr(args, dest) is None:
-                raise ParameterError(option_name(dest), None, "given with --surface cleat")
-        position = 0.0 if args.cleat_position is None else args.cleat_position
-        shape = "rect" if args.cleat_shape is None else args.cleat_shape
-        info.update(
-            cleat_height_m=args.cleat_height,
-            cleat_width_m=args.cleat_width,
-            cleat_position_m=position,
-            cleat_shape=shape,
-        )
-        return Cleat(args.cleat_height, args.cleat_width, position, shape), info
+    if kind == "step":
+        _need(args, kind, "step_height")
+        position = 0.0 if args.step_position is None else args.step_position
+        ramp = 0.0 if args.step_ramp is None else args.step_ramp
+        info.update(step_height_m=args.step_height, step_position_m=position, step_ramp_m=ramp)
+        return Step(args.step_height, position, ramp), info
+    if kind in ("cleat", "cleats", "drum-cleat"):
+        return _cleat_surface(args, kind, info)
     if args.profile is None:
         raise ParameterError("--profile", None, "a CSV file given with --surface profile")
     with profile_errors(args.profile):
         surface: Profile = read_profile(args.profile)
     info.update(profile=str(args.profile), profile_points=int(surface.x.size))
     return surface, info
+
+
+def _cleat_surface(
+    args: argparse.Namespace, kind: str, info: dict[str, Any]
+) -> tuple[Surface, dict[str, Any]]:
+    """A cleat on the road, a row of them, or a cleat on a drum, and its description."""
+    carrier = {"cleats": ("cleat_positions",), "drum-cleat": ("drum_radius",)}
+    _need(args, kind, *carrier.get(kind, ()), "cleat_height", "cleat_width")
+    shape = "rect" if args.cleat_shape is None else args.cleat_shape
+    section = {"cleat_height_m": args.cleat_height, "cleat_width_m": args.cleat_width}
+    if kind == "cleats":
+        if not args.cleat_positions:  # only commas
+            raise ParameterError("--cleat-positions", "", "a comma-separated list such as 0.2,0.5")
+        info.update(cleat_positions_m=list(args.cleat_positions), **section, cleat_shape=shape)
+        cleats = Cleats.across(args.cleat_positions, args.cleat_height, args.cleat_width, shape)
+        return cleats, info
+    if kind == "drum-cleat":
+        angle = 0.0 if args.cleat_angle is None else args.cleat_angle
+        info.update(
+            drum_radius_m=args.drum_radius, **section, cleat_angle_rad=angle, cleat_shape=shape
+        )
+        surface = DrumCleat(args.drum_radius, args.cleat_height, args.cleat_width, angle, shape)
+        return surface, info
+    position = 0.0 if args.cleat_position is None else args.cleat_position
+    info.update(**section, cleat_position_m=position, cleat_shape=shape)
+    return Cleat(args.cleat_height, args.cleat_width, position, shape), info
 
 
 @contextmanager
@@ -738,6 +852,7 @@ _KINDS: dict[str, str] = {}
 
 def _option_kind(option: str) -> str:
     return _KINDS.get(option, "")
+
 
 def quantity(kind: str, name: str) -> Callable[[str], float]:
     """Option type: a quantity of any kind of :data:`~tireshell.io.units.KINDS` (SI result).

@@ -9,10 +9,11 @@ References
 
 from __future__ import annotations
 
+import math
 from typing import TYPE_CHECKING
 
 from ..contact.solution import ContactSolution
-from ..contact.surfaces import Cleat, Drum, FlatRoad, Profile, Surface
+from ..contact.surfaces import Cleat, Cleats, Drum, DrumCleat, FlatRoad, Profile, Step, Surface
 from .band import plot_band
 from .base import MM, new_canvas
 from .pressure import plot_pressure
@@ -42,15 +43,33 @@ def describe_surface(surface: Surface) -> str:
     'drum of radius 850 mm'
     >>> describe_surface(Cleat(0.01, 0.02, 0.05, "round"))
     'round cleat 10 mm high, 20 mm wide at x = 50 mm'
+    >>> describe_surface(Step(-0.01, 0.2, ramp=0.05))
+    'step 10 mm down at x = 200 mm, ramp 50 mm'
+    >>> describe_surface(Cleats.across([0.0, 0.3], 0.01, 0.02))
+    'row of 2 rect cleats 10 mm high, 20 mm wide at x = 0, 300 mm'
+    >>> describe_surface(DrumCleat(0.85, 0.01, 0.02, math.radians(5.0)))
+    'drum of radius 850 mm with a rect cleat 10 mm high, 20 mm wide at 5 deg'
     """
     if isinstance(surface, FlatRoad):
         return "flat road"
     if isinstance(surface, Drum):
         return f"drum of radius {surface.radius * MM:.4g} mm"
     if isinstance(surface, Cleat):
+        return f"{_section(surface)} at x = {surface.position * MM:.4g} mm"
+    if isinstance(surface, Cleats):
+        where = ", ".join(f"{c.position * MM:.4g}" for c in surface.cleats)
+        kinds = {_section(c) for c in surface.cleats}
+        many = kinds.pop().replace(" cleat ", " cleats ", 1) if len(kinds) == 1 else "cleats"
+        return f"row of {len(surface.cleats)} {many} at x = {where} mm"
+    if isinstance(surface, Step):
+        way = "up" if surface.height >= 0.0 else "down"
+        ramp = f", ramp {surface.ramp * MM:.4g} mm" if surface.ramp > 0.0 else ""
+        at = f"at x = {surface.position * MM:.4g} mm"
+        return f"step {abs(surface.height) * MM:.4g} mm {way} {at}{ramp}"
+    if isinstance(surface, DrumCleat):
         return (
-            f"{surface.shape} cleat {surface.height * MM:.4g} mm high, "
-            f"{surface.width * MM:.4g} mm wide at x = {surface.position * MM:.4g} mm"
+            f"drum of radius {surface.drum_radius * MM:.4g} mm with a {_section(surface)} "
+            f"at {math.degrees(surface.angle):.4g} deg"
         )
     if isinstance(surface, Profile):
         return (
@@ -58,6 +77,11 @@ def describe_surface(surface: Surface) -> str:
             f"x = {surface.x[0] * MM:.4g} to {surface.x[-1] * MM:.4g} mm"
         )
     return type(surface).__name__
+
+
+def _section(cleat: Cleat | DrumCleat) -> str:
+    """``"rect cleat 10 mm high, 20 mm wide"``."""
+    return f"{cleat.shape} cleat {cleat.height * MM:.4g} mm high, {cleat.width * MM:.4g} mm wide"
 
 
 def _capital(text: str) -> str:

@@ -28,7 +28,7 @@ from ..contact_options import (
     tension_group_from,
     tread_compliance_from,
 )
-from ..options import Parser, count, group_errors, length, surface_from
+from ..options import Parser, count, group_errors, length, lengths, surface_from
 from ..output import Output, format_value
 from ..progress import progress_bar
 
@@ -37,11 +37,6 @@ __all__ = ["HELP", "REGIME_CODES", "configure", "run"]
 HELP = "Load, stiffness and patch length against deflection (exact contact)"
 #: Regime codes of the ``regime_code`` column of ``--out``.
 REGIME_CODES = {name: code for code, name in enumerate(REGIMES)}
-
-
-def _length_list(text: str) -> list[float]:
-    item_length = length("--deflections")
-    return [item_length(item) for item in text.split(",") if item.strip()]
 
 
 def configure(p: Parser) -> None:
@@ -64,7 +59,7 @@ def configure(p: Parser) -> None:
     )
     group.add_argument(
         "--deflections",
-        type=_length_list,
+        type=lengths("--deflections"),
         nargs="+",
         help="deflections, comma- or space-separated, e.g. 5mm,10mm,0.75in",
     )
