@@ -179,3 +179,26 @@ def test_an_interrupted_run_leaves_no_file(tmp_path, capsys, monkeypatch):
     assert "interrupted" in capsys.readouterr().err.lower()
     assert not out_csv.exists() and not plot.exists()
     assert list(tmp_path.iterdir()) == []
+
+
+def test_the_inextensible_band_rolls_over_the_cleat(capsys):
+    argv = ["transient", *BAND, "--damping", "200", "--speed", "40km/h", *CLEAT,
+            "--duration", "0.03", "--dt", "2e-4", "--tread-compliance", "1e-5",
+            "--model", "inextensible", "--tangential-foundation-modulus", "30kPa",
+            "--json"]  # fmt: skip
+    assert main(argv) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["model"] == "inextensible"
+    expected = natural_frequencies(
+        np.arange(6), radius=0.3665, thickness=0.00762, modulus=2.0684e8, density=1100.0,
+        K=336.0, tangential_modulus=3e4, model="inextensible",
+    )  # fmt: skip
+    assert np.allclose(out["mode_frequencies_Hz"], expected, rtol=1e-3)
+    assert out["peak_vertical_load_N"] > 1.1 * out["static_load_N"]
+
+
+def test_a_tangential_foundation_needs_the_inextensible_model(capsys):
+    argv = ["transient", *BAND, "--speed", "10", "--duration", "0.01",
+            "--tangential-foundation-modulus", "30kPa"]  # fmt: skip
+    assert status(argv) == 2
+    assert "--tangential-foundation-modulus" in capsys.readouterr().err

@@ -14,6 +14,22 @@ the centrifugal softening and the convected damping ``-gamma Omega zeta'``:
 ``M = mu Omega^2``, ``D = gamma Omega``) and ``-M`` the uniform part of the centrifugal pressure.
 The term ``-2 mu Omega zeta_t'`` is gyroscopic: it does no work.
 
+**The inextensible band** (``model="inextensible"``) keeps the tangential inertia that
+inextensibility implies (:mod:`tireshell.dynamics.modes`), convected through the contact at
+``V`` as in :mod:`tireshell.dynamics.speed` (no centrifugal term): per order ``m`` of
+``zeta = sum Z_m exp(i m theta)``,
+
+    mu_m (Z_m'' - 2 i m Omega Z_m' - m^2 Omega^2 Z_m) + gamma (Z_m' - i m Omega Z_m)
+        + (P_m + K_t/m^2) Z_m = q_m,     mu_m = mu (1 + 1/m^2),
+
+with ``P_m`` the band symbol and ``K_t`` the tangential foundation; ``Z_0 = 0`` (the mean
+deflection of an inextensible ring is held by its hoop stress).  At rest its orders vibrate at
+``omega0^2 (m^2 P_m + K_t)/(m^2 + 1)`` (modes), and a standing wave stands at the speed of
+:func:`~tireshell.dynamics.speed.critical_speed`.  On the grid ``m^2`` is ``(4/h^2)
+sin^2(m h/2)`` and ``m`` in the first derivatives ``sin(m h)/h``, as in the band operator's
+difference form.  Its symbols are rational in ``m``: its steps are solved in the compliance
+form (:mod:`tireshell.contact.stepping`) without the general solver's fallback.
+
 **The scheme** is the generalised-alpha method of Chung and Hulbert (:class:`Scheme`):
 second order and A-stable for any spectral radius ``rho_inf`` in ``[0, 1]``.  ``rho_inf = 1`` is
 Newmark's average acceleration (the trapezoidal rule), which for this linear system conserves
@@ -56,6 +72,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from functools import partial
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -70,6 +87,7 @@ from ..contact.solution import ContactSolverError, resultants
 from ..contact.stepping import SteppingLcp
 from ..contact.surfaces import Surface
 from .axle import AxleState, QuarterCar
+from .modes import check_model
 from .scheme import Scheme
 
 __all__ = [
@@ -105,6 +123,10 @@ class TransientBand:
         Rolling speed ``V`` [m/s], ``>= 0``.
     tread_compliance : float
         Tread compliance group [-]; default 0.
+    model : {"report", "inextensible"}
+        The inertia (module docstring); default ``"report"``.
+    K_t : float
+        Tangential foundation ratio ``12 (k_t/E)(a/h)^3`` [-] (``inextensible`` only).
     """
 
     radius: float
@@ -114,6 +136,8 @@ class TransientBand:
     gamma: float = 0.0
     speed: float = 0.0
     tread_compliance: float = 0.0
+    model: str = "report"
+    K_t: float = 0.0
 
     def __post_init__(self) -> None:
         check_scalar_positive("radius", self.radius)
@@ -121,6 +145,10 @@ class TransientBand:
         check_nonnegative("gamma", self.gamma)
         check_nonnegative("speed", self.speed)
         check_tread_compliance(self.tread_compliance)
+        check_model(self.model)
+        check_nonnegative("K_t", self.K_t)
+        if self.model == "report" and self.K_t != 0.0:
+            raise ParameterError("K_t", self.K_t, "0 for the report model (radial inertia only)")
 
     @classmethod
     def of_band(
@@ -135,6 +163,8 @@ class TransientBand:
         damping: float = 0.0,
         speed: float = 0.0,
         tread_compliance: float = 0.0,
+        model: str = "report",
+        tangential_modulus: float = 0.0,
     ) -> TransientBand:
         """The band from its dimensions: ``omega0 = alpha/(a sqrt(rho/E))`` (Section III's
         time scale, :func:`~tireshell.band.groups.time_scale`) and ``gamma = D a/V`` with the
@@ -158,6 +188,10 @@ class TransientBand:
             ``V`` [m/s].
         tread_compliance : float, optional
             Tread compliance group [-].
+        model : {"report", "inextensible"}, optional
+            The inertia model.
+        tangential_modulus : float, optional
+            Tangential foundation modulus ``k_t`` [Pa] (``inextensible``).
 
         Returns
         -------
@@ -175,7 +209,10 @@ class TransientBand:
             time_scale(radius, modulus, density)
         )
         gamma = float(damping_group(radius, thickness, modulus, damping, 1.0)) * radius
-        return cls(radius, float(K), float(S), omega0, gamma, float(speed), tread_compliance)
+        K_t = 12.0 * tangential_modulus / modulus * (radius / thickness) ** 3
+        return cls(
+            radius, float(K), float(S), omega0, gamma, float(speed), tread_compliance, model, K_t
+        )
 
     @property
     def mu(self) -> float:
@@ -346,28 +383,64 @@ class TransientRun:
 
 
 class _Spectral:
-    """The difference forms on the grid as ``rfft`` multipliers, and inner products by
-    Parseval's identity (the state of a run is kept as ``rfft`` coefficients)."""
+    """The difference forms on the grid as ``rfft`` multipliers, per model, and inner products
+    by Parseval's identity (the state of a run is kept as ``rfft`` coefficients).
 
-    def __init__(self, band: TransientBand, dt: float, nodes: int, scheme: Scheme) -> None:
+    ``mass`` is the inertia per radial amplitude of each order: ``mu`` (``report``) or
+    ``mu (1 + 1/m_h^2)`` (``inextensible``, ``m_h^2 = (4/h^2) sin^2(m h/2)`` the grid's
+    ``m^2``); ``steady_symbol`` the steady rolling operator, ``step_symbol`` a step's
+    (``None`` without ``dt``), ``gyro`` the multiplier of the velocity's gyroscopic term.
+    Where ``zeta_0`` is held at 0 (``inextensible``) the symbols are infinite at ``m = 0``.
+    """
+
+    def __init__(self, band: TransientBand, dt: float | None, nodes: int, scheme: Scheme) -> None:
         h = 2.0 * np.pi / nodes
-        m = np.fft.rfftfreq(nodes, d=1.0 / nodes)
+        m = np.asarray(np.fft.rfftfreq(nodes, d=1.0 / nodes), dtype=float)
         self.nodes, self.h = nodes, h
-        self.steady = band.steady_operator()
-        self.step = step_operator(band, dt, scheme)
-        even = BandOperator(band.K, band.S, band.M) if band.M else BandOperator(band.K, band.S)
-        self.even = np.real(np.asarray(even.fd_symbol(nodes)))
-        self.rest = np.real(np.asarray(BandOperator(band.K, band.S).fd_symbol(nodes)))
-        self.steady_symbol = np.asarray(self.steady.fd_symbol(nodes), dtype=complex)
-        self.step_symbol = np.asarray(self.step.fd_symbol(nodes), dtype=complex)
         slope = np.sin(m * h) / h  # the central difference, i s_h
         self.delta = 1j * slope
-        self.gyro = -2.0 * band.mu * band.spin * self.delta
         # x . y = sum(weights * Re(X conj(Y))) for real x, y of rfft X, Y
         self.weights = np.full(m.size, 2.0 / nodes)
         self.weights[0] = 1.0 / nodes
         if nodes % 2 == 0:
             self.weights[-1] = 1.0 / nodes
+        self.rest = np.real(np.asarray(BandOperator(band.K, band.S).fd_symbol(nodes)))
+        self.steady: BandOperator | None = None
+        if band.model == "report":
+            self.mass = np.full(m.size, band.mu)
+            self.steady = band.steady_operator()
+            even = BandOperator(band.K, band.S, band.M) if band.M else None
+            self.even = self.rest if even is None else np.real(np.asarray(even.fd_symbol(nodes)))
+            self.steady_symbol = np.asarray(self.steady.fd_symbol(nodes), dtype=complex)
+        else:
+            self._inextensible(band, m, slope)
+        self.gyro = -2.0 * self.mass * band.spin * self.delta
+        self.step_symbol: NDArray[np.complex128] | None = None
+        if dt is not None:
+            mf, vf = scheme.mass_factor(dt), scheme.velocity_factor(dt)
+            if band.model == "report":
+                self.step = step_operator(band, dt, scheme)
+                self.step_symbol = np.asarray(self.step.fd_symbol(nodes), dtype=complex)
+            else:
+                added = mf * self.mass + vf * (band.gamma + self.gyro)
+                self.step_symbol = np.asarray(self.steady_symbol + added, dtype=complex)
+
+    def _inextensible(self, band: TransientBand, m: FloatArray, slope: FloatArray) -> None:
+        """The symbols of the inextensible band (module docstring), ``zeta_0`` held at 0."""
+        m2 = (4.0 / self.h**2) * np.sin(0.5 * m * self.h) ** 2
+        order = m2 > 0.0
+        self.mass = np.full(m.size, band.mu)
+        self.mass[order] = band.mu * (1.0 + 1.0 / m2[order])
+        self.rest = self.rest.copy()
+        self.rest[order] += band.K_t / m2[order]
+        self.rest[~order] = np.inf
+        self.even = self.rest - self.mass * band.spin**2 * m2
+        if np.any(self.even[order] <= 0.0):
+            raise ParameterError(
+                "speed", band.speed, "below the standing-wave speed of the band (see modes)"
+            )
+        self.steady_symbol = self.even - 1j * band.gamma * band.spin * slope
+        self.even[~order] = 0.0  # zeta_0 = 0: no energy there
 
     def apply(self, multiplier: NDArray[np.complex128], values: FloatArray) -> FloatArray:
         return np.fft.irfft(np.fft.rfft(values) * multiplier, n=self.nodes)
@@ -378,12 +451,34 @@ class _Spectral:
     def dot(self, x: NDArray[np.complex128], y: NDArray[np.complex128]) -> float:
         return float(np.sum(self.weights * (x.real * y.real + x.imag * y.imag)))
 
-    def energy(
-        self, z: NDArray[np.complex128], v: NDArray[np.complex128], mu: float, f0: float
-    ) -> float:
+    def energy(self, z: NDArray[np.complex128], v: NDArray[np.complex128], f0: float) -> float:
         """``E`` of the module docstring from the coefficients of ``zeta`` and ``zeta_t``."""
         stiff = float(np.sum(self.weights * self.even * (z.real**2 + z.imag**2)))
-        return 0.5 * self.h * (mu * self.dot(v, v) + stiff) - self.h * f0 * float(z[0].real)
+        kinetic = float(np.sum(self.weights * self.mass * (v.real**2 + v.imag**2)))
+        return 0.5 * self.h * (kinetic + stiff) - self.h * f0 * float(z[0].real)
+
+    def compliance(self, symbol: NDArray[np.complex128], tread: float) -> SteppingLcp:
+        """The stepping LCP of ``symbol`` (its band operator for the fallback, if any)."""
+        operator = None
+        if self.steady is not None:
+            operator = self.step if symbol is self.step_symbol else self.steady
+        return SteppingLcp(_inverse(symbol) / self.h, self.nodes, tread=tread, operator=operator)
+
+
+def _times(symbol: NDArray[Any], Z: NDArray[np.complex128]) -> NDArray[np.complex128]:
+    """``symbol * Z``, 0 where the symbol is infinite (an order held at 0)."""
+    out = np.zeros(Z.shape, dtype=complex)
+    finite = np.isfinite(symbol)
+    out[finite] = symbol[finite] * Z[finite]
+    return out
+
+
+def _inverse(symbol: NDArray[np.complex128]) -> NDArray[np.complex128]:
+    """``1/symbol``, 0 where the symbol is infinite (an order held at 0)."""
+    out = np.zeros_like(symbol)
+    finite = np.isfinite(symbol)
+    out[finite] = 1.0 / symbol[finite]
+    return out
 
 
 def run_transient(
@@ -473,13 +568,14 @@ def run_transient(
     spectral = _Spectral(band, step, n, plan)
     check_resolution(n, band.K, band.S)
     try:  # a step spreads a load over (mu/dt^2)^(-1/4): the grid must resolve that too
-        check_resolution(n, spectral.step.K, band.S)
+        check_resolution(n, step_operator(band, step, plan).K, band.S)
     except ParameterError as exc:
         raise ParameterError(
             "nodes", n, f"{exc.valid} (the step operator of dt = {step:g} s), or a larger dt"
         ) from None
     theta = grid(n)
-    contact = SteppingLcp.of_operator(spectral.step, n, tread=band.tread_compliance)
+    assert spectral.step_symbol is not None
+    contact = spectral.compliance(spectral.step_symbol, band.tread_compliance)
     stepper = _Stepper(band, spectral, plan, step, contact, theta)
 
     def gap(t: float, deflection: float) -> FloatArray:
@@ -498,7 +594,7 @@ def run_transient(
     }  # fmt: skip
     car = axle.start(hz * scale) if axle is not None else None
     lift = 0.0 if car is None else float(car.a[0])  # the axle's upward acceleration [m/s^2]
-    state.A = state.A + lift * stepper.lift_hat / band.mu  # a released axle pulls the band
+    state.A = state.A + lift * stepper.lift_hat / spectral.mass  # a released axle pulls it
     shapes, pressures = [state.zeta.copy()], [state.force / spectral.h]
     work = lost = 0.0
     # the dense blocks of a step's contact are a few hundred nodes: BLAS threads on them only
@@ -590,17 +686,29 @@ def start_axle_load(
     >>> round(load / static.load_parameter, 9)  # at rest: the road's load
     1.0
     """
-    theta = grid(check_nodes(nodes))
-    _, force = _steady_start(band, surface.gap_values(band.radius, deflection, theta))
+    n = check_nodes(nodes)
+    theta = grid(n)
+    spectral = _Spectral(band, None, n, Scheme())
+    _, force = _steady_start(spectral, band, surface.gap_values(band.radius, deflection, theta))
     return resultants(theta, force)[0]
 
 
-def _steady_start(band: TransientBand, g: FloatArray) -> tuple[FloatArray, FloatArray]:
-    """The band rolling steadily against the gap ``g``: ``zeta`` and the nodal forces."""
-    steady = band.steady_operator()
-    growth = steady.fd_solve(np.full(g.size, -band.M))  # the centrifugal growth
-    first = solve_lcp(g - growth, steady, tread=band.tread_compliance)
-    return growth + first.deflection, first.force
+def _steady_start(
+    spectral: _Spectral, band: TransientBand, g: FloatArray
+) -> tuple[FloatArray, FloatArray]:
+    """The band rolling steadily against the gap ``g``: ``zeta`` and the nodal forces.
+
+    The report's band by the general contact solver on its steady operator, after its
+    centrifugal growth; the inextensible band (no centrifugal term, a rational symbol) by
+    the compliance form.
+    """
+    if spectral.steady is not None:
+        steady = spectral.steady
+        growth = steady.fd_solve(np.full(g.size, -band.M))  # the centrifugal growth
+        first = solve_lcp(g - growth, steady, tread=band.tread_compliance)
+        return growth + first.deflection, first.force
+    result = spectral.compliance(spectral.steady_symbol, band.tread_compliance).solve(g)
+    return result.deflection, result.force
 
 
 def _second_difference(at: Callable[[float], float], t: float, dt: float) -> float:
@@ -642,17 +750,23 @@ class _Stepper:
     ) -> None:  # fmt: skip
         self.band, self.spectral, self.scheme, self.dt = band, spectral, scheme, dt
         self.contact, self.theta = contact, theta
+        if spectral.step_symbol is None:
+            raise ParameterError("dt", None, "a time step for the step operator")
+        self.step_symbol = spectral.step_symbol
+        self.step_inverse = _inverse(spectral.step_symbol)
         n = spectral.nodes
-        self.f0 = -band.M  # the uniform part of the centrifugal pressure, in units of q
+        # the uniform part of the centrifugal pressure, in units of q (none: inextensible)
+        self.f0 = -band.M if band.model == "report" else 0.0
         self.f0_hat = np.zeros(n // 2 + 1, dtype=complex)
         self.f0_hat[0] = self.f0 * n  # rfft of the constant f0
         self.damper = band.gamma + spectral.gyro  # the damping and the gyroscopic term
-        # an axle accelerating up at 1 m/s^2 pulls the band by -mu cos(theta)/a (the inertia
-        # of its absolute motion, radial part): its rfft, and the free motion it causes
+        # an axle accelerating up at 1 m/s^2 pulls the band by -mass_1 cos(theta)/a (the
+        # inertia of its absolute motion, in the n = 1 order it loads alone): its rfft, and
+        # the free motion it causes
         self.lift_hat = np.zeros(n // 2 + 1, dtype=complex)
-        self.lift_hat[1] = -band.mu / band.radius * n / 2.0
+        self.lift_hat[1] = -spectral.mass[1] / band.radius * n / 2.0
         self.lift_free_hat = (
-            self.lift_hat / spectral.step_symbol * (1.0 - scheme.alpha_m) / (1.0 - scheme.alpha_f)
+            self.lift_hat * self.step_inverse * (1.0 - scheme.alpha_m) / (1.0 - scheme.alpha_f)
         )
         self.lift_free = np.fft.irfft(self.lift_free_hat, n=n)
 
@@ -660,23 +774,30 @@ class _Stepper:
         """At rest in the axle frame: steady rolling, or ``start`` held by its pressure."""
         sp, n, h = self.spectral, self.spectral.nodes, self.spectral.h
         if start is None:
-            zeta, force = _steady_start(self.band, g)
-            a = np.zeros(n)
-        else:  # held at rest by the pressure of the band at rest where it touches the surface
-            zeta = np.asarray(start, dtype=float)
-            touching = zeta - g <= 1e-9 * max(float(np.max(np.abs(zeta))), 1e-300)
-            at_rest = sp.apply(sp.rest, zeta)
-            force = np.where(touching, np.maximum(at_rest, 0.0), 0.0) * h
-            a = (force / h + self.f0 - sp.apply(sp.steady_symbol, zeta)) / self.band.mu
+            zeta, force = _steady_start(sp, self.band, g)
+            Z, F = np.fft.rfft(zeta), np.fft.rfft(force)
+            return _State(Z, np.zeros_like(Z), np.zeros_like(Z), F, force, zeta)
+        # held at rest by the pressure of the band at rest where it touches the surface
+        zeta = np.asarray(start, dtype=float)
         Z = np.fft.rfft(zeta)
-        return _State(Z, np.zeros_like(Z), np.fft.rfft(a), np.fft.rfft(force), force, zeta)
+        if sp.steady is None and abs(Z[0]) > 1e-9 * n * max(float(np.max(np.abs(zeta))), 1e-300):
+            raise ParameterError("start", "a band of nonzero mean", "of zero mean (inextensible)")
+        Z[0] = 0.0 if sp.steady is None else Z[0]
+        touching = zeta - g <= 1e-9 * max(float(np.max(np.abs(zeta))), 1e-300)
+        at_rest = np.fft.irfft(_times(sp.rest, Z), n=n)
+        force = np.where(touching, np.maximum(at_rest, 0.0), 0.0) * h
+        F = np.fft.rfft(force)
+        A = (F / h + self.f0_hat - _times(sp.steady_symbol, Z)) / sp.mass
+        if sp.steady is None:
+            A[0] = 0.0  # zeta_0 held
+        return _State(Z, np.zeros_like(Z), A, F, force, zeta)
 
     def known(self, s: _State, lift: float) -> _Known:
         """Everything of the equation at ``t + (1 - alpha) dt`` but ``L_step zeta_+``, ``q_+``
         and the axle's acceleration at the end of the step, divided by ``1 - alpha_f``."""
         am, af, gn, bn = (self.scheme.alpha_m, self.scheme.alpha_f, self.scheme.gamma,
                           self.scheme.beta)  # fmt: skip
-        dt, mu, h = self.dt, self.band.mu, self.spectral.h
+        dt, mu, h = self.dt, self.spectral.mass, self.spectral.h
         reach = s.Z + dt * s.V + dt**2 * (0.5 - bn) * s.A  # zeta_+ with a_+ = 0
         a_known = -reach / (bn * dt**2)
         v_known = s.V + dt * (1.0 - gn) * s.A - gn / (bn * dt) * reach
@@ -687,10 +808,14 @@ class _Stepper:
             - am * mu * s.A
             - (1.0 - am) * mu * a_known
             - self.damper * blend
-            - af * self.spectral.steady_symbol * s.Z
+            - af * self.steady_part(s.Z)
         ) / (1.0 - af)
-        free_hat = history / self.spectral.step_symbol
+        free_hat = history * self.step_inverse
         return _Known(reach, free_hat, np.fft.irfft(free_hat, n=self.spectral.nodes), s)
+
+    def steady_part(self, Z: NDArray[np.complex128]) -> NDArray[np.complex128]:
+        """``L_V zeta`` (0 at a held ``zeta_0 = 0``, where the symbol is infinite)."""
+        return _times(self.spectral.steady_symbol, Z)
 
     def advance(
         self, known: _Known, g: FloatArray, lift: float, start: _State | None = None
@@ -720,12 +845,12 @@ class _Stepper:
         """
         n, h = self.spectral.nodes, self.spectral.h
         fz, fx = resultants(self.theta, s.force)
-        rate = self.band.mu * (s.A[1] + lift * n / (2.0 * self.band.radius))
+        rate = self.spectral.mass[1] * (s.A[1] + lift * n / (2.0 * self.band.radius))
         # sum x cos(theta) = Re X_1 and -sum x sin(theta) = Im X_1 (the signs of resultants)
         return fz - h * float(np.real(rate)) + 0.0, fx - h * float(np.imag(rate)) + 0.0
 
     def energy(self, s: _State) -> float:
-        return self.spectral.energy(s.Z, s.V, self.band.mu, self.f0)
+        return self.spectral.energy(s.Z, s.V, self.f0)
 
     def powers(self, s: _State, new: _State) -> tuple[float, float]:
         """The contact's work and the damper's term of the energy identity over the step."""

@@ -60,12 +60,12 @@ def configure(p: Parser) -> None:
     p : Parser
         The command's subparser, modified in place.
     """
-    add_dynamic_band_options(p, tangential=False)
+    add_dynamic_band_options(p)
     p.add_argument(
         "--model",
-        choices=("report",),
+        choices=("report", "inextensible"),
         default="report",
-        help="report: radial inertia (the inextensible model is not yet in the time domain)",
+        help="report: radial inertia, Eq. (9); inextensible: with the tangential inertia",
     )
     p.add_argument(
         "--deflection", required=True, type=length("--deflection"), help="axle deflection H"
@@ -157,7 +157,7 @@ def run(args: argparse.Namespace) -> Output:
     band = dynamic_band(args)
     with group_errors(args, BAND_GROUPS):
         _, K, S, _ = band_groups(**{k: v for k, v in band.items() if k != "density"})
-        wave = critical_speed(**band)
+        wave = critical_speed(**band, model=args.model)
     check_speed(args.speed, wave)
     surface, info = surface_from(args)
     surface.validate(args.radius, args.deflection)
@@ -166,6 +166,7 @@ def run(args: argparse.Namespace) -> Output:
     dynamic = TransientBand.of_band(
         args.radius, args.thickness, args.modulus, args.density, float(K), S=float(S),
         damping=args.damping, speed=args.speed, tread_compliance=args.tread_compliance,
+        model=args.model, tangential_modulus=band["tangential_modulus"],
     )  # fmt: skip
     scale = load_scale(args.radius, args.width, thickness=args.thickness, modulus=args.modulus)
     height, car, axle_info = _axle(args, dynamic, surface, float(scale))
@@ -183,13 +184,15 @@ def run(args: argparse.Namespace) -> Output:
     seconds = time.perf_counter() - began
     payload = _payload(args, history, float(scale), seconds, info)
     payload["axle"] = axle_info
+    payload["model"] = args.model
+    payload["mode_frequencies_Hz"] = mode_frequencies(band, args.model)
     if args.out is not None:
         payload["out"] = str(write_table(args.out, _columns(history, scale), name="--out"))
     if args.plot is not None:
         from ...plots.base import save_figure
         from ...plots.transient import transient_figure
 
-        fig = transient_figure(history, float(scale), _mode_frequencies(band))
+        fig = transient_figure(history, float(scale), mode_frequencies(band, args.model))
         payload["plot"] = str(save_figure(fig, args.plot, "--plot"))
     return Output(payload, _title(args, info), _rows())
 
@@ -264,11 +267,28 @@ def _check_reach(surface: Any, args: argparse.Namespace) -> None:
         ) from None
 
 
-def _mode_frequencies(band: dict[str, Any]) -> list[float]:
+def mode_frequencies(band: dict[str, Any], model: str = "report") -> list[float]:
+    """The band's natural frequencies of orders 0..5 [Hz] (``modes``), axle fixed.
+
+    Parameters
+    ----------
+    band : dict
+        The dimensional band (:func:`~tireshell.cli.dynamics_options.dynamic_band`).
+    model : str, optional
+        ``"report"`` or ``"inextensible"``.
+
+    Returns
+    -------
+    list of float
+        Frequencies [Hz].
+    """
     from ...dynamics.modes import natural_frequencies
 
-    inputs = {k: v for k, v in band.items() if k != "tangential_modulus"}
-    return [float(f) for f in np.atleast_1d(natural_frequencies(np.arange(0, 6), **inputs))]
+    inputs = dict(band) if model == "inextensible" else {
+        k: v for k, v in band.items() if k != "tangential_modulus"
+    }  # fmt: skip
+    orders = np.arange(0, 6)
+    return [float(f) for f in np.atleast_1d(natural_frequencies(orders, model=model, **inputs))]
 
 
 def _payload(
