@@ -181,3 +181,27 @@ def test_the_peak_load_over_a_round_cleat_converges_in_nodes():
     order = -np.polyfit(np.log(sizes), np.log(errors), 1)[0]
     assert 1.5 < order < 3.5, order
     assert errors[-1] < 1e-4 * reference
+
+
+def test_a_spinning_report_mode_has_the_axle_frame_frequencies():
+    # cos(3 theta) released at rest in the axle frame at 8 m/s, undamped, no contact: its
+    # e^{3 i theta} coefficient is c+ e^{i l+ t} + c- e^{i l- t} with l+- the forward and
+    # backward waves of axle_frame_frequencies (the continuous symbols: the grid and the
+    # trapezoidal rule are O(h^2) and O(dt^2) off them)
+    from tireshell.dynamics.transient import axle_frame_frequencies
+
+    n, nodes, dt, speed = 3, 4096, 2e-5, 8.0
+    band = TransientBand(A, K, omega0=OMEGA0, speed=speed)
+    theta = 2 * np.pi * np.arange(nodes) / nodes
+    run = run_transient(
+        band, FlatRoad(), -0.05, 0.02, dt, nodes, start=1e-3 * np.cos(n * theta),
+        scheme=Scheme(1.0), snapshots=1,
+    )  # fmt: skip
+    forward, backward = (2 * np.pi * f[0] for f in axle_frame_frequencies(band, [n]))
+    lp, lm = forward, 2 * n * band.spin - forward  # the roots sum to 2 n Omega
+    assert abs(abs(lm) - backward) < 1e-9 * forward
+    cp, cm = np.linalg.solve([[1, 1], [lp, lm]], [0.5e-3, 0.0])
+    t = run.time[-1]
+    coefficient = np.sum(run.zeta[-1] * np.exp(-1j * n * theta)) / nodes
+    expected = cp * np.exp(1j * lp * t) + cm * np.exp(1j * lm * t)
+    assert abs(coefficient - expected) < 5e-4 * 0.5e-3

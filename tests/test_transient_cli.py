@@ -202,3 +202,21 @@ def test_a_tangential_foundation_needs_the_inextensible_model(capsys):
             "--tangential-foundation-modulus", "30kPa"]  # fmt: skip
     assert status(argv) == 2
     assert "--tangential-foundation-modulus" in capsys.readouterr().err
+
+
+def test_the_axle_force_rings_at_the_band_translation_seen_from_the_axle(capsys):
+    # only the n = 1 order of the band loads the hub (the foundation's resultant of any other
+    # order is zero); from the axle at 40 km/h its mode of 20.7 Hz at rest splits into a
+    # forward wave at 25.0 Hz and a backward one at 15.3 Hz: after the cleat the axle force's
+    # spectrum peaks between them (to a bin of the window)
+    argv = ["transient", *BAND, "--damping", "200", "--speed", "40km/h", *CLEAT,
+            "--duration", "0.25", "--dt", "2e-4", "--tread-compliance", "1e-5",
+            "--json"]  # fmt: skip
+    assert main(argv) == 0
+    out = json.loads(capsys.readouterr().out)
+    waves = out["axle_frame_frequencies_Hz"]
+    forward, backward = waves["forward"][1], waves["backward"][1]
+    assert forward == pytest.approx(25.0, abs=0.1) and backward == pytest.approx(15.3, abs=0.1)
+    bin_width = 1.0 / (out["simulated_seconds"] - 0.21 / (40 / 3.6))
+    assert backward - bin_width <= out["dominant_frequency_Hz"] <= forward + bin_width
+    assert out["mode_frequencies_Hz"][1] == pytest.approx(20.7, abs=0.1)

@@ -75,7 +75,7 @@ from functools import partial
 from typing import Any
 
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
 from ..band.operator import BandOperator
 from ..common.checks import check_nonnegative, check_scalar_positive
@@ -94,6 +94,7 @@ __all__ = [
     "Scheme",
     "TransientBand",
     "TransientRun",
+    "axle_frame_frequencies",
     "dominant_frequency",
     "force_spectrum",
     "moved_surface",
@@ -914,8 +915,54 @@ def _axle_step(
     )
 
 
+def axle_frame_frequencies(band: TransientBand, orders: ArrayLike) -> tuple[FloatArray, FloatArray]:
+    """The free band's frequencies of order ``n`` seen from the axle at the band's speed [Hz].
+
+    A wave ``exp(i (n theta - lambda t))`` of the undamped band solves
+    ``mass_n (lambda^2 - 2 n Omega lambda) = E_n``, ``E_n`` the conservative part of the
+    steady symbol (``report``: ``P_n - M (n^2 + 1)``; ``inextensible``: ``P_n + K_t/n^2 -
+    mass_n n^2 Omega^2``) and ``mass_n`` the inertia per radial amplitude (module docstring):
+    ``lambda = n Omega +- sqrt(n^2 Omega^2 + E_n/mass_n)``.  At rest both are the band's natural
+    frequency (``modes``); at speed a forward and a backward wave split about it (for the
+    inextensible band exactly by ``n Omega``: its waves are the modes at rest carried round).
+
+    Parameters
+    ----------
+    band : TransientBand
+        The band.
+    orders : array_like
+        Orders ``n >= 0`` (``n >= 1`` for the inextensible band).
+
+    Returns
+    -------
+    forward, backward : ndarray
+        ``|lambda_+|/(2 pi)`` and ``|lambda_-|/(2 pi)`` [Hz].
+
+    Examples
+    --------
+    >>> b = TransientBand.of_band(0.3665, 0.00762, 2.0684e8, 1100.0, 336.0, speed=40 / 3.6)
+    >>> forward, backward = axle_frame_frequencies(b, [1])
+    >>> round(float(forward[0]), 1), round(float(backward[0]), 1)  # about 20.7 Hz at rest
+    (25.0, 15.3)
+    """
+    n = np.asarray(orders, dtype=float)
+    u = n**2 - 1.0
+    P = u**2 + band.S * u + band.K
+    W = band.spin
+    if band.model == "report":
+        mass = np.full(n.shape, band.mu)
+        conservative = P - band.M * (n**2 + 1.0)
+    else:
+        if np.any(n < 1):
+            raise ParameterError("orders", orders, ">= 1 for the inextensible band")
+        mass = band.mu * (1.0 + 1.0 / n**2)
+        conservative = P + band.K_t / n**2 - mass * n**2 * W**2
+    root = np.sqrt(n**2 * W**2 + conservative / mass)
+    return np.abs(n * W + root) / (2 * np.pi), np.abs(n * W - root) / (2 * np.pi)
+
+
 def force_spectrum(time: FloatArray, force: FloatArray) -> tuple[FloatArray, FloatArray]:
-    """Amplitude spectrum of a force history sampled at equal steps, its mean removed.
+    """Amplitude spectrum of a force history sampled at equal steps, its linear trend removed.
 
     A Hann window; amplitudes scaled so that a sine of amplitude ``A`` on a bin shows ``A``.
 
@@ -934,18 +981,22 @@ def force_spectrum(time: FloatArray, force: FloatArray) -> tuple[FloatArray, Flo
     Examples
     --------
     >>> t = np.arange(0.0, 1.0, 1e-3)
-    >>> f, amp = force_spectrum(t, 5.0 + 2.0 * np.sin(2 * np.pi * 50.0 * t))
+    >>> f, amp = force_spectrum(t, 5.0 + 3.0 * t + 2.0 * np.sin(2 * np.pi * 50.0 * t))
     >>> float(f[np.argmax(amp)]), round(float(amp.max()), 2)
     (50.0, 2.0)
     """
+    trend = np.polyval(np.polyfit(time, force, 1), time) if force.size > 1 else force.mean()
     window = np.hanning(force.size)
-    amplitude = 2.0 * np.abs(np.fft.rfft((force - force.mean()) * window)) / window.sum()
+    amplitude = 2.0 * np.abs(np.fft.rfft((force - trend) * window)) / window.sum()
     frequency = np.fft.rfftfreq(force.size, d=float(time[1] - time[0]))
     return np.asarray(frequency, dtype=float), np.asarray(amplitude, dtype=float)
 
 
 def dominant_frequency(time: FloatArray, force: FloatArray, after: float = 0.0) -> float:
     """Frequency [Hz] of the largest peak of :func:`force_spectrum` over ``time >= after``.
+
+    The two lowest bins above 0 are left out: a decaying transient leaks its change of mean
+    into them.
 
     Parameters
     ----------
@@ -959,7 +1010,7 @@ def dominant_frequency(time: FloatArray, force: FloatArray, after: float = 0.0) 
     Returns
     -------
     float
-        The frequency of the highest non-zero bin [Hz]; 0 for fewer than 8 samples.
+        The frequency of the highest bin from the third on [Hz]; 0 for fewer than 8 samples.
 
     Examples
     --------
@@ -971,4 +1022,4 @@ def dominant_frequency(time: FloatArray, force: FloatArray, after: float = 0.0) 
     if np.count_nonzero(keep) < 8:
         return 0.0
     frequency, amplitude = force_spectrum(time[keep], force[keep])
-    return float(frequency[1 + int(np.argmax(amplitude[1:]))])
+    return float(frequency[3 + int(np.argmax(amplitude[3:]))])

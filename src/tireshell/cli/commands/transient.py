@@ -17,6 +17,7 @@ from ...dynamics.transient import (
     Scheme,
     TransientBand,
     TransientRun,
+    axle_frame_frequencies,
     dominant_frequency,
     run_transient,
 )
@@ -138,8 +139,10 @@ def run(args: argparse.Namespace) -> Output:
     Output
         ``static_load_N``, ``peak_vertical_load_N``, ``min_vertical_load_N``,
         ``peak_horizontal_load_N``, ``final_vertical_load_N``, ``final_horizontal_load_N``,
-        ``dominant_frequency_Hz``, ``steps``, ``nodes``, ``simulated_seconds``,
-        ``solve_seconds``, ``realtime_factor``.
+        ``dominant_frequency_Hz`` (the hub's forces: the road's less the band's momentum
+        rate), the road's ``contact_*`` loads, ``steps``, ``nodes``, ``simulated_seconds``,
+        ``solve_seconds``, ``realtime_factor``, the ``axle`` and the band's
+        ``mode_frequencies_Hz`` and ``axle_frame_frequencies_Hz``.
 
     Raises
     ------
@@ -186,6 +189,13 @@ def run(args: argparse.Namespace) -> Output:
     payload["axle"] = axle_info
     payload["model"] = args.model
     payload["mode_frequencies_Hz"] = mode_frequencies(band, args.model)
+    orders = np.arange(0 if args.model == "report" else 1, 6)
+    forward, backward = axle_frame_frequencies(dynamic, orders)
+    payload["axle_frame_frequencies_Hz"] = {
+        "orders": orders.tolist(),
+        "forward": forward.tolist(),
+        "backward": backward.tolist(),
+    }
     if args.out is not None:
         payload["out"] = str(write_table(args.out, _columns(history, scale), name="--out"))
     if args.plot is not None:
@@ -294,22 +304,23 @@ def mode_frequencies(band: dict[str, Any], model: str = "report") -> list[float]
 def _payload(
     args: argparse.Namespace, run: TransientRun, scale: float, seconds: float, info: Any
 ) -> dict[str, Any]:
-    vertical, horizontal = run.vertical * scale, run.horizontal * scale
+    """The issue's keys on the axle (hub) forces; the road's contact force as ``contact_*``."""
     axle_z, axle_x = run.axle_vertical * scale, run.axle_horizontal * scale
+    road_z, road_x = run.vertical * scale, run.horizontal * scale
     simulated = float(run.time[-1])
+    after = _after(args, run)
     return {
-        "static_load_N": float(vertical[0]),
-        "peak_vertical_load_N": float(vertical.max()),
-        "min_vertical_load_N": float(vertical.min()),
-        "peak_horizontal_load_N": float(horizontal[np.argmax(np.abs(horizontal))]),
-        "final_vertical_load_N": float(vertical[-1]),
-        "final_horizontal_load_N": float(horizontal[-1]),
-        "dominant_frequency_Hz": dominant_frequency(run.time, vertical, _after(args, run)),
-        "peak_axle_vertical_load_N": float(axle_z.max()),
-        "min_axle_vertical_load_N": float(axle_z.min()),
-        "peak_axle_horizontal_load_N": float(axle_x[np.argmax(np.abs(axle_x))]),
-        "final_axle_vertical_load_N": float(axle_z[-1]),
-        "axle_dominant_frequency_Hz": dominant_frequency(run.time, axle_z, _after(args, run)),
+        "static_load_N": float(axle_z[0]),
+        "peak_vertical_load_N": float(axle_z.max()),
+        "min_vertical_load_N": float(axle_z.min()),
+        "peak_horizontal_load_N": float(axle_x[np.argmax(np.abs(axle_x))]),
+        "final_vertical_load_N": float(axle_z[-1]),
+        "final_horizontal_load_N": float(axle_x[-1]),
+        "dominant_frequency_Hz": dominant_frequency(run.time, axle_z, after),
+        "peak_contact_vertical_load_N": float(road_z.max()),
+        "min_contact_vertical_load_N": float(road_z.min()),
+        "peak_contact_horizontal_load_N": float(road_x[np.argmax(np.abs(road_x))]),
+        "contact_dominant_frequency_Hz": dominant_frequency(run.time, road_z, after),
         "min_deflection_m": float(run.deflection.min()),
         "max_deflection_m": float(run.deflection.max()),
         "general_solves": run.general_solves,
@@ -351,16 +362,15 @@ def _title(args: argparse.Namespace, info: dict[str, Any]) -> str:
 
 def _rows() -> list[Row | str]:
     return [
-        Row("static load", "static_load_N"),
-        Row("peak vertical load", "peak_vertical_load_N"),
-        Row("least vertical load", "min_vertical_load_N"),
-        Row("peak horizontal load", "peak_horizontal_load_N"),
-        Row("final vertical load", "final_vertical_load_N"),
-        Row("final horizontal load", "final_horizontal_load_N"),
-        Row("dominant frequency", "dominant_frequency_Hz"),
-        Row("peak axle vertical load", "peak_axle_vertical_load_N"),
-        Row("least axle vertical load", "min_axle_vertical_load_N"),
-        Row("peak axle horizontal load", "peak_axle_horizontal_load_N"),
+        Row("static axle load", "static_load_N"),
+        Row("peak vertical axle load", "peak_vertical_load_N"),
+        Row("least vertical axle load", "min_vertical_load_N"),
+        Row("peak horizontal axle load", "peak_horizontal_load_N"),
+        Row("final vertical axle load", "final_vertical_load_N"),
+        Row("final horizontal axle load", "final_horizontal_load_N"),
+        Row("axle dominant frequency", "dominant_frequency_Hz"),
+        Row("peak contact vertical load", "peak_contact_vertical_load_N"),
+        Row("contact dominant frequency", "contact_dominant_frequency_Hz"),
         Row("time steps", "steps"),
         Row("real-time factor", "realtime_factor"),
     ]
