@@ -205,3 +205,18 @@ def test_a_spinning_report_mode_has_the_axle_frame_frequencies():
     coefficient = np.sum(run.zeta[-1] * np.exp(-1j * n * theta)) / nodes
     expected = cp * np.exp(1j * lp * t) + cm * np.exp(1j * lm * t)
     assert abs(coefficient - expected) < 5e-4 * 0.5e-3
+
+
+@pytest.mark.parametrize("rise", [0.004, -0.004])
+def test_after_a_step_the_band_settles_to_the_rolling_load_at_the_new_level(rise):
+    # a step up (down) of s: once rolled past it and damped out, the axle carries the steady
+    # rolling load at the deflection H + s of the new level (an independent steady solve)
+    from tireshell.contact.surfaces import Step
+    from tireshell.dynamics.transient import start_axle_load
+
+    band = TransientBand(A, K, omega0=OMEGA0, gamma=0.05, speed=10.0, tread_compliance=1e-5)
+    run = run_transient(band, Step(rise, position=0.1, ramp=0.04), H, 0.4, 5e-4, 2048)
+    expected = start_axle_load(band, FlatRoad(), H + rise, 2048)
+    assert run.vertical[-1] == pytest.approx(expected, rel=5e-3)
+    assert run.axle_vertical[-1] == pytest.approx(expected, rel=5e-3)
+    assert abs(run.vertical[0] - start_axle_load(band, FlatRoad(), H, 2048)) < 1e-9 * expected

@@ -185,7 +185,7 @@ def run(args: argparse.Namespace) -> Output:
             snapshots=200, scheme=scheme, progress=update, axle=car, load_scale=float(scale),
         )  # fmt: skip
     seconds = time.perf_counter() - began
-    payload = _payload(args, history, float(scale), seconds, info)
+    payload = _payload(args, history, float(scale), seconds, info, surface)
     payload["axle"] = axle_info
     payload["model"] = args.model
     payload["mode_frequencies_Hz"] = mode_frequencies(band, args.model)
@@ -302,13 +302,18 @@ def mode_frequencies(band: dict[str, Any], model: str = "report") -> list[float]
 
 
 def _payload(
-    args: argparse.Namespace, run: TransientRun, scale: float, seconds: float, info: Any
+    args: argparse.Namespace,
+    run: TransientRun,
+    scale: float,
+    seconds: float,
+    info: Any,
+    surface: Any,
 ) -> dict[str, Any]:
     """The issue's keys on the axle (hub) forces; the road's contact force as ``contact_*``."""
     axle_z, axle_x = run.axle_vertical * scale, run.axle_horizontal * scale
     road_z, road_x = run.vertical * scale, run.horizontal * scale
     simulated = float(run.time[-1])
-    after = _after(args, run)
+    after = _after(surface, args.speed, run)
     return {
         "static_load_N": float(axle_z[0]),
         "peak_vertical_load_N": float(axle_z.max()),
@@ -334,12 +339,12 @@ def _payload(
     }
 
 
-def _after(args: argparse.Namespace, run: TransientRun) -> float:
+def _after(surface: Any, speed: float, run: TransientRun) -> float:
     """When the axle has passed the obstacle (its far edge), else the start."""
-    if args.cleat_position is not None or args.cleat_width is not None:
-        far = (args.cleat_position or 0.0) + 0.5 * (args.cleat_width or 0.0)
-        return min(max(far / args.speed, 0.0), float(run.time[-1])) if args.speed > 0 else 0.0
-    return 0.0
+    far = surface.obstacle_end()
+    if far is None or speed <= 0.0:
+        return 0.0
+    return min(max(far / speed, 0.0), float(run.time[-1]))
 
 
 def _columns(run: TransientRun, scale: float) -> dict[str, tuple[str, Any]]:

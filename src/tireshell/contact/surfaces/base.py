@@ -202,6 +202,20 @@ class Surface(ABC):
         hit = np.isfinite(self.distance(radius, deflection, theta))
         return np.where(hit, 0, -1)
 
+    def obstacle_end(self) -> float | None:
+        """How far ahead along the road its obstacle ends, at ``t = 0`` [m]; None if none.
+
+        A transient run has passed the obstacle once it has rolled this far: the part of the
+        run the spectrum of the free response is taken from.  The base class (a level road,
+        a drum, a measured profile) has none.
+
+        Returns
+        -------
+        float or None
+            The far edge's distance ahead [m], or None.
+        """
+        return None
+
     def travelled(self, distance: float) -> Surface:
         """The surface seen from the axle after the tire has rolled ``distance`` forward.
 

@@ -101,6 +101,16 @@ class DrumCleat(PiecewiseSurface):
         """
         check_below_axle("cleat_height", self.height, radius, deflection)
 
+    def obstacle_end(self) -> float:
+        """The cleat's far edge ahead along the drum's surface: ``R_d angle + width/2``.
+
+        Returns
+        -------
+        float
+            [m].
+        """
+        return self.drum_radius * self.angle + 0.5 * self.width
+
     def travelled(self, distance: float) -> DrumCleat:
         """The drum after the tire has rolled ``distance`` on it: turned by ``distance / R``.
 

@@ -185,6 +185,16 @@ class Cleat(PiecewiseSurface):
                 ": the band reaches no further than one radius from the axle",
             )
 
+    def obstacle_end(self) -> float:
+        """The cleat's far edge ahead: ``position + width/2``.
+
+        Returns
+        -------
+        float
+            [m].
+        """
+        return self.position + 0.5 * self.width
+
     def travelled(self, distance: float) -> Cleat:
         """The cleat after the tire has rolled ``distance`` forward: that much nearer.
 
@@ -409,6 +419,16 @@ class Cleats(PiecewiseSurface):
         """
         for cleat in self.cleats:
             check_below_axle("cleat_height", cleat.height, radius, deflection)
+
+    def obstacle_end(self) -> float:
+        """The far edge of the last cleat.
+
+        Returns
+        -------
+        float
+            [m].
+        """
+        return max(float(c.obstacle_end()) for c in self.cleats)
 
     def travelled(self, distance: float) -> Cleats:
         """The row after the tire has rolled ``distance`` forward: every cleat that much nearer.

@@ -75,6 +75,16 @@ class Step(PiecewiseSurface):
         """
         check_below_axle("step_height", self.height, radius, deflection)
 
+    def obstacle_end(self) -> float:
+        """The step's far end ahead: ``position + ramp/2``.
+
+        Returns
+        -------
+        float
+            [m].
+        """
+        return self.position + 0.5 * self.ramp
+
     def travelled(self, distance: float) -> Step:
         """The step after the tire has rolled ``distance`` forward: that much nearer.
 
