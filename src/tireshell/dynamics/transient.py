@@ -363,6 +363,10 @@ class TransientRun:
         The force on the hub [-]: the road's force (``vertical``, ``horizontal``) less the
         rate of the band's momentum (:meth:`_Stepper.axle_force`); equal to the road's in
         steady rolling.
+    snapshot_time : ndarray
+        The times of ``zeta`` and ``pressure`` [s].
+    radius : float
+        The band's radius ``a`` [m].
     """
 
     time: FloatArray
@@ -381,6 +385,8 @@ class TransientRun:
     sprung_height: FloatArray = field(default_factory=lambda: np.zeros(0))
     axle_vertical: FloatArray = field(default_factory=lambda: np.zeros(0))
     axle_horizontal: FloatArray = field(default_factory=lambda: np.zeros(0))
+    snapshot_time: FloatArray = field(default_factory=lambda: np.zeros(0))
+    radius: float = 1.0
 
 
 class _Spectral:
@@ -596,7 +602,7 @@ def run_transient(
     car = axle.start(hz * scale) if axle is not None else None
     lift = 0.0 if car is None else float(car.a[0])  # the axle's upward acceleration [m/s^2]
     state.A = state.A + lift * stepper.lift_hat / spectral.mass  # a released axle pulls it
-    shapes, pressures = [state.zeta.copy()], [state.force / spectral.h]
+    shapes, pressures, shot_times = [state.zeta.copy()], [state.force / spectral.h], [0.0]
     work = lost = 0.0
     # the dense blocks of a step's contact are a few hundred nodes: BLAS threads on them only
     # contend (on a loaded machine a factorisation took 100x longer with two threads)
@@ -631,6 +637,7 @@ def run_transient(
             if k % record_every == 0:
                 shapes.append(state.zeta)
                 pressures.append(state.force / spectral.h)
+                shot_times.append(t)
             if progress is not None and (k % 64 == 0 or k == count):
                 progress(k / count)
     return TransientRun(
@@ -650,6 +657,8 @@ def run_transient(
         sprung_height=np.array(records["sprung"]),
         axle_vertical=np.array(records["axle_vertical"]),
         axle_horizontal=np.array(records["axle_horizontal"]),
+        snapshot_time=np.array(shot_times),
+        radius=band.radius,
     )
 
 

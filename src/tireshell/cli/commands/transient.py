@@ -8,6 +8,7 @@ from typing import Any
 
 import numpy as np
 
+from ...band.groups import pressure_scale
 from ...band.parameters import load_scale
 from ...common.errors import ParameterError
 from ...dynamics.axle import GRAVITY, QuarterCar
@@ -202,7 +203,13 @@ def run(args: argparse.Namespace) -> Output:
         from ...plots.base import save_figure
         from ...plots.transient import transient_figure
 
-        fig = transient_figure(history, float(scale), mode_frequencies(band, args.model))
+        fig = transient_figure(
+            history, float(scale), mode_frequencies(band, args.model),
+            [float(f[1 - orders[0]]) for f in (forward, backward)],
+            pressure_scale=float(
+                pressure_scale(args.radius, thickness=args.thickness, modulus=args.modulus)
+            ),
+        )  # fmt: skip
         payload["plot"] = str(save_figure(fig, args.plot, "--plot"))
     return Output(payload, _title(args, info), _rows())
 
