@@ -59,7 +59,8 @@ def transient_figure(
     >>> from tireshell.dynamics.transient import TransientBand, run_transient
     >>> run = run_transient(TransientBand(0.3, 336.0, omega0=30.0), FlatRoad(), 0.02,
     ...                     0.01, 1e-3, 2048)
-    >>> [ax.get_title(loc="left") for ax in transient_figure(run, 100.0, [80.0]).axes[:4]]
+    >>> fig = transient_figure(run, 100.0, [80.0])
+    >>> [ax.get_title(loc="left") for ax in fig.axes if ax.get_title(loc="left")]
     ['Axle forces', 'Spectrum of the axle F_z', 'Contact pressure', 'Band near the contact']
     """
     fig = new_canvas((9.6, 7.2))
