@@ -112,6 +112,17 @@ GOOD: dict[str, tuple[str, ...]] = {
     "--tread-compliance": ("0", "1e-6", "1e-5"),
     "--f-min": ("1Hz", "10", "0.5Hz"),
     "--f-max": ("300Hz", "1kHz", "2000"),
+    "--duration": ("0.004", "0.01", "0.002"),
+    "--dt": ("2e-4", "5e-4", "1e-3"),
+    "--rho-inf": ("0.8", "1", "0", "0.5"),
+    "--unsprung-mass": ("5kg", "10kg", "22lb"),
+    "--suspension-stiffness": ("20kN/m", "100lbf/in", "0"),
+    "--suspension-damping": ("1000N*s/m", "0"),
+    "--step-height": ("5mm", "-5mm", "0.25in"),
+    "--step-position": ("0", "50mm", "-2in"),
+    "--step-ramp": ("0", "20mm"),
+    "--cleat-positions": ("0.05,0.3", "2in,10in", "0"),
+    "--cleat-angle": ("0", "10deg", "-0.2"),
 }
 
 #: What kind of value each option takes.
@@ -128,9 +139,19 @@ KIND: dict[str, str] = {
             "--cleat-width",
             "--cleat-position",
             "--max-deflection",
+            "--step-height",
+            "--step-position",
+            "--step-ramp",
         ),
         "length",
     ),
+    **dict.fromkeys(("--duration", "--dt", "--rho-inf"), "number"),
+    "--unsprung-mass": "mass",
+    "--suspension-stiffness": "stiffness",
+    "--suspension-damping": "line_damping",
+    "--cleat-angle": "angle",
+    "--cleat-positions": "list",
+    "--axle": "choice",
     **dict.fromkeys(("--modulus", "--foundation-modulus", "--pressure"), "pressure"),
     **dict.fromkeys(("--K", "--exaggeration", "--tread-compliance"), "number"),
     "--density": "density",
@@ -216,6 +237,10 @@ WRONG_UNITS = {
     "damping": ("5Pa", "5in", "5s", "5N*s"),
     "speed": ("5in", "5s", "5km", "5m/s**2"),
     "frequency": ("5in", "5m/s", "5N"),
+    "mass": ("5in", "5N", "5kg/m"),
+    "stiffness": ("5in", "5N", "5Pa"),
+    "line_damping": ("5N", "5Pa*s", "5kg"),
+    "angle": ("5in", "5s", "5N"),
 }
 #: Units that are not units, or powers that are not small integers.
 UNKNOWN_UNITS = (
@@ -648,6 +673,44 @@ def _dynamics_family(rng: random.Random) -> _Draft:
     return draft
 
 
+def _transient_family(rng: random.Random) -> _Draft:
+    """``transient``: a short run over a surface, the axle held, moved or on a quarter car."""
+    draft = _Draft("transient")
+    _put(rng, draft, "--radius", "--width", "--thickness", "--modulus", "--density")
+    _put(rng, draft, rng.choice(("--K", "--foundation-modulus")), "--deflection")
+    # these soft bands stand waves at a few m/s: mostly below that
+    draft.set("--speed", rng.choice(("0", "1m/s", "3m/s", "10km/h", "80km/h")))
+    _put(rng, draft, "--duration", "--dt")
+    _maybe(rng, draft, 0.3, "--damping", "--rho-inf", "--tread-compliance")
+    kind = rng.choice(("flat", "cleat", "step", "cleats", "drum", "drum-cleat"))
+    draft.set("--surface", kind)
+    if kind == "cleat" or kind == "cleats" or kind == "drum-cleat":
+        _put(rng, draft, "--cleat-height", "--cleat-width")
+    if kind == "cleat":
+        _maybe(rng, draft, 0.6, "--cleat-position")
+    elif kind == "cleats":
+        _put(rng, draft, "--cleat-positions")
+    elif kind == "step":
+        _put(rng, draft, "--step-height")
+        _maybe(rng, draft, 0.5, "--step-position", "--step-ramp")
+    if kind.startswith("drum"):
+        _put(rng, draft, "--drum-radius")
+    if kind == "drum-cleat":
+        _maybe(rng, draft, 0.5, "--cleat-angle")
+    if rng.random() < 0.2:
+        draft.set("--model", "inextensible")
+    if rng.random() < 0.25:
+        draft.set("--axle", "quarter-car")
+        _put(rng, draft, "--unsprung-mass")
+        _maybe(rng, draft, 0.5, "--suspension-stiffness", "--suspension-damping")
+    if rng.random() < 0.1:
+        draft.set("--out", "run.csv")
+    if rng.random() < 0.03:
+        draft.set("--plot", rng.choice(GOOD_FIGURES))
+    _json(rng, draft)
+    return draft
+
+
 def _fit_family(rng: random.Random) -> _Draft:
     """``fit``: a band identified from a load curve or footprints."""
     draft = _Draft("fit")
@@ -697,6 +760,7 @@ FAMILIES: tuple[tuple[Callable[[random.Random], _Draft], float], ...] = (
     (_dynamics_family, 0.15),
     (_fit_family, 0.05),
     (_tir_family, 0.03),
+    (_transient_family, 0.08),
 )
 
 # Mutations: each makes a valid draft hostile in one way and returns what it did.

@@ -62,7 +62,8 @@ IntArray = NDArray[np.intp]
 #: Pivoting steps before a step's contact is solved on its candidates.
 PIVOT_STEPS = 16
 #: Most penetrated nodes whose LCP is solved densely (Lemke) when pivoting does not settle;
-#: beyond, the general solver (a Lemke pivot costs O(n^2), 0.3 ms for 50 nodes, 50 ms for 300).
+#: beyond, the general solver if there is a band operator (a Lemke pivot costs O(n^2): 0.3 ms
+#: for 50 nodes, 50 ms for 300).
 LEMKE_MAX = 160
 #: Nodes a contact set may differ from the factorised base set before it is refactorised.
 MODIFIED_MAX = 48
@@ -248,12 +249,13 @@ class SteppingLcp:
         self, g: FloatArray, start: IntArray | None, finite: NDArray[np.bool_], reach: float
     ) -> StepContact:
         """The LCP on the penetrated nodes solved exactly (Lemke), grown where the answer
-        penetrates elsewhere; the general solver when they are too many."""
+        penetrates elsewhere; the general solver when they are too many and the compliance is
+        a band operator's (else Lemke on them all, slow but exact)."""
         candidates = finite & (g > 0.0)
         for _ in range(3):
             at = np.flatnonzero(candidates)
-            if at.size > LEMKE_MAX:
-                break
+            if at.size > LEMKE_MAX and self.operator is not None:
+                break  # the general solver is faster there
             force = np.zeros(self.nodes)
             if at.size:
                 force[at] = lemke(self._block(at, at), -g[at])
