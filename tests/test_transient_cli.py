@@ -34,7 +34,7 @@ def test_the_cleat_run(tmp_path, capsys):
     assert out["peak_vertical_load_N"] > 1.1 * out["static_load_N"]
     assert out["min_vertical_load_N"] < 0.9 * out["static_load_N"]
     rows = np.loadtxt(out_csv, delimiter=",", skiprows=1)
-    assert rows.shape == (out["steps"] + 1, 7)
+    assert rows.shape == (out["steps"] + 1, 10)
     assert rows[:, 2].max() > 0.0 > rows[:, 2].min()
     assert out["steps"] == 250 and out["nodes"] == 4096
     assert out["realtime_factor"] == pytest.approx(out["simulated_seconds"] / out["solve_seconds"])
@@ -220,3 +220,23 @@ def test_the_axle_force_rings_at_the_band_translation_seen_from_the_axle(capsys)
     bin_width = 1.0 / (out["simulated_seconds"] - 0.21 / (40 / 3.6))
     assert backward - bin_width <= out["dominant_frequency_Hz"] <= forward + bin_width
     assert out["mode_frequencies_Hz"][1] == pytest.approx(20.7, abs=0.1)
+
+
+def test_a_tire_file_serves_both_models(capsys):
+    # the file's tangential foundation is the inextensible model's; the report model, which
+    # has none, leaves it unused instead of refusing the file
+    from pathlib import Path
+
+    tire = str(Path(__file__).resolve().parents[1] / "examples" / "passenger.toml")
+    common = ["transient", "--tire", tire, "--deflection", "20mm", "--speed", "30km/h",
+              "--duration", "0.004", "--dt", "2e-4", "--json"]  # fmt: skip
+    frequencies = {}
+    for model in ("report", "inextensible"):
+        assert main([*common, "--model", model]) == 0
+        frequencies[model] = json.loads(capsys.readouterr().out)["mode_frequencies_Hz"]
+    expected = natural_frequencies(
+        np.arange(6), radius=0.316, thickness=0.01, modulus=1.5e8, density=1100.0,
+        foundation_modulus=6e5, pressure=2.2e5, tangential_modulus=1.5e5, model="inextensible",
+    )  # fmt: skip
+    assert np.allclose(frequencies["inextensible"], expected, rtol=1e-9)
+    assert frequencies["report"] != frequencies["inextensible"]

@@ -90,7 +90,10 @@ def dynamic_band(args: argparse.Namespace) -> dict[str, Any]:
     if (args.foundation_modulus is None) == (args.K is None):
         raise ParameterError("--K", args.K, "given, or --foundation-modulus instead (exactly one)")
     tangential = getattr(args, "tangential_foundation_modulus", 0.0)
-    if getattr(args, "model", "report") == "report" and tangential != 0.0:
+    report = getattr(args, "model", "report") == "report"
+    if report and "tangential_foundation_modulus" in getattr(args, "tire_file_options", ()):
+        tangential = 0.0  # a tire file describes the tire: the report model has no k_t to use
+    if report and tangential != 0.0:
         raise ParameterError(
             "--tangential-foundation-modulus",
             tangential,

@@ -202,6 +202,7 @@ def resolve_derived(
         If a derived value cannot be computed from the options (a ``--thickness`` given that
         is not below the radius), naming the parameter.
     """
+    args.tire_file_options = frozenset(supplied)  # what the file set: a model may not use it
     derived = {d: v for d, v in supplied.items() if isinstance(getattr(args, d, None), _Derived)}
     for dest, default in supplied.items():  # what is given is never supplied: all are the file's
         if dest not in derived:

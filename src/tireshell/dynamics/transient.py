@@ -336,7 +336,8 @@ class TransientRun:
     vertical, horizontal : ndarray
         ``F_z`` and ``F_x`` (positive forward) on the tire [-].
     energy : ndarray
-        ``E`` of the module docstring [-] (times ``b a`` and the pressure scale: a work).
+        ``E`` of the module docstring [-] (times ``a^2 b`` and the pressure scale, i.e. the
+        load scale times ``a``: a work [J]).
     contact_work, dissipated : ndarray
         The contact pressure's work on the band and the damper's term
         ``gamma v . (v - Omega delta zeta)`` of the energy identity, integrated since the start

@@ -363,6 +363,10 @@ def _columns(run: TransientRun, scale: float) -> dict[str, tuple[str, Any]]:
         "axle_horizontal_load": ("N", run.axle_horizontal * scale),
         "deflection": ("m", run.deflection),
         "contact_nodes": ("", run.contact_nodes),
+        # the energies are per a^2 b and the pressure scale: load scale times a [J]
+        "energy": ("J", run.energy * scale * run.radius),
+        "contact_work": ("J", run.contact_work * scale * run.radius),
+        "dissipated": ("J", run.dissipated * scale * run.radius),
     }
 
 
