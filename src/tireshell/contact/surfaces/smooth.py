@@ -278,5 +278,7 @@ def check_surface(surface: object, name: str = "surface") -> Surface:
     if surface is None:
         return FlatRoad()
     if not isinstance(surface, Surface):
-        raise ParameterError(name, surface, "a Surface (FlatRoad, Drum, Cleat, Profile, ...) or None")
+        raise ParameterError(
+            name, surface, "a Surface (FlatRoad, Drum, Cleat, Profile, ...) or None"
+        )
     return surface
