@@ -726,7 +726,10 @@ def _fit_family(rng: random.Random) -> _Draft:
     # by load, every evaluation of the band is a root search: a model with S on these
     # made-up rows wanders for minutes (issue 9 note), so those draw the report model only
     if rng.random() < 0.4 and first not in kinds[2:]:
-        draft.set("--model", rng.choice(("report", "inflated", "tread")))
+        # the tread model on the 4-row footprint table (3 groups and the scale on 4 rows, a
+        # ridge) takes 25 s on a loaded 2-core machine, near the 60 s limit: loads only
+        models = ("report", "inflated", "tread") if first == "loads" else ("report", "inflated")
+        draft.set("--model", rng.choice(models))
     _maybe(rng, draft, 0.3, "--width")
     _json(rng, draft)
     return draft
