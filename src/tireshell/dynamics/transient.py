@@ -625,7 +625,7 @@ def run_transient(
             w, d = stepper.powers(state, new)
             work, lost = work + w, lost + d
             state, lift = new, lift_next
-            fz, fx = resultants(theta, state.force)
+            fz, fx = stepper.road_force(state.force)
             hz, hx = stepper.axle_force(state, lift)
             touching = float(np.count_nonzero(state.force))
             for key, value in (("time", t), ("vertical", fz), ("horizontal", fx),
@@ -761,6 +761,7 @@ class _Stepper:
     ) -> None:  # fmt: skip
         self.band, self.spectral, self.scheme, self.dt = band, spectral, scheme, dt
         self.contact, self.theta = contact, theta
+        self.cos, self.sin = np.cos(theta), np.sin(theta)
         if spectral.step_symbol is None:
             raise ParameterError("dt", None, "a time step for the step operator")
         self.step_symbol = spectral.step_symbol
@@ -843,6 +844,11 @@ class _Stepper:
         V = known.previous.V + dt * ((1.0 - gn) * known.previous.A + gn * A)
         return _State(Z, V, A, result.force_hat, result.force, free + result.deflection)
 
+    def road_force(self, force: FloatArray) -> tuple[float, float]:
+        """:func:`~tireshell.contact.solution.resultants` of the nodal forces, with the
+        angles' cosines and sines kept (the run asks twice a step)."""
+        return float(force @ self.cos) + 0.0, float(-(force @ self.sin)) + 0.0
+
     def axle_force(self, s: _State, lift: float) -> tuple[float, float]:
         """``(F_z, F_x)`` on the hub [-]: the road's force less the rate of the band's momentum.
 
@@ -855,7 +861,7 @@ class _Stepper:
         the hub carries the road's load.
         """
         n, h = self.spectral.nodes, self.spectral.h
-        fz, fx = resultants(self.theta, s.force)
+        fz, fx = self.road_force(s.force)
         rate = self.spectral.mass[1] * (s.A[1] + lift * n / (2.0 * self.band.radius))
         # sum x cos(theta) = Re X_1 and -sum x sin(theta) = Im X_1 (the signs of resultants)
         return fz - h * float(np.real(rate)) + 0.0, fx - h * float(np.imag(rate)) + 0.0
