@@ -294,6 +294,14 @@ def passenger(tmp_path: Path) -> str:
     return str(shutil.copy(PASSENGER, tmp_path / "passenger.toml"))
 
 
+def test_the_report_model_leaves_the_files_tangential_foundation_unused(capsys, passenger):
+    # the file describes the tire; the report model has no tangential foundation to use, so
+    # it runs as if the file had none (a value typed on the command line is still refused)
+    assert run_json(capsys, "modes", "--tire", passenger) == run_json(capsys, "modes", *BAND)
+    err = refused(capsys, "modes", "--tire", passenger, "--tangential-foundation-modulus", "1kPa")
+    assert err.startswith("tireshell modes: error: --tangential-foundation-modulus = 1kPa")
+
+
 def test_modes_from_the_file_is_modes_spelled_out(capsys, passenger):
     by_file = run_json(capsys, "modes", "--tire", passenger, "--model", "inextensible")
     spelled = ["--tangential-foundation-modulus", "150kPa", "--model", "inextensible"]
@@ -391,12 +399,14 @@ def test_the_joint_fit_takes_no_inflation_from_the_file(capsys, tmp_path):
 
 
 def test_errors_about_a_value_from_the_file_name_the_file_and_key(capsys, passenger):
+    path = Path(passenger)
+    path.write_text(path.read_text().replace('"220kPa"', '"900MPa"'))
     err = refused(capsys, "modes", "--tire", passenger)
     assert err.startswith(
-        f"tireshell modes: error: --tangential-foundation-modulus (from {passenger} "
-        "[foundation] tangential_modulus) = 150kPa (150000 Pa) is invalid: must be 0 for the "
-        "report model"
+        f"tireshell modes: error: --pressure (from {passenger} inflation_pressure) = 900MPa "
+        "(9e+08 Pa) is invalid"
     )
+    path.write_text(path.read_text().replace('"900MPa"', '"220kPa"'))
     err = refused(capsys, "contact", "--tire", passenger, "--deflection", "1mm", "--radius", "1cm")
     assert f"--thickness (from {passenger} [band] thickness) = 10mm (0.01 m)" in err
 
