@@ -67,7 +67,7 @@ and in the mean force (the momentum the surface gives the band), not spike by sp
 
 BLAS is held to one thread (threadpoolctl, when installed): on the 2-core machine, shared with
 other jobs, multithreaded OpenBLAS made Radau's many small products 5 times slower, and the
-thread count changes the rounding, which changes the cleat run's peak (see above).
+thread count changes the rounding, which can change the cleat run's peak (see above).
 """
 
 from __future__ import annotations
@@ -440,10 +440,11 @@ def run_all(args: argparse.Namespace) -> None:
             f"  cost per step {n0} -> {n1}: x{c1 / c0:.2f} for x{n1 / n0:g} nodes,"
             f" exponent {np.log(c1 / c0) / np.log(n1 / n0):.2f}"
         )
-    print(
-        f"\nbaseline: solve_ivp Radau (sparse Jacobian, rtol {args.rtol:g}) on the same"
-        " difference equations, penalty contact"
-    )
+    if args.reference_duration > 0.0 or args.control_duration > 0.0:
+        print(
+            f"\nbaseline: solve_ivp Radau (sparse Jacobian, rtol {args.rtol:g}) on the same"
+            " difference equations, penalty contact"
+        )
     if args.reference_duration > 0.0:
         compare("cleat", args.reference_nodes, args.reference_duration, args)
     if args.control_duration > 0.0:
