@@ -17,6 +17,8 @@ then the data or the points of evaluation (patch lengths, loads, ``theta``), the
 (``surface``, ``method``, ``nodes``).
 """
 
+from typing import Any
+
 from .band.geometry import (
     contact_shape,
     deflection_from_theta0,
@@ -69,6 +71,52 @@ from .report.stresses import (
 )
 
 __version__ = "0.2.0"
+
+
+def sweep(
+    study: Any,
+    workers: int | None = None,
+    scheduler: str | None = None,
+    resume: bool = False,
+    progress: Any = None,
+) -> Any:
+    """Run a study (a command over a grid of options and random draws) into an xarray Dataset.
+
+    The study is a TOML file or a dict of the same shape (``command``, ``output``,
+    ``[inputs]``, ``[grid]``, ``[sample]``; README, "Studies"); xarray, Dask and Zarr are
+    imported only here.
+
+    Parameters
+    ----------
+    study : str, pathlib.Path or mapping
+        The study file, or a dict (``output`` optional: without it the result stays in memory).
+    workers : int, optional
+        Worker processes of a local Dask cluster (1 runs here); default: the machine's cores.
+    scheduler : str, optional
+        Address of a Dask distributed scheduler (``tcp://host:8786``) to run on instead.
+    resume : bool
+        Continue the study in ``output`` where an interrupted run stopped.
+    progress : callable, optional
+        ``progress(cases_done, cases_total)`` after each chunk.
+
+    Returns
+    -------
+    xarray.Dataset
+        Coordinates named for the options (SI, with ``units``), ``status`` (``ok`` or the
+        case's one-line error) and one variable per numeric result of the command's JSON.
+
+    Examples
+    --------
+    >>> ds = sweep({"command": "stress", "inputs": {"radius": "14.43in",
+    ...     "thickness": "0.3in", "modulus": "3e4psi"},
+    ...     "grid": {"deflection": {"values": ["1in", "1.5in"]}}}, workers=1)
+    >>> ds.critical_pressure_Pa.attrs["units"], int(ds.sizes["deflection"])
+    ('Pa', 2)
+    """
+    from .cli.study.sweep import sweep as run
+
+    return run(study, workers, scheduler, resume, progress)
+
 
 __all__ = [
     "BandOperator",
@@ -123,6 +171,7 @@ __all__ = [
     "report_patch_end",
     "report_patch_length",
     "solve_contact",
+    "sweep",
     "tension_margin",
     "theta0_from_deflection",
     "time_scale",

@@ -11,16 +11,11 @@ from __future__ import annotations
 
 import os
 import sys
-import warnings
 from collections.abc import Sequence
 
-from ..common.errors import ParameterError
-from ..io.files import all_or_nothing
-from .contact_options import CommandError
-from .options import as_option, in_user_units
-from .output import render
+from .invoke import CommandRefusedError, join_negative_values, run_command
 from .parser import COMMANDS, build_parser
-from .tire_options import apply_tire_file, resolve_derived
+from .study import STUDY_COMMANDS
 
 __all__ = ["EXIT_INTERNAL", "EXIT_INTERRUPTED", "EXIT_OK", "EXIT_REFUSED", "main"]
 
@@ -32,26 +27,6 @@ EXIT_REFUSED = 2
 EXIT_INTERRUPTED = 130
 #: Exit status of a bug in tireshell (EX_SOFTWARE of sysexits.h); never meant to be seen.
 EXIT_INTERNAL = 70
-
-
-def _join_negative_values(argv: Sequence[str]) -> list[str]:
-    """Turn ``--deflection -1in`` into ``--deflection=-1in``: argparse would take a value that
-    starts with a minus sign for an option, and report a missing argument instead of the bad
-    value."""
-    out: list[str] = []
-    for token in argv:
-        if (
-            out
-            and out[-1].startswith("--")
-            and "=" not in out[-1]
-            and len(token) > 1
-            and token[0] == "-"
-            and (token[1].isdigit() or token[1] == ".")
-        ):
-            out[-1] = f"{out[-1]}={token}"
-        else:
-            out.append(token)
-    return out
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -69,41 +44,20 @@ def main(argv: Sequence[str] | None = None) -> int:
         ``| head`` does), 2 for refused input, 130 when interrupted, 70 for a bug.  (A usage
         error found by the parser exits with status 2 via ``SystemExit``.)
     """
-    tokens = _join_negative_values(sys.argv[1:] if argv is None else argv)
-    parser, subparsers = build_parser()
+    tokens = join_negative_values(sys.argv[1:] if argv is None else argv)
+    parsers = build_parser(commands={**COMMANDS, **STUDY_COMMANDS})
     if not tokens:
-        return _print(parser.format_help())
-    try:  # a --tire file's values become the defaults of the command's options
-        supplied = apply_tire_file(tokens, subparsers)
-    except ParameterError as exc:
-        return _fail(f"tireshell {tokens[0]}: error: {exc}")
-    except Exception as exc:  # a bug
-        return _internal(tokens[0], exc)
-    args, extra = parser.parse_known_args(tokens)
-    if extra:  # named by the command's parser, as its other usage errors are
-        subparsers[args.command].error(f"unrecognized arguments: {' '.join(extra)}")
-    module = COMMANDS[args.command]
-    prefix = f"tireshell {args.command}: error:"
-    options = subparsers[args.command].options
-    from_file: dict[str, tuple[str, str]] = {}
+        return _print(parsers[0].format_help())
     try:
-        resolve_derived(args, supplied, options, from_file)
-        with warnings.catch_warnings(), all_or_nothing():
-            # overflow in extreme inputs shows as a non-finite result, which render() refuses
-            warnings.simplefilter("ignore", RuntimeWarning)
-            text = render(module.run(args), args.json)
-    except ParameterError as exc:
-        named = as_option(exc, options, getattr(module, "ALIASES", {}))
-        return _fail(f"{prefix} {in_user_units(named, args, tokens, from_file)}")
-    except CommandError as exc:
-        return _fail(f"{prefix} {exc}")
-    except MemoryError:
-        return _fail(f"{prefix} out of memory: ask for fewer --nodes or --points")
-    except KeyboardInterrupt:
-        print(f"\ntireshell {args.command}: interrupted; nothing was written", file=sys.stderr)
+        text = run_command(tokens, parsers)[2]
+    except CommandRefusedError as exc:
+        return _fail(str(exc))
+    except KeyboardInterrupt as exc:  # a study keeps its finished chunks and says so
+        kept = str(exc) or "nothing was written"
+        print(f"\ntireshell {tokens[0]}: interrupted; {kept}", file=sys.stderr)
         return EXIT_INTERRUPTED
     except Exception as exc:
-        return _internal(args.command, exc)
+        return _internal(tokens[0], exc)
     return _print(text)
 
 

@@ -21,6 +21,7 @@ __all__ = [
     "SURFACES",
     "GroupSource",
     "Parser",
+    "UsageError",
     "add_K",
     "add_band_options",
     "add_radius",
@@ -40,6 +41,7 @@ __all__ = [
     "lengths",
     "number",
     "option_name",
+    "option_unit",
     "pressure",
     "profile_errors",
     "speed",
@@ -63,15 +65,21 @@ _SHARED_OPTIONS = {
 }
 
 
+class UsageError(Exception):
+    """A usage error of a :class:`Parser` made to raise them; ``str()`` is the one line."""
+
+
 class Parser(argparse.ArgumentParser):
     """argparse with a one-line error message (no usage block) and status 2.
 
     It records the option that sets each destination (:attr:`options`), so that errors from the
-    library can name the option.
+    library can name the option.  With ``raise_usage_errors`` a usage error raises
+    :class:`UsageError` instead of exiting (a study runs many command lines in one process).
     """
 
-    def __init__(self, *args: Any, **kwargs: Any) -> None:
+    def __init__(self, *args: Any, raise_usage_errors: bool = False, **kwargs: Any) -> None:
         self.options: dict[str, str] = {}
+        self.raise_usage_errors = raise_usage_errors
         super().__init__(*args, **kwargs)
 
     def add_argument(self, *args: Any, **kwargs: Any) -> argparse.Action:  # type: ignore[override]
@@ -95,7 +103,10 @@ class Parser(argparse.ArgumentParser):
     def error(self, message: str) -> NoReturn:
         # "argument --nodes: --nodes = 'x' is invalid ..." names the option once
         message = re.sub(r"^argument (\S+): (?=\1 = )", "", message)
-        self.exit(2, f"{self.prog}: error: {' '.join(message.split())}\n")
+        line = f"{self.prog}: error: {' '.join(message.split())}"
+        if self.raise_usage_errors:
+            raise UsageError(line)
+        self.exit(2, f"{line}\n")
 
 
 def _with_unit_hint(kwargs: dict[str, Any]) -> dict[str, Any]:
@@ -745,7 +756,37 @@ _SI_UNITS = {
     "layer_stiffness": "Pa/m",
     "frequency": "Hz",
     "angle": "rad",
+    "mass": "kg",
+    "time": "s",
+    "line_damping": "N s/m",
 }
+
+
+def option_unit(action: argparse.Action) -> str | None:
+    """The SI unit of an option's values: ``"1"`` for a number, None if it takes no quantity.
+
+    Parameters
+    ----------
+    action : argparse.Action
+        The option, as the parser holds it.
+
+    Returns
+    -------
+    str or None
+        The unit its bare numbers are in (``"m"`` for ``--radius``).
+
+    Examples
+    --------
+    >>> p = Parser()
+    >>> option_unit(p.add_argument("--radius", type=length("--radius")))
+    'm'
+    >>> option_unit(p.add_argument("--K", type=number("--K"))), option_unit(p.add_argument("--m"))
+    ('1', None)
+    """
+    kind = _KINDS_OF_CONVERTERS.get(action.type)  # type: ignore[arg-type]
+    if kind is None:
+        return None
+    return "1" if kind == "dimensionless" else _SI_UNITS.get(kind, "1")
 
 
 def given_options(tokens: Sequence[str]) -> dict[str, str | None]:

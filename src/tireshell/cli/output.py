@@ -19,7 +19,7 @@ from ..common.errors import ParameterError
 from ..common.records import first_non_finite, plain
 from ..io.units import from_si
 
-__all__ = ["Output", "Row", "Text", "format_value", "render"]
+__all__ = ["Output", "Row", "Text", "format_value", "render", "unit_of_key"]
 
 
 @dataclass(frozen=True)
@@ -129,6 +129,47 @@ def format_value(key: str, value: Any) -> str:
     if key.endswith("_km_h"):  # a speed rating, given in km/h by its standard
         return f"{number:.5g} km/h ({from_si(number / 3.6, 'mph'):.4g} mph)"
     return f"{number:.6g}"
+
+
+#: Key suffix -> the SI unit it names (longest suffixes first, so ``_N_m`` is not ``_m``).
+_SUFFIX_UNITS = (
+    ("_N_m_per_rad", "N m/rad"),
+    ("_N_per_m", "N/m"),
+    ("_N_m", "N/m"),
+    ("_m_s", "m/s"),
+    ("_km_h", "km/h"),
+    ("_seconds", "s"),
+    ("_Hz", "Hz"),
+    ("_Pa", "Pa"),
+    ("_kg", "kg"),
+    ("_rad", "rad"),
+    ("_N", "N"),
+    ("_W", "W"),
+    ("_J", "J"),
+    ("_m", "m"),
+    ("_s", "s"),
+)
+
+
+def unit_of_key(key: str) -> str:
+    """The SI unit a payload key's suffix names; ``"1"`` for a number without one.
+
+    Parameters
+    ----------
+    key : str
+        A key of a command's JSON output (``"patch_length_m"``).
+
+    Returns
+    -------
+    str
+        Its unit, as UDUNITS writes it (``"m"``, ``"N/m"``, ``"1"``).
+
+    Examples
+    --------
+    >>> unit_of_key("patch_length_m"), unit_of_key("stiffness_N_m"), unit_of_key("K")
+    ('m', 'N/m', '1')
+    """
+    return next((unit for suffix, unit in _SUFFIX_UNITS if key.endswith(suffix)), "1")
 
 
 def render(output: Output, as_json: bool) -> str:

@@ -36,11 +36,13 @@ def plain(value: Any) -> Any:
     --------
     >>> plain({"x_m": np.float64(-0.0), "v": np.array([1.0, 2.0]), "ok": np.bool_(True)})
     {'x_m': 0.0, 'v': [1.0, 2.0], 'ok': True}
+    >>> plain(np.array(2.5))  # a 0-d array is a number
+    2.5
     """
     if isinstance(value, Mapping):
         return {str(k): plain(v) for k, v in value.items()}
     if isinstance(value, np.ndarray):
-        return [plain(v) for v in value.tolist()]
+        return plain(value.item()) if value.ndim == 0 else [plain(v) for v in value.tolist()]
     if isinstance(value, str):
         return value
     if isinstance(value, Sequence):

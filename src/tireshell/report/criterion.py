@@ -72,6 +72,7 @@ from ..common.checks import (
     scalar_or_array,
 )
 from ..common.errors import ParameterError
+from ..common.records import plain
 from .quintic import flat_road_polynomial, solve_quintic, taylor_at_one, threshold_excess
 
 __all__ = [
@@ -412,6 +413,39 @@ class PatchEnd:
         on_patch = np.where((v <= v_end) & (half > 0.0), rest, 0.0)
         return scalar_or_array((1.0 - r) * np.maximum(v_end - v, 0.0) * total + on_patch)
 
+    def fields(self, radius: ArrayLike) -> dict[str, object]:
+        """The solution's SI fields for a band of ``radius`` [m], element-wise.
+
+        Parameters
+        ----------
+        radius : array_like
+            Band radius ``a`` [m], > 0, broadcast against the solution.
+
+        Returns
+        -------
+        dict
+            The keys of :meth:`to_dict`, each a float or an array of the broadcast shape.
+
+        Examples
+        --------
+        >>> end = report_patch_end(np.array([0.01, 0.07]), 336.0)
+        >>> end.fields(0.3)["has_patch"].tolist()
+        [False, True]
+        """
+        a = check_positive("radius", radius)
+        return {
+            "radius_m": scalar_or_array(a),
+            "deflection_m": np.asarray(self.deflection_ratio) * a,
+            "K": self.K,
+            "tension_group_S": self.S,
+            "theta0_rad": self.theta0,
+            "half_angle_rad": self.half_angle,
+            "patch_length_m": self.patch_length(a),
+            "geometric_length_m": self.geometric_length(a),
+            "has_patch": self.has_patch,
+            "min_deflection_m": np.asarray(self.min_deflection_ratio) * a,
+        }
+
     def to_dict(self, radius: float) -> dict[str, object]:
         """SI JSON of the solution for a band of ``radius`` [m] (unit-suffixed keys).
 
@@ -434,18 +468,7 @@ class PatchEnd:
             raise ParameterError(
                 "solution", f"shape {np.shape(self.half_angle)}", "a scalar solution for to_dict"
             )
-        return {
-            "radius_m": a,
-            "deflection_m": float(np.asarray(self.deflection_ratio)) * a,
-            "K": float(np.asarray(self.K)),
-            "tension_group_S": float(np.asarray(self.S)),
-            "theta0_rad": float(np.asarray(self.theta0)),
-            "half_angle_rad": float(np.asarray(self.half_angle)),
-            "patch_length_m": float(np.asarray(self.patch_length(a))),
-            "geometric_length_m": float(np.asarray(self.geometric_length(a))),
-            "has_patch": bool(self.has_patch),
-            "min_deflection_m": float(np.asarray(self.min_deflection_ratio)) * a,
-        }
+        return dict(plain(self.fields(a)))
 
 
 def report_patch_end(deflection_ratio: ArrayLike, K: ArrayLike, S: ArrayLike = 0.0) -> PatchEnd:

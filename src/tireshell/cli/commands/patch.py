@@ -3,13 +3,15 @@
 from __future__ import annotations
 
 import argparse
+from typing import Any
 
 from ...common.checks import check_deflection, check_positive
+from ...common.records import plain
 from ...report.criterion import report_patch_end
 from ..options import Parser, add_K, add_radius, length
 from ..output import Output, Row, format_value
 
-__all__ = ["HELP", "configure", "run"]
+__all__ = ["HELP", "arrays", "configure", "run"]
 
 HELP = "Patch end and length on a flat road by the report's Eq. (16)"
 
@@ -32,6 +34,33 @@ def configure(p: Parser) -> None:
     add_K(p)
 
 
+def arrays(args: argparse.Namespace) -> dict[str, Any]:
+    """The payload of :func:`run` element-wise, for options given as arrays (a study's grid).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options; ``radius``, ``deflection`` [m] and ``K`` [-] may be arrays that
+        broadcast against each other.
+
+    Returns
+    -------
+    dict
+        The keys of :func:`run`, each a float or an array.
+
+    Raises
+    ------
+    ParameterError
+        If an input is out of range (any element).
+    """
+    a = check_positive("radius", args.radius)
+    h = check_deflection("deflection", args.deflection, a)
+    end = report_patch_end(h / a, args.K)
+    payload = end.fields(a)
+    payload["deflection_m"] = h  # as given, not recomputed from the ratio
+    return payload
+
+
 def run(args: argparse.Namespace) -> Output:
     """The Eq. (16) patch end and length for ``--radius``, ``--deflection`` and ``--K``.
 
@@ -51,14 +80,13 @@ def run(args: argparse.Namespace) -> Output:
     ParameterError
         If an input is out of range.
     """
-    a = float(check_positive("radius", args.radius))
-    h = float(check_deflection("deflection", args.deflection, a))
-    end = report_patch_end(h / a, args.K)
-    payload = end.to_dict(a)
-    payload["deflection_m"] = h  # as given, not recomputed from the ratio
+    payload = plain(arrays(args))
     out = Output(
         payload,
-        lambda: f"Eq. (16) patch end, K = {args.K:g}, radius {format_value('radius_m', a)}",
+        lambda: (
+            f"Eq. (16) patch end, K = {args.K:g}, radius "
+            + format_value("radius_m", payload["radius_m"])
+        ),
         [
             Row("deflection", "deflection_m"),
             Row("theta0 (Eq. 14)", "theta0_rad"),
@@ -68,7 +96,7 @@ def run(args: argparse.Namespace) -> Output:
             Row("threshold 7a/(K+8)", "min_deflection_m"),
         ],
     )
-    if not end.has_patch:
+    if not payload["has_patch"]:
         out.notes.append(
             "  no patch: the deflection is at or below the threshold, where Eq. (16) has "
             "no root (the band touches the road at a point)"

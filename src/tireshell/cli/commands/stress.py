@@ -9,6 +9,7 @@ import numpy as np
 
 from ...band.geometry import theta0_from_deflection
 from ...band.groups import check_thin
+from ...common.records import plain
 from ...report.stresses import (
     critical_pressure,
     inflation_stress,
@@ -19,7 +20,7 @@ from ...report.stresses import (
 from ..options import Parser, add_radius, length, pressure
 from ..output import Output, Row, format_value
 
-__all__ = ["HELP", "configure", "run"]
+__all__ = ["HELP", "arrays", "configure", "run"]
 
 HELP = "Running-band stresses and critical inflation pressure, Eqs. (18)-(25)"
 
@@ -51,6 +52,48 @@ def configure(p: Parser) -> None:
     p.add_argument("--pressure", type=pressure("--pressure"), help="inflation pressure (gauge)")
 
 
+def arrays(args: argparse.Namespace) -> dict[str, Any]:
+    """The payload of :func:`run` element-wise, for options given as arrays (a study's grid).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options (SI); each of ``radius``, ``thickness``, ``modulus``,
+        ``deflection`` and ``pressure`` (or None) may be an array, broadcast together.
+
+    Returns
+    -------
+    dict
+        The keys of :func:`run`, each a float or an array.
+
+    Raises
+    ------
+    ParameterError
+        If an input is out of range (any element).
+    """
+    t0 = theta0_from_deflection(args.radius, args.deflection)  # checks both
+    a = np.asarray(args.radius, dtype=float)
+    check_thin(a, np.asarray(args.thickness))
+    dims = (a, args.thickness, args.modulus)
+    payload: dict[str, Any] = {
+        "radius_m": a,
+        "thickness_m": args.thickness,
+        "modulus_Pa": args.modulus,
+        "deflection_m": args.deflection,
+        "theta0_rad": t0,
+        "critical_pressure_parameter": max_critical_pressure_parameter(t0),
+        "critical_pressure_Pa": critical_pressure(*dims, t0),
+        "max_compressive_bending_stress_Pa": outer_fibre_bending_stress(*dims, t0, t0),
+    }
+    if args.pressure is not None:
+        margin = tension_margin(*dims, args.pressure, t0)
+        payload["pressure_Pa"] = args.pressure
+        payload["inflation_stress_Pa"] = inflation_stress(a, args.thickness, args.pressure)
+        payload["tension_margin_Pa"] = margin
+        payload["in_tension"] = np.asarray(margin) >= 0.0
+    return payload
+
+
 def run(args: argparse.Namespace) -> Output:
     """Running-band stresses and the critical inflation pressure for the options given.
 
@@ -72,20 +115,7 @@ def run(args: argparse.Namespace) -> Output:
     ParameterError
         If an input is out of range.
     """
-    t0 = float(theta0_from_deflection(args.radius, args.deflection))  # checks both
-    a = float(args.radius)
-    check_thin(np.asarray(a), np.asarray(args.thickness))
-    dims = (a, args.thickness, args.modulus)
-    payload: dict[str, Any] = {
-        "radius_m": a,
-        "thickness_m": args.thickness,
-        "modulus_Pa": args.modulus,
-        "deflection_m": args.deflection,
-        "theta0_rad": t0,
-        "critical_pressure_parameter": float(max_critical_pressure_parameter(t0)),
-        "critical_pressure_Pa": float(critical_pressure(*dims, t0)),
-        "max_compressive_bending_stress_Pa": float(outer_fibre_bending_stress(*dims, t0, t0)),
-    }
+    payload = plain(arrays(args))
     rows: list[Row | str] = [
         Row("critical pressure parameter p a^2/(E h^2) (Eq. 25)", "critical_pressure_parameter"),
         Row("critical inflation pressure", "critical_pressure_Pa"),
@@ -95,15 +125,10 @@ def run(args: argparse.Namespace) -> Output:
         ),
     ]
     if args.pressure is not None:
-        margin = float(tension_margin(*dims, args.pressure, t0))
-        payload["pressure_Pa"] = args.pressure
-        payload["inflation_stress_Pa"] = float(inflation_stress(a, args.thickness, args.pressure))
-        payload["tension_margin_Pa"] = margin
-        payload["in_tension"] = margin >= 0.0
         rows += [
             Row("inflation stress (Eq. 18)", "inflation_stress_Pa"),
             Row("tension margin (Eq. 23)", "tension_margin_Pa"),
-            "band in tension" if margin >= 0 else "outer fibre in COMPRESSION",
+            "band in tension" if payload["in_tension"] else "outer fibre in COMPRESSION",
         ]
     return Output(
         payload,

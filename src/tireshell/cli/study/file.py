@@ -1,0 +1,388 @@
+"""The study file (TOML, or a dict of the same shape) read into a study that can run.
+
+A study names a command and its options as they are written on the command line::
+
+    command = "contact"            # a tireshell command that has --json
+    output = "study.zarr"          # .zarr (streamed, resumable) or .nc
+
+    [inputs]                       # fixed options
+    radius = "14.43in"
+
+    [grid]                         # each entry a dimension, in this order
+    deflection = { linspace = ["0.5in", "2in", 7] }
+    surface = { values = ["flat", "cleat"] }
+    K = { logspace = [2, 4, 5] }   # 10^2 .. 10^4; overrides an input of the same name
+
+    [sample]                       # optional: a `sample` dimension of n random draws
+    n = 1000
+    seed = 1
+    method = "lhs"                 # or "random"
+    thickness = { uniform = ["0.28in", "0.32in"] }
+    modulus = { normal = ["3e4psi", "1e3psi"] }
+
+Every value is read by the option's own parser, so a unit that does not fit it, a choice it does
+not offer or an option the command does not have is refused here, naming the key, before any
+case runs.  Grid values in SI are passed to the cases as bare SI numbers (the text of the float,
+which reads back to the same float).
+"""
+
+from __future__ import annotations
+
+import argparse
+import copy
+import math
+import tomllib
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ...common.errors import ParameterError
+from ...studies.design import (
+    DISTRIBUTIONS,
+    MAX_CASES,
+    SAMPLE_DIM,
+    SAMPLING_METHODS,
+    Axis,
+    Design,
+    Draw,
+    Sample,
+)
+from ..contact_options import CommandError
+from ..options import UsageError, option_unit
+from ..parser import COMMANDS, build_parser
+from ..tire_options import apply_tire_file
+from .kernel import CommandKernel, value_text
+
+__all__ = ["MAX_STUDY_FILE", "MAX_VALUES", "NOT_SWEPT", "Study", "load_study"]
+
+#: Commands a study cannot run: itself, the plot of a study, and those with no numbers to sweep.
+NOT_SWEPT = ("sweep", "plot", "reproduce", "figures")
+#: Options that write a command's files: a study writes its own output instead.
+_FILE_OUTPUTS = ("out", "plot", "shapes_plot", "speed_plot", "patch_plot")
+#: The most values of one grid entry or draws of a sample.
+MAX_VALUES = 10_000_000
+#: The largest study file [bytes].
+MAX_STUDY_FILE = 1 << 20
+_TOP_KEYS = ("command", "output", "inputs", "grid", "sample")
+_SPACINGS = ("values", "linspace", "logspace", "geomspace")
+_OUTPUT_SUFFIXES = (".zarr", ".nc")
+
+
+@dataclass(frozen=True)
+class Study:
+    """A study ready to run.
+
+    Attributes
+    ----------
+    command : str
+        The tireshell command of every case.
+    inputs : tuple of str
+        The fixed part of each case's command line (after the command).
+    design : Design
+        The cases: grid axes and draws.
+    flags : frozenset of str
+        The inputs that vary that are flags (given or not).
+    output : pathlib.Path or None
+        The ``.zarr`` store or ``.nc`` file; None keeps the result in memory.
+    description : dict
+        The study as given, without its output (a resumed store must hold the same).
+    """
+
+    command: str
+    inputs: tuple[str, ...]
+    design: Design
+    flags: frozenset[str]
+    output: Path | None
+    description: dict[str, Any]
+
+    def kernel(self) -> CommandKernel:
+        """The kernel that runs this study's cases.
+
+        Returns
+        -------
+        CommandKernel
+            The command, the fixed inputs and the options of the inputs that vary.
+        """
+        coordinates = frozenset(name for name, *_ in self.design.coordinates())
+        return CommandKernel(
+            self.command, self.inputs, self.design.options, self.flags, coordinates
+        )
+
+
+def load_study(source: str | Path | Mapping[str, Any], label: str | None = None) -> Study:
+    """Read and check a study.
+
+    Parameters
+    ----------
+    source : str, pathlib.Path or mapping
+        The study file (TOML), or a dict of the same shape.
+    label : str, optional
+        How errors name the study (default: the file's name, or ``study``).
+
+    Returns
+    -------
+    Study
+        The study, every value checked by its option's parser.
+
+    Raises
+    ------
+    ParameterError
+        Naming the key (``study.toml [grid] deflection``), the value and what it must be.
+    CommandError
+        If the cases' command line is refused as a whole (a required option missing).
+    """
+    if isinstance(source, Mapping):
+        raw, name = copy.deepcopy(dict(source)), label or "study"
+    else:
+        raw, name = _read(Path(source)), label or Path(source).name
+    return _Reader(name, raw).study()
+
+
+def _read(path: Path) -> dict[str, Any]:
+    try:
+        if not path.is_file() or path.stat().st_size > MAX_STUDY_FILE:
+            raise ParameterError(
+                "study", str(path), f"a TOML file of at most {MAX_STUDY_FILE} bytes"
+            )
+        return tomllib.loads(path.read_bytes().decode("utf-8-sig"))
+    except OSError as exc:
+        raise ParameterError(
+            "study", str(path), f"a file that can be read ({exc.strerror})"
+        ) from None
+    except UnicodeDecodeError:
+        raise ParameterError("study", str(path), "UTF-8 text") from None
+    except tomllib.TOMLDecodeError as exc:
+        raise ParameterError("study", str(path), f"valid TOML ({exc})") from None
+
+
+class _Reader:
+    """Reads one study, naming its keys in errors as ``NAME [table] key``."""
+
+    def __init__(self, name: str, raw: dict[str, Any]):
+        self.name = name
+        self.raw = raw
+        self.command = ""
+        self.actions: dict[str, argparse.Action] = {}
+
+    def fail(self, where: str, value: Any, valid: str) -> ParameterError:
+        return ParameterError(f"{self.name} {where}".strip(), value, valid)
+
+    def study(self) -> Study:
+        for key in self.raw:
+            if key not in _TOP_KEYS:
+                raise self.fail(key, self.raw[key], f"absent: the keys are {', '.join(_TOP_KEYS)}")
+        self.command = self._command()
+        subparser = build_parser(raise_usage_errors=True)[1][self.command]
+        self.actions = {a.dest: a for a in subparser._actions if a.option_strings}
+        grid = self._table("grid")
+        sample_table = self._table("sample")
+        if not grid and not sample_table:
+            raise self.fail("[grid]", grid, "at least one entry (or a [sample])")
+        if any(k.replace("-", "_") == SAMPLE_DIM for k in grid):
+            raise self.fail("[grid] sample", SAMPLE_DIM, "absent: `sample` is the draws' dimension")
+        axes = tuple(self._axis(key, spec) for key, spec in grid.items())
+        sample = self._sample(sample_table) if sample_table else None
+        varied = {a.name for a in axes} | {d.name for d in (sample.draws if sample else ())}
+        inputs: list[str] = []
+        for key, value in self._table("inputs").items():
+            action = self._action("[inputs]", key)
+            if action.dest not in varied:  # a grid entry or a draw overrides the input
+                inputs += self._input_tokens(key, action, value)
+        design = self._design(axes, sample)
+        flags = frozenset(a.name for a in axes if self._is_flag(self.actions[a.name]))
+        study = Study(
+            self.command, tuple(inputs), design, flags, self._output(), self._description()
+        )
+        self._check_command_line(study)
+        return study
+
+    def _command(self) -> str:
+        command = self.raw.get("command")
+        allowed = [c for c in COMMANDS if c not in NOT_SWEPT]
+        if not isinstance(command, str) or command not in allowed:
+            raise self.fail("command", command, f"one of {', '.join(allowed)}")
+        return command
+
+    def _table(self, key: str) -> dict[str, Any]:
+        table = self.raw.get(key, {})
+        if not isinstance(table, Mapping):
+            raise self.fail(key, table, f"a table of options ([{key}])")
+        return dict(table)
+
+    def _output(self) -> Path | None:
+        output = self.raw.get("output")
+        if output is None:
+            return None
+        if not isinstance(output, str) or not output.endswith(_OUTPUT_SUFFIXES):
+            raise self.fail("output", output, "a path ending in .zarr (resumable) or .nc")
+        return Path(output)
+
+    def _description(self) -> dict[str, Any]:
+        return {k: v for k, v in self.raw.items() if k != "output"}
+
+    def _action(self, table: str, key: str) -> argparse.Action:
+        dest = key.replace("-", "_")
+        action = self.actions.get(dest)
+        if action is None or dest in ("json", "help"):
+            names = sorted(
+                a.option_strings[-1].lstrip("-")
+                for d, a in self.actions.items()
+                if d not in ("help", "json")
+            )
+            raise self.fail(
+                f"{table} {key}", key, f"an option of {self.command} ({', '.join(names)})"
+            )
+        if dest in _FILE_OUTPUTS:
+            raise self.fail(
+                f"{table} {key}", key, "absent: a study writes its results to its output"
+            )
+        return action
+
+    @staticmethod
+    def _is_flag(action: argparse.Action) -> bool:
+        return isinstance(action, argparse._StoreTrueAction)
+
+    def _parse(self, where: str, action: argparse.Action, value: Any) -> Any:
+        """The value as the option reads it (SI float, int or text), checked."""
+        if self._is_flag(action):
+            if not isinstance(value, bool):
+                raise self.fail(where, value, "true or false (a flag)")
+            return value
+        if isinstance(value, bool) or not isinstance(value, str | int | float):
+            raise self.fail(where, value, f"text or a number for {action.option_strings[-1]}")
+        text = value_text(value)
+        if action.choices is not None and text not in action.choices:
+            raise self.fail(where, value, f"one of {', '.join(map(str, action.choices))}")
+        if action.type is None:
+            return text
+        try:
+            parsed = action.type(text)  # type: ignore[operator]
+        except (argparse.ArgumentTypeError, ValueError, TypeError) as exc:
+            raise self.fail(where, value, str(exc).split("must be ", 1)[-1]) from None
+        return parsed if isinstance(parsed, int | float) else text
+
+    def _input_tokens(self, key: str, action: argparse.Action, value: Any) -> list[str]:
+        if isinstance(value, list) and isinstance(action, argparse._AppendAction):
+            return [t for v in value for t in self._input_tokens(key, action, v)]
+        parsed = self._parse(f"[inputs] {key}", action, value)
+        option = action.option_strings[-1]
+        if self._is_flag(action):
+            return [option] if parsed else []
+        return [f"{option}={value_text(value)}"]
+
+    def _axis(self, key: str, spec: Any) -> Axis:
+        where = f"[grid] {key}"
+        action = self._action("[grid]", key)
+        given = [s for s in _SPACINGS if isinstance(spec, Mapping) and s in spec]
+        if not isinstance(spec, Mapping) or len(given) != 1 or len(spec) != 1:
+            raise self.fail(where, spec, "a table of one of " + ", ".join(_SPACINGS))
+        kind, entry = given[0], spec[given[0]]
+        if kind == "values":
+            values = self._values(f"{where} values", action, entry)
+        else:
+            values = self._spaced(f"{where} {kind}", action, kind, entry)
+        unit = option_unit(action) if values.dtype.kind in "fiu" else None
+        return Axis(action.dest, action.option_strings[-1], values, unit or "")
+
+    def _values(self, where: str, action: argparse.Action, entry: Any) -> np.ndarray:
+        if not isinstance(entry, list) or not entry:
+            raise self.fail(where, entry, "a non-empty list")
+        if len(entry) > MAX_VALUES:
+            raise self.fail(where, f"{len(entry)} values", f"<= {MAX_VALUES}")
+        parsed = [self._parse(where, action, v) for v in entry]
+        if len(set(map(repr, parsed))) != len(parsed):
+            raise self.fail(where, entry, "distinct values (a coordinate's)")
+        if all(isinstance(v, bool) for v in parsed):
+            return np.array(parsed, dtype=bool)
+        if all(isinstance(v, int) and not isinstance(v, bool) for v in parsed):
+            return np.array(parsed, dtype=np.int64)
+        if all(isinstance(v, int | float) and not isinstance(v, bool) for v in parsed):
+            return np.array(parsed, dtype=float)
+        return np.array([value_text(v) for v in entry], dtype=object)
+
+    def _spaced(self, where: str, action: argparse.Action, kind: str, entry: Any) -> np.ndarray:
+        if option_unit(action) is None:
+            raise self.fail(where, entry, "values = [...]: the option takes no quantity")
+        if not isinstance(entry, list) or len(entry) != 3:
+            raise self.fail(where, entry, "[start, stop, number of values]")
+        start, stop, count = entry
+        if isinstance(count, bool) or not isinstance(count, int) or not 1 <= count <= MAX_VALUES:
+            raise self.fail(f"{where} (number)", count, f"a whole number in 1 .. {MAX_VALUES}")
+        if kind == "logspace":  # numpy's: exponents of ten, bare numbers
+            ends = [self._exponent(where, e) for e in (start, stop)]
+            values = np.logspace(ends[0], ends[1], count)
+        else:
+            ends = [float(self._parse(where, action, e)) for e in (start, stop)]
+            if kind == "geomspace" and min(ends) <= 0:
+                raise self.fail(where, entry, "two positive ends for a geometric spacing")
+            spacing = np.linspace if kind == "linspace" else np.geomspace
+            values = spacing(ends[0], ends[1], count)
+        if count > 1 and ends[0] == ends[1]:
+            raise self.fail(where, entry, "two different ends (a coordinate's values differ)")
+        if not np.all(np.isfinite(values)):
+            raise self.fail(where, entry, "ends whose values are finite")
+        return np.asarray(values, dtype=float)
+
+    def _exponent(self, where: str, value: Any) -> float:
+        if isinstance(value, bool) or not isinstance(value, int | float):
+            raise self.fail(where, value, "exponents of ten as bare numbers (10^start .. 10^stop)")
+        if not -300 <= value <= 300:
+            raise self.fail(where, value, "an exponent in -300 .. 300")
+        return float(value)
+
+    def _sample(self, table: dict[str, Any]) -> Sample:
+        n, seed = table.pop("n", None), table.pop("seed", 0)
+        method = table.pop("method", "lhs")
+        if isinstance(n, bool) or not isinstance(n, int) or not 1 <= n <= MAX_VALUES:
+            raise self.fail("[sample] n", n, f"a whole number in 1 .. {MAX_VALUES}")
+        if isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed < 2**63:
+            raise self.fail("[sample] seed", seed, "a whole number >= 0")
+        if method not in SAMPLING_METHODS:
+            raise self.fail("[sample] method", method, f"one of {', '.join(SAMPLING_METHODS)}")
+        if not table:
+            raise self.fail("[sample]", "no inputs", "at least one input to draw")
+        return Sample(n, seed, method, tuple(self._draw(k, spec) for k, spec in table.items()))
+
+    def _draw(self, key: str, spec: Any) -> Draw:
+        where = f"[sample] {key}"
+        action = self._action("[sample]", key)
+        if action.dest in {k.replace("-", "_") for k in self._table("grid")}:
+            raise self.fail(where, key, "drawn or on the grid, not both")
+        unit = option_unit(action)
+        given = [d for d in DISTRIBUTIONS if isinstance(spec, Mapping) and d in spec]
+        if not isinstance(spec, Mapping) or len(given) != 1 or len(spec) != 1:
+            raise self.fail(where, spec, "a table of one of " + ", ".join(DISTRIBUTIONS))
+        if unit is None:
+            raise self.fail(where, spec, "an option that takes a quantity (a number to draw)")
+        kind, entry = given[0], spec[given[0]]
+        if not isinstance(entry, list) or len(entry) != 2:
+            raise self.fail(f"{where} {kind}", entry, f"[{DISTRIBUTIONS[kind]}]")
+        p, q = (float(self._parse(f"{where} {kind}", action, v)) for v in entry)
+        if kind == "uniform" and not p < q:
+            raise self.fail(f"{where} {kind}", entry, "a lower bound below the upper")
+        if kind == "normal" and not q > 0:
+            raise self.fail(f"{where} {kind}", entry, "a standard deviation > 0")
+        return Draw(action.dest, action.option_strings[-1], kind, (p, q), unit)
+
+    def _design(self, axes: Sequence[Axis], sample: Sample | None) -> Design:
+        sizes = [len(a.values) for a in axes] + ([sample.n] if sample else [])
+        if math.prod(sizes) > MAX_CASES:
+            shown = " x ".join(map(str, sizes))
+            raise self.fail("[grid]", f"{shown} = {math.prod(sizes)} cases", f"<= {MAX_CASES}")
+        return Design(tuple(axes), sample)
+
+    def _check_command_line(self, study: Study) -> None:
+        """Parse the first case's command line: a required option missing is refused here."""
+        first = study.design.cases(tuple(slice(0, 1) for _ in study.design.shape))
+        tokens = study.kernel().tokens({name: values[0] for name, values in first.items()})
+        parser, subparsers = build_parser(raise_usage_errors=True)
+        try:
+            apply_tire_file(tokens, subparsers)
+            parser.parse_known_args(tokens)
+        except ParameterError as exc:
+            raise self.fail("[inputs] tire", str(exc), "a tire file that can be read") from None
+        except UsageError as exc:
+            raise CommandError(f"{self.name}: the cases' command line is refused ({exc})") from None

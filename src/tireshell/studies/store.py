@@ -1,0 +1,403 @@
+"""Where a study's results go: a Zarr store written chunk by chunk, or memory.
+
+The Zarr store holds the result as xarray reads it (``xarray.open_zarr``): the coordinates, a
+``status`` variable and one variable per numeric result, each chunked as the study's tasks are.
+Its ``progress/done`` array records, per chunk, that all of the chunk's variables were written
+(``1 +`` its failed cases); it is written last, so a chunk cut short by an interruption or a
+killed process is not marked and runs again on ``--resume``.  A result that a chunk gives first
+becomes a new variable, NaN where earlier chunks gave none.  The study's description is kept in
+the attributes and a resumed store must hold the same study.
+
+A netCDF file (``.nc``) is written from a finished Zarr store kept beside it while the study
+runs (``OUTPUT.partial.zarr``), to a temporary file renamed at the end.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import warnings
+from collections.abc import Iterator, Mapping
+from contextlib import contextmanager
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ..common.errors import ParameterError
+from .design import Chunking, Design
+from .results import ChunkResult
+
+__all__ = [
+    "STUDY_ATTRIBUTE",
+    "MemoryStore",
+    "ZarrStore",
+    "open_study",
+    "partial_store",
+    "write_netcdf",
+]
+
+#: The attribute of the result that holds the study's description (JSON).
+STUDY_ATTRIBUTE = "tireshell_study"
+_PROGRESS = "progress"
+_DONE = "done"
+
+
+@contextmanager
+def _quiet() -> Iterator[None]:
+    """Silence Zarr's notes on its formats (text arrays, metadata) that are no use to a user."""
+    with warnings.catch_warnings():
+        warnings.filterwarnings("ignore", module=r"zarr\.")
+        warnings.filterwarnings("ignore", message=r".*(Zarr|zarr|Consolidated).*")
+        yield
+
+
+def _text(values: np.ndarray) -> np.ndarray:
+    return np.asarray(values).astype(object) if np.asarray(values).dtype.kind == "U" else values
+
+
+class _Store:
+    """What both stores share: the layout of the result."""
+
+    def __init__(self, design: Design, chunking: Chunking, description: Mapping[str, Any]):
+        self.design = design
+        self.chunking = chunking
+        self.description = dict(description)
+
+    def _attributes(self) -> dict[str, Any]:
+        return {
+            STUDY_ATTRIBUTE: json.dumps(self.description, sort_keys=True),
+            "command": str(self.description.get("command", "")),
+        }
+
+
+class MemoryStore(_Store):
+    """A study's result kept in memory (a study without an output file).
+
+    Parameters
+    ----------
+    design : Design
+        The cases.
+    chunking : Chunking
+        Its blocks.
+    description : mapping
+        The study as given (kept in the attributes).
+    """
+
+    def __init__(self, design: Design, chunking: Chunking, description: Mapping[str, Any]):
+        super().__init__(design, chunking, description)
+        self.status = np.full(design.shape, "", dtype=object)
+        self.values: dict[str, np.ndarray] = {}
+        self.units: dict[str, str] = {}
+        self.failed = 0
+
+    def done(self) -> dict[int, int]:
+        """The chunks written: none before the study runs.
+
+        Returns
+        -------
+        dict of int to int
+            Chunk -> its failed cases (empty: a memory store is never resumed).
+        """
+        return {}
+
+    def write(self, index: int, result: ChunkResult) -> None:
+        """Keep the results of chunk ``index``.
+
+        Parameters
+        ----------
+        index : int
+            The chunk.
+        result : ChunkResult
+            Its results.
+        """
+        region = self.chunking.region(index)
+        block = tuple(s.stop - s.start for s in region)
+        for name, values in result.values.items():
+            if name not in self.values:
+                self.values[name] = np.full(self.design.shape, np.nan)
+                self.units[name] = result.units.get(name, "1")
+            self.values[name][region] = values.reshape(block)
+        self.status[region] = result.status.reshape(block)
+
+    def dataset(self) -> Any:
+        """The result as an ``xarray.Dataset``.
+
+        Returns
+        -------
+        xarray.Dataset
+            Coordinates, ``status`` and one variable per result, each with its ``units``.
+        """
+        import xarray as xr
+
+        dims = self.design.dims
+        data = {"status": (dims, self.status.astype(str), {"description": _STATUS_TEXT})}
+        for name, values in self.values.items():
+            data[name] = (dims, values, {"units": self.units[name]})
+        coords = {n: (d, _text(v), _units(u)) for n, d, v, u in self.design.coordinates()}
+        return xr.Dataset(data, coords=coords, attrs=self._attributes())
+
+
+_STATUS_TEXT = "ok, or the one-line error of the case (its numbers are NaN); empty: not run"
+
+
+def _units(unit: str) -> dict[str, str]:
+    return {"units": unit} if unit else {}
+
+
+class ZarrStore(_Store):
+    """A study's result in a Zarr store, written chunk by chunk and resumable.
+
+    Use :meth:`create` or :meth:`reopen`.
+    """
+
+    def __init__(
+        self, path: Path, design: Design, chunking: Chunking, description: Mapping[str, Any]
+    ):
+        super().__init__(design, chunking, description)
+        self.path = Path(path)
+        self._group: Any = None
+
+    @classmethod
+    def create(
+        cls, path: Path, design: Design, chunking: Chunking, description: Mapping[str, Any]
+    ) -> ZarrStore:
+        """A new, empty store at ``path`` (which must not exist).
+
+        Parameters
+        ----------
+        path : pathlib.Path
+            The store (a folder ending in ``.zarr``).
+        design : Design
+            The cases.
+        chunking : Chunking
+            Its blocks: the chunks of every array.
+        description : mapping
+            The study as given; a resumed store must hold the same.
+
+        Returns
+        -------
+        ZarrStore
+            The store, its ``status`` empty and no chunk done.
+        """
+        import xarray as xr
+        import zarr
+
+        store = cls(path, design, chunking, description)
+        coords = {n: (d, _text(v), _units(u)) for n, d, v, u in design.coordinates()}
+        with _quiet():
+            xr.Dataset(coords=coords, attrs=store._attributes()).to_zarr(
+                path, mode="w-", consolidated=False
+            )
+            group = zarr.open_group(path, mode="r+")
+            group.create_array(
+                "status",
+                shape=design.shape,
+                chunks=chunking.chunks,
+                dtype=str,
+                fill_value="",
+                dimension_names=design.dims,
+                attributes={"description": _STATUS_TEXT},
+            )
+            group.create_group(_PROGRESS).create_array(
+                _DONE, shape=(chunking.count,), chunks=(1,), dtype="int64", fill_value=0
+            )
+        return store
+
+    @classmethod
+    def reopen(
+        cls, path: Path, design: Design, chunking: Chunking, description: Mapping[str, Any]
+    ) -> ZarrStore:
+        """The store of an interrupted run of the same study, to resume.
+
+        Parameters
+        ----------
+        path, design, chunking, description
+            As for :meth:`create`.
+
+        Returns
+        -------
+        ZarrStore
+            The store, with the chunks done so far.
+
+        Raises
+        ------
+        ParameterError
+            Naming ``output`` if ``path`` is not a store of tireshell or holds another study.
+        """
+        import zarr
+
+        store = cls(path, design, chunking, description)
+        try:
+            with _quiet():
+                group = zarr.open_group(path, mode="r+")
+                held = json.loads(str(group.attrs[STUDY_ATTRIBUTE]))
+                group[f"{_PROGRESS}/{_DONE}"]
+        except Exception:
+            raise ParameterError(
+                "output", str(path), "a store written by tireshell sweep, to resume"
+            ) from None
+        if held != json.loads(json.dumps(dict(description), sort_keys=True)):
+            raise ParameterError(
+                "output",
+                str(path),
+                "a store of the same study to resume (this one holds another: remove it, or "
+                "name another output)",
+            )
+        store._group = group
+        return store
+
+    @property
+    def group(self) -> Any:
+        """The open Zarr group."""
+        if self._group is None:
+            import zarr
+
+            with _quiet():
+                self._group = zarr.open_group(self.path, mode="r+")
+        return self._group
+
+    def done(self) -> dict[int, int]:
+        """The chunks written in full, with their failed cases.
+
+        Returns
+        -------
+        dict of int to int
+            Chunk -> the number of its failed cases.
+        """
+        with _quiet():
+            marks = np.asarray(self.group[f"{_PROGRESS}/{_DONE}"][:])
+        return {int(i): int(marks[i]) - 1 for i in np.flatnonzero(marks > 0)}
+
+    def write(self, index: int, result: ChunkResult) -> None:
+        """Write the results of chunk ``index``, then mark it done.
+
+        Parameters
+        ----------
+        index : int
+            The chunk.
+        result : ChunkResult
+            Its results.
+        """
+        region = self.chunking.region(index)
+        block = tuple(s.stop - s.start for s in region)
+        group = self.group
+        with _quiet():
+            for name, values in result.values.items():
+                if name not in group:
+                    group.create_array(
+                        name,
+                        shape=self.design.shape,
+                        chunks=self.chunking.chunks,
+                        dtype="float64",
+                        fill_value=np.nan,
+                        dimension_names=self.design.dims,
+                        attributes={"units": result.units.get(name, "1")},
+                    )
+                group[name][region] = values.reshape(block)
+            group["status"][region] = result.status.reshape(block)
+            group[f"{_PROGRESS}/{_DONE}"][index] = 1 + result.failed
+
+    def dataset(self) -> Any:
+        """The result as an ``xarray.Dataset`` read lazily from the store.
+
+        Returns
+        -------
+        xarray.Dataset
+            Coordinates, ``status`` and one variable per result (Dask arrays).
+        """
+        import xarray as xr
+
+        with _quiet():
+            return xr.open_zarr(self.path, consolidated=False)
+
+
+def partial_store(output: Path) -> Path:
+    """The Zarr store kept while a study for a netCDF file runs.
+
+    Parameters
+    ----------
+    output : pathlib.Path
+        The netCDF file.
+
+    Returns
+    -------
+    pathlib.Path
+        ``OUTPUT.partial.zarr`` beside it.
+
+    Examples
+    --------
+    >>> partial_store(Path("runs/study.nc")).as_posix()
+    'runs/study.nc.partial.zarr'
+    """
+    return output.with_name(output.name + ".partial.zarr")
+
+
+def write_netcdf(store: ZarrStore, output: Path) -> None:
+    """Write a finished store as the netCDF file ``output``, then remove the store.
+
+    The file is written to a temporary name and renamed, so it is complete or absent.
+
+    Parameters
+    ----------
+    store : ZarrStore
+        The finished store.
+    output : pathlib.Path
+        The netCDF file.
+    """
+    import importlib.util
+
+    dataset = store.dataset().load()
+    engine = next(
+        (e for e in ("h5netcdf", "netCDF4") if importlib.util.find_spec(e) is not None), "scipy"
+    )
+    if engine == "scipy":  # netCDF 3 holds no 64-bit integers
+        dataset = dataset.assign_coords(
+            {n: c.astype("int32") for n, c in dataset.coords.items() if c.dtype == np.int64}
+        )
+    temporary = output.with_name(f".{output.name}.{os.getpid()}.tmp")
+    try:
+        dataset.to_netcdf(temporary, engine=engine)
+        os.replace(temporary, output)
+    finally:
+        temporary.unlink(missing_ok=True)
+    shutil.rmtree(store.path, ignore_errors=True)
+
+
+def open_study(path: Path) -> Any:
+    """A study's result from its ``.zarr`` store or ``.nc`` file.
+
+    Parameters
+    ----------
+    path : pathlib.Path
+        The store or file.
+
+    Returns
+    -------
+    xarray.Dataset
+        The result (read lazily).
+
+    Raises
+    ------
+    ParameterError
+        Naming ``study`` if the path is not a study's result.
+    """
+    import xarray as xr
+
+    path = Path(path)
+    try:
+        with _quiet():
+            if path.suffix == ".nc" and path.is_file():
+                dataset = xr.open_dataset(path)
+            elif path.is_dir():
+                dataset = xr.open_zarr(path, consolidated=False)
+            else:
+                raise FileNotFoundError(path)
+    except Exception:
+        raise ParameterError(
+            "study", str(path), "the .zarr store or .nc file of a study (tireshell sweep)"
+        ) from None
+    if "status" not in dataset:
+        raise ParameterError("study", str(path), "the result of tireshell sweep (it has no status)")
+    return dataset
