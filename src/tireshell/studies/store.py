@@ -54,7 +54,9 @@ def _quiet() -> Iterator[None]:
 
 
 def _text(values: np.ndarray) -> np.ndarray:
-    return np.asarray(values).astype(object) if np.asarray(values).dtype.kind == "U" else values
+    """Text as NumPy's variable-length strings, as Zarr stores and reads them back."""
+    values = np.asarray(values)
+    return values.astype(np.dtypes.StringDType()) if values.dtype.kind in "OUT" else values
 
 
 class _Store:
@@ -121,6 +123,9 @@ class MemoryStore(_Store):
             self.values[name][region] = values.reshape(block)
         self.status[region] = result.status.reshape(block)
 
+    def consolidate(self) -> None:
+        """Nothing to gather in memory (as :meth:`ZarrStore.consolidate`)."""
+
     def dataset(self) -> Any:
         """The result as an ``xarray.Dataset``.
 
@@ -132,7 +137,7 @@ class MemoryStore(_Store):
         import xarray as xr
 
         dims = self.design.dims
-        data = {"status": (dims, self.status.astype(str), {"description": _STATUS_TEXT})}
+        data = {"status": (dims, _text(self.status), {"description": _STATUS_TEXT})}
         for name, values in self.values.items():
             data[name] = (dims, values, {"units": self.units[name]})
         coords = {n: (d, _text(v), _units(u)) for n, d, v, u in self.design.coordinates()}
@@ -190,7 +195,7 @@ class ZarrStore(_Store):
             xr.Dataset(coords=coords, attrs=store._attributes()).to_zarr(
                 path, mode="w-", consolidated=False
             )
-            group = zarr.open_group(path, mode="r+")
+            group = zarr.open_group(path, mode="r+", use_consolidated=False)
             group.create_array(
                 "status",
                 shape=design.shape,
@@ -231,7 +236,7 @@ class ZarrStore(_Store):
         store = cls(path, design, chunking, description)
         try:
             with _quiet():
-                group = zarr.open_group(path, mode="r+")
+                group = zarr.open_group(path, mode="r+", use_consolidated=False)
                 held = json.loads(str(group.attrs[STUDY_ATTRIBUTE]))
                 group[f"{_PROGRESS}/{_DONE}"]
         except Exception:
@@ -255,7 +260,7 @@ class ZarrStore(_Store):
             import zarr
 
             with _quiet():
-                self._group = zarr.open_group(self.path, mode="r+")
+                self._group = zarr.open_group(self.path, mode="r+", use_consolidated=False)
         return self._group
 
     def done(self) -> dict[int, int]:
@@ -299,6 +304,16 @@ class ZarrStore(_Store):
             group["status"][region] = result.status.reshape(block)
             group[f"{_PROGRESS}/{_DONE}"][index] = 1 + result.failed
 
+    def consolidate(self) -> None:
+        """Gather the metadata of every array in one place, so that readers open it at once.
+
+        Called when a run ends, finished or not: the variables a run created are then listed.
+        """
+        import zarr
+
+        with _quiet():
+            zarr.consolidate_metadata(self.path)
+
     def dataset(self) -> Any:
         """The result as an ``xarray.Dataset`` read lazily from the store.
 
@@ -310,7 +325,7 @@ class ZarrStore(_Store):
         import xarray as xr
 
         with _quiet():
-            return xr.open_zarr(self.path, consolidated=False)
+            return xr.open_zarr(self.path)
 
 
 def partial_store(output: Path) -> Path:
@@ -391,7 +406,7 @@ def open_study(path: Path) -> Any:
             if path.suffix == ".nc" and path.is_file():
                 dataset = xr.open_dataset(path)
             elif path.is_dir():
-                dataset = xr.open_zarr(path, consolidated=False)
+                dataset = xr.open_zarr(path)
             else:
                 raise FileNotFoundError(path)
     except Exception:

@@ -155,7 +155,10 @@ def run_sweep(
     try:
         with _client(wanted if scheduler is None else None, scheduler) as client:
             threads = 1 if client is None else max(sum(client.nthreads().values()), 1)
-            run = run_study(study.design, chunking, study.kernel(), store, client, progress)
+            try:
+                run = run_study(study.design, chunking, study.kernel(), store, client, progress)
+            finally:
+                store.consolidate()
     except KeyboardInterrupt:
         where = "nothing is kept" if study.output is None else f"kept in {study.output}"
         raise StudyInterrupted(

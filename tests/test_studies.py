@@ -1,0 +1,375 @@
+"""Studies (``tireshell sweep``): values of single command lines, resume, Dask, failures, errors.
+
+Each check compares a study with something it must equal: the command line run on its own at a
+sampled case (exactly, as the same JSON), an uninterrupted run of the same study, the same study
+on a Dask ``LocalCluster``, and the one-line error the console script prints.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+from pathlib import Path
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from tireshell import ParameterError, sweep
+from tireshell.cli import main
+from tireshell.cli.study.file import load_study
+from tireshell.cli.study.sweep import StudyInterrupted, run_sweep
+from tireshell.studies.design import Axis, Chunking, Design, Draw, Sample, chunk_shape
+from tireshell.studies.results import OK
+from tireshell.studies.runner import run_study
+from tireshell.studies.store import MemoryStore, ZarrStore
+
+PATCH = {
+    "command": "patch",
+    "inputs": {"radius": "14.43in", "K": 336},
+    "grid": {
+        "deflection": {"linspace": ["0in", "20in", 11]},  # beyond the radius: refused
+        "K": {"logspace": [1, 4, 4]},
+    },
+}
+CONTACT = {
+    "command": "contact",
+    "inputs": {"radius": "14.43in", "K": 336, "nodes": 512},
+    "grid": {
+        "deflection": {"linspace": ["0.5in", "2in", 4]},
+        "surface": {"values": ["flat", "drum"]},
+    },
+    "sample": {"n": 3, "seed": 7, "drum-radius": {"uniform": ["0.8m", "1.7m"]}},
+}
+
+
+def cli(capsys: pytest.CaptureFixture[str], tokens: list[str]) -> tuple[int, dict, str]:
+    code = main([*tokens, "--json"])
+    out, err = capsys.readouterr()
+    return code, (json.loads(out) if code == 0 else {}), err.strip()
+
+
+def case_tokens(dataset: xr.Dataset, study: dict, index: dict[str, int]) -> list[str]:
+    """The command line of one case, written as a user would: the study's inputs and SI values."""
+    tokens = [study["command"]]
+    case = dataset.isel(index)
+    varied = {str(c) for c in dataset.coords if str(c) != "sample"}
+    for key, value in study["inputs"].items():
+        if key.replace("-", "_") not in varied:
+            tokens += [f"--{key}", str(value)]
+    for name in sorted(varied):
+        value = case[name].values.item()
+        tokens += [
+            f"--{name.replace('_', '-')}",
+            repr(value) if isinstance(value, float) else str(value),
+        ]
+    return tokens
+
+
+def assert_case_is_the_command_line(capsys, dataset, study, index):
+    code, payload, err = cli(capsys, case_tokens(dataset, study, index))
+    case = dataset.isel(index)
+    if code != 0:
+        assert str(case.status.values) == err  # the very line the console script prints
+        assert all(np.isnan(case[v].values) for v in dataset.data_vars if v != "status")
+        return
+    assert str(case.status.values) == OK
+    numbers = {
+        k: v for k, v in payload.items() if isinstance(v, float | int) and not isinstance(v, bool)
+    }
+    compared = 0
+    for key, value in numbers.items():
+        if key in dataset.data_vars:
+            assert float(case[key].values) == pytest.approx(value, rel=1e-13, abs=1e-300), key
+            compared += 1
+    assert compared >= 5
+
+
+def test_a_vectorised_study_gives_the_command_lines_values_and_errors(capsys):
+    dataset = sweep(PATCH, workers=1)
+    assert dict(dataset.sizes) == {"deflection": 11, "K": 4}
+    assert dataset.deflection.attrs["units"] == "m" and dataset.K.attrs["units"] == "1"
+    assert dataset.patch_length_m.attrs["units"] == "m"
+    status = dataset.status.values
+    assert (status[dataset.deflection.values >= 14.43 * 0.0254] != OK).all()
+    assert (status[dataset.deflection.values < 14.43 * 0.0254] == OK).all()
+    for index in ({"deflection": 0, "K": 0}, {"deflection": 3, "K": 2}, {"deflection": 9, "K": 3}):
+        assert_case_is_the_command_line(capsys, dataset, PATCH, index)
+
+
+def test_a_study_run_case_by_case_with_draws_gives_the_command_lines_values(capsys):
+    dataset = sweep(CONTACT, workers=1)
+    assert dict(dataset.sizes) == {"deflection": 4, "surface": 2, "sample": 3}
+    assert dataset.drum_radius.dims == ("sample",)
+    flat = dataset.sel(surface="flat").status.values
+    assert all("--drum-radius" in s for s in flat.ravel())  # a flat road takes no drum
+    for index in (
+        {"deflection": 1, "surface": 1, "sample": 2},
+        {"deflection": 3, "surface": 1, "sample": 0},
+        {"deflection": 0, "surface": 0, "sample": 1},
+    ):
+        assert_case_is_the_command_line(capsys, dataset, CONTACT, index)
+
+
+def test_the_stress_kernel_in_one_call_equals_it_case_by_case():
+    study = {
+        "command": "stress",
+        "inputs": {"radius": "14.43in", "thickness": "0.3in", "modulus": "3e4psi"},
+        "grid": {
+            "deflection": {"linspace": ["0.1in", "3in", 5]},
+            "pressure": {"values": ["10psi", "24psi", "60psi"]},
+        },
+    }
+    whole = sweep(study, workers=1)
+    one_by_one = load_study(study)
+    kernel = one_by_one.kernel()
+    cases = one_by_one.design.cases((slice(0, 5), slice(0, 3)))
+    for i in range(15):
+        from tireshell.studies.results import ChunkResult
+
+        single = ChunkResult(np.full(1, "", dtype=object))
+        kernel._one(0, {k: v[i] for k, v in cases.items()}, single)
+        row, column = divmod(i, 3)
+        for name, values in single.values.items():
+            got = float(whole[name].values[row, column])
+            assert got == pytest.approx(values[0], rel=1e-14), name
+    assert (whole.status.values == OK).all()
+
+
+def test_latin_hypercube_draws_fill_each_stratum_once_and_follow_the_seed():
+    draws = (
+        Draw("thickness", "--thickness", "uniform", (0.007, 0.008), "m"),
+        Draw("modulus", "--modulus", "normal", (2e8, 1e7), "Pa"),
+    )
+    values = Sample(50, 3, "lhs", draws).values()
+    strata = np.floor((values["thickness"] - 0.007) / 0.001 * 50).astype(int)
+    assert sorted(strata) == list(range(50))
+    from scipy.special import ndtr
+
+    u = ndtr((values["modulus"] - 2e8) / 1e7)  # back to the uniform: one per stratum too
+    assert sorted(np.floor(u * 50).astype(int)) == list(range(50))
+    again = Sample(50, 3, "lhs", draws).values()
+    assert np.array_equal(again["modulus"], values["modulus"])
+    assert not np.array_equal(Sample(50, 4, "lhs", draws).values()["modulus"], values["modulus"])
+
+
+def test_chunks_tile_the_result_exactly():
+    for shape, target in (((7, 2, 5), 4), ((3,), 10), ((4, 3, 2), 5), ((1000, 1000), 65536)):
+        chunking = Chunking(shape, chunk_shape(shape, target))
+        seen = np.zeros(shape, dtype=int)
+        for i in range(chunking.count):
+            seen[chunking.region(i)] += 1
+            size = math.prod(s.stop - s.start for s in chunking.region(i))
+            assert size <= max(target, 1)
+        assert (seen == 1).all()
+
+
+def _interrupt_after(chunks: int):
+    calls = {"n": 0}
+
+    def progress(done: int, total: int) -> None:
+        calls["n"] += 1
+        if calls["n"] > chunks:  # the first call reports the chunks done before
+            raise KeyboardInterrupt
+
+    return progress
+
+
+@pytest.mark.parametrize("suffix", [".zarr", ".nc"])
+def test_an_interrupted_study_resumes_to_the_uninterrupted_result(tmp_path, suffix):
+    study = {**CONTACT, "output": str(tmp_path / f"run{suffix}")}
+    whole = sweep({**CONTACT, "output": str(tmp_path / f"whole{suffix}")}, workers=1).load()
+    with pytest.raises(StudyInterrupted, match="--resume"):
+        run_sweep(study, workers=1, progress=_interrupt_after(5))
+    store = Path(study["output"]) if suffix == ".zarr" else tmp_path / "run.nc.partial.zarr"
+    done = ZarrStore.reopen(store, *_layout(study), load_study(study).description).done()
+    assert 0 < len(done) < 24
+    with pytest.raises(ParameterError, match="--resume"):
+        sweep(study, workers=1)  # not over the interrupted run without --resume
+    resumed = run_sweep(study, workers=1, resume=True)
+    assert resumed.run.resumed == len(done)  # 1 case per chunk here
+    xr.testing.assert_identical(resumed.dataset.load(), whole)
+
+
+def _layout(study: dict) -> tuple[Design, Chunking]:
+    from tireshell.cli.study.sweep import chunk_target
+
+    s = load_study(study)
+    return s.design, Chunking(s.design.shape, chunk_shape(s.design.shape, chunk_target(s)))
+
+
+def test_a_half_written_chunk_is_run_again(tmp_path):
+    study = {**CONTACT, "output": str(tmp_path / "half.zarr")}
+    design, chunking = _layout(study)
+    store = ZarrStore.create(Path(study["output"]), design, chunking, load_study(study).description)
+    kernel = load_study(study).kernel()
+    store.write(0, kernel(design.cases(chunking.region(0))))
+    garbage = kernel(design.cases(chunking.region(1)))
+    for values in garbage.values.values():
+        values[:] = -1.0
+    region = chunking.region(1)
+    block = tuple(s.stop - s.start for s in region)
+    for name, values in garbage.values.items():
+        if name in store.group:
+            store.group[name][region] = values.reshape(block)
+    store.consolidate()
+    assert set(store.done()) == {0}
+    resumed = run_sweep(study, workers=1, resume=True)
+    assert resumed.run.resumed == 1
+    xr.testing.assert_identical(resumed.dataset.load(), sweep(CONTACT, workers=1))
+
+
+def test_a_resumed_store_must_hold_the_same_study(tmp_path):
+    study = {**PATCH, "output": str(tmp_path / "a.zarr")}
+    sweep(study, workers=1)
+    other = {**study, "inputs": {"radius": "15in", "K": 336}}
+    with pytest.raises(ParameterError, match="another"):
+        sweep(other, workers=1, resume=True)
+    (tmp_path / "not.zarr").mkdir()
+    with pytest.raises(ParameterError, match="written by tireshell sweep"):
+        sweep({**PATCH, "output": str(tmp_path / "not.zarr")}, workers=1, resume=True)
+
+
+@pytest.fixture(scope="module")
+def cluster():
+    distributed = pytest.importorskip("distributed")
+    with distributed.LocalCluster(
+        n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
+    ) as local:
+        yield local
+
+
+def test_a_local_cluster_gives_the_result_of_this_process(cluster, tmp_path):
+    here = sweep(CONTACT, workers=1).load()
+    there = sweep(
+        {**CONTACT, "output": str(tmp_path / "c.zarr")}, scheduler=cluster.scheduler_address
+    )
+    xr.testing.assert_identical(there.load().assign_attrs(here.attrs), here)
+    vectorised = sweep(PATCH, scheduler=cluster.scheduler_address).load()
+    xr.testing.assert_identical(vectorised, sweep(PATCH, workers=1).load())
+
+
+class KillingKernel:
+    """Kills its worker process the first time it runs chunk 0 (a marker file says so)."""
+
+    def __init__(self, kernel, marker: str):
+        self.kernel, self.marker = kernel, marker
+
+    def __call__(self, cases):
+        if not os.path.exists(self.marker):
+            Path(self.marker).write_text("killed")
+            os._exit(1)
+        return self.kernel(cases)
+
+
+def test_a_killed_worker_does_not_change_the_result(cluster, tmp_path):
+    import cloudpickle
+    from distributed import Client
+
+    cloudpickle.register_pickle_by_value(__import__(__name__))  # the workers cannot import tests
+    study = load_study(CONTACT)
+    design, chunking = _layout(CONTACT)
+    store = MemoryStore(design, chunking, study.description)
+    killing = KillingKernel(study.kernel(), str(tmp_path / "marker"))
+    with Client(cluster) as client:
+        run = run_study(design, chunking, killing, store, client)
+    assert (tmp_path / "marker").exists()
+    assert run.cases == design.size
+    xr.testing.assert_identical(store.dataset(), sweep(CONTACT, workers=1))
+
+
+@pytest.mark.parametrize(
+    ("change", "key"),
+    [
+        ({"command": "transmogrify"}, "study command"),
+        ({"command": "sweep"}, "study command"),
+        ({"grid": {}}, "study [grid]"),
+        ({"grid": {"deflection": {"values": []}}}, "study [grid] deflection values"),
+        ({"grid": {"wobble": {"values": [1, 2]}}}, "study [grid] wobble"),
+        ({"inputs": {"radius": "14.43psi", "K": 336}}, "study [inputs] radius"),
+        (
+            {"grid": {"deflection": {"linspace": ["1in", "2lbf", 3]}}},
+            "study [grid] deflection linspace",
+        ),
+        (
+            {
+                "grid": {
+                    "deflection": {"linspace": ["1in", "2in", 10_000_000]},
+                    "K": {"logspace": [1, 3, 11]},
+                }
+            },
+            "study [grid]",
+        ),
+        ({"command": "contact", "grid": {"surface": {"values": ["ice"]}}}, "study [grid] surface values"),
+        ({"sample": {"n": 0, "K": {"uniform": [1, 2]}}}, "study [sample] n"),
+        ({"sample": {"n": 4, "radius": {"normal": ["14in", "-1in"]}}}, "study [sample] radius normal"),
+        ({"inputs": {"radius": "14.43in", "K": 336, "plot": "x.png"}}, "study [inputs] plot"),
+        ({"output": "study.csv"}, "study output"),
+        ({"colour": "red"}, "study colour"),
+    ],
+)
+def test_a_bad_study_is_refused_naming_its_key(change, key):
+    with pytest.raises(ParameterError) as caught:
+        load_study({**PATCH, **change})
+    assert str(caught.value).startswith(f"{key} = "), str(caught.value)
+
+
+def test_a_missing_required_option_is_refused_before_any_case():
+    from tireshell.cli.contact_options import CommandError
+
+    with pytest.raises(CommandError, match="--radius"):
+        load_study({"command": "patch", "grid": {"K": {"values": [100, 300]}}})
+
+
+def test_the_command_line_runs_resumes_and_plots(capsys, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    Path("s.toml").write_text(
+        'command = "patch"\noutput = "s.zarr"\n[inputs]\nradius = "14.43in"\n'
+        '[grid]\ndeflection = { linspace = ["0.5in", "2in", 7] }\nK = { values = [100, 336, 1000] }\n'
+    )
+    code, summary, _ = cli(capsys, ["sweep", "s.toml", "--workers", "1"])
+    assert code == 0 and summary["cases"] == 21 and summary["failed"] == 0
+    assert {"cases", "failed", "seconds", "output"} <= set(summary)
+    code, _, err = cli(capsys, ["sweep", "s.toml", "--workers", "1"])
+    assert code == 2 and "--resume" in err
+    code, again, _ = cli(capsys, ["sweep", "s.toml", "--workers", "1", "--resume"])
+    assert code == 0 and again["resumed_cases"] == 21
+    code, plotted, _ = cli(
+        capsys, ["plot", "s.zarr", "--x", "deflection", "--y", "patch_length_m", "--hue", "K"]
+    )
+    assert code == 0 and plotted["kind"] == "lines" and Path(plotted["plot"]).stat().st_size > 0
+    code, heat, _ = cli(
+        capsys, ["plot", "s.zarr", "--x", "K", "--y", "half_angle_rad", "--out", "h.svg"]
+    )
+    assert code == 0 and heat["kind"] == "heatmap" and Path("h.svg").exists()
+    code, _, err = cli(capsys, ["plot", "s.zarr", "--x", "deflection", "--y", "load_N"])
+    assert code == 2 and err.startswith("tireshell plot: error: --y = 'load_N'")
+    code, _, err = cli(capsys, ["sweep", "s.toml", "--workers", "0"])
+    assert code == 2 and "--workers" in err
+
+
+def test_ctrl_c_keeps_the_chunks_and_says_how_to_go_on(capsys, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    Path("c.toml").write_text(
+        'command = "contact"\noutput = "c.zarr"\n[inputs]\nradius = "14.43in"\nK = 336\nnodes = 512\n'
+        '[grid]\ndeflection = { linspace = ["0.5in", "2in", 6] }\n'
+    )
+    import tireshell.studies.runner as runner
+
+    original = runner._size
+    calls = {"n": 0}
+
+    def interrupting(chunking, index):
+        calls["n"] += 1
+        if calls["n"] == 9:  # after a few chunks are written
+            raise KeyboardInterrupt
+        return original(chunking, index)
+
+    monkeypatch.setattr(runner, "_size", interrupting)
+    code = main(["sweep", "c.toml", "--workers", "1"])
+    err = capsys.readouterr().err
+    assert code == 130 and "--resume" in err and "c.zarr" in err
+    monkeypatch.setattr(runner, "_size", original)
+    code, summary, _ = cli(capsys, ["sweep", "c.toml", "--workers", "1", "--resume"])
+    assert code == 0 and 0 < summary["resumed_cases"] < 6 and summary["failed"] == 0
