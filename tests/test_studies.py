@@ -20,7 +20,7 @@ from tireshell import ParameterError, sweep
 from tireshell.cli import main
 from tireshell.cli.study.file import load_study
 from tireshell.cli.study.sweep import StudyInterrupted, run_sweep
-from tireshell.studies.design import Axis, Chunking, Design, Draw, Sample, chunk_shape
+from tireshell.studies.design import Chunking, Design, Draw, Sample, chunk_shape
 from tireshell.studies.results import OK
 from tireshell.studies.runner import run_study
 from tireshell.studies.store import MemoryStore, ZarrStore
@@ -301,9 +301,15 @@ def test_a_killed_worker_does_not_change_the_result(cluster, tmp_path):
             },
             "study [grid]",
         ),
-        ({"command": "contact", "grid": {"surface": {"values": ["ice"]}}}, "study [grid] surface values"),
+        (
+            {"command": "contact", "grid": {"surface": {"values": ["ice"]}}},
+            "study [grid] surface values",
+        ),
         ({"sample": {"n": 0, "K": {"uniform": [1, 2]}}}, "study [sample] n"),
-        ({"sample": {"n": 4, "radius": {"normal": ["14in", "-1in"]}}}, "study [sample] radius normal"),
+        (
+            {"sample": {"n": 4, "radius": {"normal": ["14in", "-1in"]}}},
+            "study [sample] radius normal",
+        ),
         ({"inputs": {"radius": "14.43in", "K": 336, "plot": "x.png"}}, "study [inputs] plot"),
         ({"output": "study.csv"}, "study output"),
         ({"colour": "red"}, "study colour"),
@@ -326,7 +332,8 @@ def test_the_command_line_runs_resumes_and_plots(capsys, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     Path("s.toml").write_text(
         'command = "patch"\noutput = "s.zarr"\n[inputs]\nradius = "14.43in"\n'
-        '[grid]\ndeflection = { linspace = ["0.5in", "2in", 7] }\nK = { values = [100, 336, 1000] }\n'
+        '[grid]\ndeflection = { linspace = ["0.5in", "2in", 7] }\n'
+        "K = { values = [100, 336, 1000] }\n"
     )
     code, summary, _ = cli(capsys, ["sweep", "s.toml", "--workers", "1"])
     assert code == 0 and summary["cases"] == 21 and summary["failed"] == 0
@@ -352,7 +359,8 @@ def test_the_command_line_runs_resumes_and_plots(capsys, tmp_path, monkeypatch):
 def test_ctrl_c_keeps_the_chunks_and_says_how_to_go_on(capsys, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     Path("c.toml").write_text(
-        'command = "contact"\noutput = "c.zarr"\n[inputs]\nradius = "14.43in"\nK = 336\nnodes = 512\n'
+        'command = "contact"\noutput = "c.zarr"\n[inputs]\nradius = "14.43in"\nK = 336\n'
+        "nodes = 512\n"
         '[grid]\ndeflection = { linspace = ["0.5in", "2in", 6] }\n'
     )
     import tireshell.studies.runner as runner
