@@ -61,6 +61,8 @@ FloatArray = NDArray[np.float64]
 
 #: Orders scanned per step (times the number of parameter sets, at most 2^22 values at once).
 _BLOCK = 1 << 22
+#: Orders of the first block; each next block doubles, up to :data:`_BLOCK`.
+_FIRST_BLOCK = 64
 
 
 class StandingWave(NamedTuple):
@@ -166,8 +168,11 @@ def critical_speed_parameter(
     k, s, kt = np.broadcast_arrays(k, s, kt)
     best = np.full(k.shape, np.inf)
     order = np.zeros(k.shape)
-    block = max(1, _BLOCK // max(k.size, 1))
+    largest = max(1, _BLOCK // max(k.size, 1))
+    block = min(_FIRST_BLOCK, largest)
     start = 0
+    # the blocks double: a band whose wave is of low order (most) is done after a few dozen
+    # orders; the first strict minimum is kept, so the blocks do not change the answer
     while np.any(start**2 - 3.0 - np.abs(s) <= best) or start < 2:
         n = np.arange(start, start + block, dtype=float)
         values = _wave_parameter(n, k[..., None], s[..., None], kt[..., None], check_model(model))
@@ -177,6 +182,7 @@ def critical_speed_parameter(
         best = np.where(better, low, best)
         order = np.where(better, n[i], order)
         start += block
+        block = min(2 * block, largest)
     return best, order
 
 
