@@ -112,29 +112,52 @@ def test_a_study_run_case_by_case_with_draws_gives_the_command_lines_values(caps
         assert_case_is_the_command_line(capsys, dataset, CONTACT, index)
 
 
-def test_the_stress_kernel_in_one_call_equals_it_case_by_case():
-    study = {
-        "command": "stress",
-        "inputs": {"radius": "14.43in", "thickness": "0.3in", "modulus": "3e4psi"},
-        "grid": {
-            "deflection": {"linspace": ["0.1in", "3in", 5]},
-            "pressure": {"values": ["10psi", "24psi", "60psi"]},
-        },
-    }
-    whole = sweep(study, workers=1)
-    one_by_one = load_study(study)
-    kernel = one_by_one.kernel()
-    cases = one_by_one.design.cases((slice(0, 5), slice(0, 3)))
-    for i in range(15):
-        from tireshell.studies.results import ChunkResult
+STRESS = {
+    "command": "stress",
+    "inputs": {"radius": "14.43in", "thickness": "0.3in", "modulus": "3e4psi"},
+    "grid": {
+        "deflection": {"linspace": ["0.1in", "16in", 5]},  # the last beyond the radius
+        "pressure": {"values": ["10psi", "24psi", "60psi"]},
+    },
+}
+MODES = {
+    "command": "modes",
+    "inputs": {
+        "radius": "14.43in",
+        "thickness": "0.3in",
+        "width": "6in",
+        "modulus": "3e4psi",
+        "density": 1100,
+        "max-order": 6,
+        "damping": "2kPa*s",
+        "speed": "10m/s",
+    },
+    "grid": {
+        "K": {"logspace": [1, 4, 7]},
+        "pressure": {"values": ["-3psi", "0psi", "24psi"]},  # refused: < 0, and buckled
+    },
+}
 
+
+@pytest.mark.parametrize("study", [STRESS, MODES, PATCH], ids=["stress", "modes", "patch"])
+def test_a_vectorised_chunk_equals_its_cases_one_by_one(study):
+    from tireshell.studies.results import ChunkResult
+
+    whole = sweep(study, workers=1)
+    loaded = load_study(study)
+    kernel = loaded.kernel()
+    shape = loaded.design.shape
+    cases = loaded.design.cases(tuple(slice(0, n) for n in shape))
+    statuses = set()
+    for i in range(loaded.design.size):
         single = ChunkResult(np.full(1, "", dtype=object))
         kernel._one(0, {k: v[i] for k, v in cases.items()}, single)
-        row, column = divmod(i, 3)
-        for name, values in single.values.items():
-            got = float(whole[name].values[row, column])
-            assert got == pytest.approx(values[0], rel=1e-14), name
-    assert (whole.status.values == OK).all()
+        where = np.unravel_index(i, shape)
+        assert whole.status.values[where] == single.status[0]
+        statuses.add(single.status[0] == OK)
+        for name, values in single.values.items():  # to the last bits (SIMD may round apart)
+            assert float(whole[name].values[where]) == pytest.approx(values[0], rel=1e-14), name
+    assert statuses == {True, False}  # both refused and answered cases were compared
 
 
 def test_latin_hypercube_draws_fill_each_stratum_once_and_follow_the_seed():

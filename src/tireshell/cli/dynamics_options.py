@@ -6,6 +6,8 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
+import numpy as np
+
 from ..common.errors import ParameterError
 from ..dynamics.modes import band_groups
 from ..dynamics.speed import StandingWave, check_groups
@@ -93,7 +95,7 @@ def dynamic_band(args: argparse.Namespace) -> dict[str, Any]:
     report = getattr(args, "model", "report") == "report"
     if report and "tangential_foundation_modulus" in getattr(args, "tire_file_options", ()):
         tangential = 0.0  # a tire file describes the tire: the report model has no k_t to use
-    if report and tangential != 0.0:
+    if report and np.any(np.asarray(tangential) != 0.0):
         raise ParameterError(
             "--tangential-foundation-modulus",
             tangential,

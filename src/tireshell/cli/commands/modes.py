@@ -9,6 +9,7 @@ from typing import Any
 import numpy as np
 
 from ...common.errors import ParameterError
+from ...common.records import plain
 from ...dynamics.modes import MODELS, damping_ratio, natural_frequencies
 from ...dynamics.rotating import rotating_frequencies
 from ...dynamics.speed import StandingWave, critical_speed
@@ -22,7 +23,7 @@ from ..dynamics_options import (
 from ..options import Parser, count, group_errors, number, speed
 from ..output import Output, Row, Text
 
-__all__ = ["ALIASES", "HELP", "configure", "run"]
+__all__ = ["ALIASES", "HELP", "arrays", "configure", "run"]
 
 HELP = "Natural frequencies of the band (axle fixed) and its standing-wave speed"
 
@@ -62,6 +63,35 @@ def configure(p: Parser) -> None:
     )
 
 
+def arrays(args: argparse.Namespace) -> dict[str, Any]:
+    """The payload of :func:`run` element-wise, for band options given as arrays (a study).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options (SI); the band's numbers and ``--speed`` may be arrays of one
+        shape, one value per case.
+
+    Returns
+    -------
+    dict
+        The keys of :func:`run` (no plots), each value a float or an array over the cases:
+        ``modes`` lists, per order, its frequency and damping ratio over the cases; an
+        infinite damping ratio or wavelength stands for :func:`run`'s None.
+
+    Raises
+    ------
+    NotImplementedError
+        For ``--model rotating``: the spinning band is solved one case at a time.
+    ParameterError
+        If an input is out of range (any element).
+    """
+    if args.model == "rotating":
+        raise NotImplementedError("the spinning band is solved case by case")
+    n, f, zeta, band = _at_rest(args)
+    return _payload(args, n, f, zeta, critical_speed(model=args.model, **band))
+
+
 def run(args: argparse.Namespace) -> Output:
     """The natural frequencies of modes ``0..--max-order`` and the standing-wave speed.
 
@@ -84,25 +114,11 @@ def run(args: argparse.Namespace) -> Output:
         If an input is out of range.
     """
     check_plot_targets(("--plot", args.plot), ("--shapes-plot", args.shapes_plot))
-    if args.max_order < 0 or args.max_order > 100_000:
-        raise ParameterError("--max-order", args.max_order, "0 .. 100000")
-    if args.speed is not None and args.speed < 0:
-        raise ParameterError("--speed", args.speed, ">= 0")
-    if args.model == "rotating" and args.speed is None:
-        raise ParameterError("--speed", None, "given with --model rotating (the spin)")
-    band = dynamic_band(args)
-    inertia = "inextensible" if args.model == "rotating" else args.model
-    n = np.arange(args.max_order + 1)
-    with group_errors(args, BAND_GROUPS):
-        f = natural_frequencies(n, model=inertia, **band)
-    tau = 2 * np.pi * f * args.radius * np.sqrt(args.density / args.modulus)
-    zeta = damping_ratio(
-        n, thickness=args.thickness, modulus=args.modulus, density=args.density,
-        damping=args.damping, omega=tau, model=inertia,
-    )  # fmt: skip
+    n, f, zeta, band = _at_rest(args)
     spinning = _spinning(args, band, n) if args.model == "rotating" else None
+    inertia = "inextensible" if args.model == "rotating" else args.model
     wave = critical_speed(model=inertia, **band) if spinning is None else spinning[2]
-    payload = _payload(args, n, f, zeta, wave)
+    payload = _as_json(_payload(args, n, f, zeta, wave))
     if spinning is not None:
         for mode, forward, backward in zip(payload["modes"], *spinning[:2], strict=True):
             mode["forward_Hz"], mode["backward_Hz"] = float(forward), float(backward)
@@ -111,6 +127,35 @@ def run(args: argparse.Namespace) -> Output:
         plots.append(_shapes_plot(args, n, f))
     payload["plots"] = [str(p) for p in plots]
     return Output(payload, _title(args), _rows(payload))
+
+
+def _at_rest(args: argparse.Namespace) -> tuple[Any, Any, Any, dict[str, Any]]:
+    """Orders, frequencies [Hz] and damping ratios of the band at rest (orders last), and
+    the band's keyword arguments; the options checked."""
+    if args.max_order < 0 or args.max_order > 100_000:
+        raise ParameterError("--max-order", args.max_order, "0 .. 100000")
+    if args.speed is not None and np.any(np.asarray(args.speed) < 0):
+        raise ParameterError("--speed", args.speed, ">= 0")
+    if args.model == "rotating" and args.speed is None:
+        raise ParameterError("--speed", None, "given with --model rotating (the spin)")
+    band = dynamic_band(args)
+    inertia = "inextensible" if args.model == "rotating" else args.model
+    n = np.arange(args.max_order + 1)
+    per_case = {k: _column(v) for k, v in band.items()}  # cases first, orders last
+    with group_errors(args, BAND_GROUPS):
+        f = natural_frequencies(n, model=inertia, **per_case)
+    a, rho, e = (per_case[k] for k in ("radius", "density", "modulus"))
+    tau = 2 * np.pi * f * a * np.sqrt(rho / e)
+    zeta = damping_ratio(
+        n, thickness=per_case["thickness"], modulus=e, density=rho,
+        damping=_column(args.damping), omega=tau, model=inertia,
+    )  # fmt: skip
+    return n, f, zeta, band
+
+
+def _column(value: Any) -> Any:
+    """An option's value per case as a column (orders along the last axis); scalars as given."""
+    return value if value is None or np.ndim(value) == 0 else np.asarray(value)[..., None]
 
 
 def _spinning(
@@ -130,22 +175,35 @@ def _spinning(
 def _payload(
     args: argparse.Namespace, n: Any, f: Any, zeta: Any, wave: StandingWave | None
 ) -> dict[str, Any]:
-    order = None if wave is None else int(wave.order)
+    """The payload, element-wise over the cases (orders along the last axis of ``f``)."""
     payload: dict[str, Any] = {
         "model": args.model,
         "modes": [
-            {"n": int(i), "frequency_Hz": float(fi), "damping_ratio": _finite(z)}
-            for i, fi, z in zip(n, f, zeta, strict=True)
+            {"n": int(i), "frequency_Hz": f[..., j], "damping_ratio": zeta[..., j]}
+            for j, i in enumerate(n)
         ],
-        "critical_speed_m_s": None if wave is None else float(wave.speed),
-        "critical_order": order,
-        "critical_wavelength_m": None if wave is None or order == 0 else float(wave.wavelength),
-        "band_mass_kg": float(2 * np.pi * args.radius * args.width * args.thickness * args.density),
+        "critical_speed_m_s": None if wave is None else wave.speed,
+        "critical_order": None if wave is None else wave.order,
+        "critical_wavelength_m": None if wave is None else wave.wavelength,
+        "band_mass_kg": 2 * np.pi * args.radius * args.width * args.thickness * args.density,
     }
     if args.speed is not None:
         payload["speed_m_s"] = args.speed
-        payload["below_critical"] = wave is None or bool(args.speed < wave.speed)
+        payload["below_critical"] = True if wave is None else np.asarray(args.speed) < wave.speed
     return payload
+
+
+def _as_json(payload: dict[str, Any]) -> dict[str, Any]:
+    """One case's payload in plain numbers: None for an infinite damping ratio (a damped free
+    mode), for the wavelength of the uniform mode and for a wave that does not exist."""
+    out: dict[str, Any] = plain(payload)
+    for mode in out["modes"]:
+        mode["damping_ratio"] = _finite(mode["damping_ratio"])
+    if out["critical_order"] is not None:
+        out["critical_order"] = int(out["critical_order"])
+        if out["critical_order"] == 0:
+            out["critical_wavelength_m"] = None
+    return out
 
 
 def _finite(value: Any) -> float | None:

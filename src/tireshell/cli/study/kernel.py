@@ -5,10 +5,10 @@ Each case is the command line the study gives it, run by
 console script, no subprocess.  Its numeric results are flattened into named scalars
 (:func:`scalar_results`); a refused case records the one line ``tireshell`` would print.
 
-A command whose module has ``arrays(args)`` (``patch``, ``stress``) runs the whole chunk in one
-vectorised call, its options given as arrays; the cases that call cannot answer (one refused
-input refuses the call; a result that is not finite) run one by one, so that a chunk's results
-and errors are those of the single command lines.
+A command whose module has ``arrays(args)`` (``patch``, ``stress``, ``modes``) runs the whole
+chunk in one vectorised call, its options given as arrays; the cases that call cannot answer
+(one refused input refuses the call; a result that is not finite) run one by one, so that a
+chunk's results and errors are those of the single command lines.
 """
 
 from __future__ import annotations
@@ -35,6 +35,9 @@ VOLATILE = frozenset({"solve_seconds"})
 #: The most items of a list in a command's output kept as results (``modes_0_frequency_Hz``).
 _MAX_LIST = 64
 
+#: Below this many cases a refused vectorised call is not split again: they run one by one.
+_FEWEST_IN_A_CALL = 8
+
 _PARSERS: Any = None
 
 
@@ -48,20 +51,21 @@ def _parsers(tokens: Sequence[str]) -> Any:
     return _PARSERS
 
 
-def scalar_results(payload: Mapping[str, Any]) -> dict[str, tuple[float, str]]:
+def scalar_results(payload: Mapping[str, Any]) -> dict[str, tuple[Any, str]]:
     """The numbers of a command's JSON output, flattened, with their units.
 
     Nested objects join their keys with ``_``; list items are numbered (the first
-    :data:`_MAX_LIST`); text, flags, ``null`` and :data:`VOLATILE` keys are left out.
+    :data:`_MAX_LIST`); text, flags, ``null`` and :data:`VOLATILE` keys are left out.  A
+    vectorised payload (``arrays``) gives arrays over the cases where the JSON has numbers.
 
     Parameters
     ----------
     payload : mapping
-        A command's JSON object.
+        A command's JSON object, or its vectorised payload.
 
     Returns
     -------
-    dict of str to (float, str)
+    dict of str to (float or ndarray, str)
         Result name -> its value and SI unit (from the key's suffix).
 
     Examples
@@ -69,19 +73,20 @@ def scalar_results(payload: Mapping[str, Any]) -> dict[str, tuple[float, str]]:
     >>> scalar_results({"load_N": 2.0, "zones_rad": [0.1, 0.2], "ok": True, "m": "x"})
     {'load_N': (2.0, 'N'), 'zones_rad_0': (0.1, 'rad'), 'zones_rad_1': (0.2, 'rad')}
     """
-    out: dict[str, tuple[float, str]] = {}
+    out: dict[str, tuple[Any, str]] = {}
 
     def visit(name: str, value: Any, unit: str) -> None:
-        if name in VOLATILE or isinstance(value, bool) or value is None:
+        if name in VOLATILE or value is None or isinstance(value, str):
             return
-        if isinstance(value, int | float):
-            out[name] = (float(value), unit)
-        elif isinstance(value, Mapping):
+        if isinstance(value, Mapping):
             for key, item in value.items():
                 visit(f"{name}_{key}", item, unit_of_key(str(key)))
         elif isinstance(value, list):
             for i, item in enumerate(value[:_MAX_LIST]):
                 visit(f"{name}_{i}", item, unit)
+        elif isinstance(value, int | float | np.number | np.ndarray):
+            if np.asarray(value).dtype.kind in "fiu":  # not a flag
+                out[name] = (float(value) if np.ndim(value) == 0 else value, unit)
 
     for key, value in payload.items():
         visit(str(key), value, unit_of_key(str(key)))
@@ -188,34 +193,50 @@ class CommandKernel:
         self._record(result, i, dict(scalar_results(payload).items()))
 
     def _vectorised(self, cases: dict[str, np.ndarray], result: ChunkResult) -> np.ndarray:
-        """Run the chunk in one call; the cases it cannot answer, to run one by one."""
-        count = len(result.status)
-        everything = np.arange(count)
+        """Run the chunk in vectorised calls; the cases they cannot answer, to run one by one."""
+        everything = np.arange(len(result.status))
+        if any(n in self.flags or v.dtype.kind != "f" for n, v in cases.items()):
+            return everything  # a flag, a count or a choice changes the command's path
         first = self.tokens({name: values[0] for name, values in cases.items()})
         try:
             parsed = parse_command(first, _parsers(first))
         except CommandRefusedError:
             return everything
+        return self._in_halves(parsed, cases, everything, result)
+
+    def _in_halves(
+        self, parsed: Any, cases: dict[str, np.ndarray], which: np.ndarray, result: ChunkResult
+    ) -> np.ndarray:
+        """One call for the cases ``which``; if one of them is refused (which refuses the
+        call), each half again, down to a few cases, which are left to run one by one."""
         args = copy.copy(parsed.args)
         for name, values in cases.items():
-            if name in self.flags or values.dtype.kind not in "fiu":
-                return everything  # a flag or a choice changes the command's path
-            setattr(args, _dest(parsed.args, self.options[name]), values.astype(float))
+            setattr(args, _dest(parsed.args, self.options[name]), values[which])
         try:
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore", RuntimeWarning)
                 payload = COMMANDS[self.command].arrays(args)
+        except NotImplementedError:
+            return which
         except (ParameterError, ValueError, ArithmeticError):
-            return everything
+            if len(which) <= _FEWEST_IN_A_CALL:
+                return which
+            half = len(which) // 2
+            return np.concatenate(
+                [
+                    self._in_halves(parsed, cases, part, result)
+                    for part in (which[:half], which[half:])
+                ]
+            )
         columns = {
-            key: np.broadcast_to(np.asarray(value, dtype=float), (count,))
-            for key, value in payload.items()
-            if isinstance(value, float | int | np.ndarray) and not _is_flag(value)
+            name: (np.broadcast_to(np.asarray(value, dtype=float), which.shape), unit)
+            for name, (value, unit) in scalar_results(payload).items()
         }
-        finite = np.all([np.isfinite(c) for c in columns.values()], axis=0)
-        good = np.flatnonzero(finite)
-        self._record(result, good, {key: (c[good], unit_of_key(key)) for key, c in columns.items()})
-        return np.flatnonzero(~finite)
+        finite = np.all([np.isfinite(c) for c, _ in columns.values()], axis=0)
+        self._record(
+            result, which[finite], {n: (c[finite], unit) for n, (c, unit) in columns.items()}
+        )
+        return which[~finite]
 
 
 def value_text(value: Any) -> str:
@@ -248,7 +269,3 @@ def _dest(args: argparse.Namespace, option: str) -> str:
     if not hasattr(args, dest):  # pragma: no cover - every option's dest is its name
         raise KeyError(option)
     return dest
-
-
-def _is_flag(value: Any) -> bool:
-    return isinstance(value, bool | np.bool_) or np.asarray(value).dtype == bool
