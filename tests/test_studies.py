@@ -59,6 +59,8 @@ def case_tokens(dataset: xr.Dataset, study: dict, index: dict[str, int]) -> list
         if key.replace("-", "_") not in varied:
             tokens += [f"--{key}", str(value)]
     for name in sorted(varied):
+        if name == "drum_radius" and case.surface.values.item() != "drum":
+            continue  # a case is given only its own surface's options
         value = case[name].values.item()
         tokens += [
             f"--{name.replace('_', '-')}",
@@ -102,8 +104,12 @@ def test_a_study_run_case_by_case_with_draws_gives_the_command_lines_values(caps
     dataset = sweep(CONTACT, workers=1)
     assert dict(dataset.sizes) == {"deflection": 4, "surface": 2, "sample": 3}
     assert dataset.drum_radius.dims == ("sample",)
-    flat = dataset.sel(surface="flat").status.values
-    assert all("--drum-radius" in s for s in flat.ravel())  # a flat road takes no drum
+    flat = dataset.sel(surface="flat")
+    assert (flat.status.values == OK).all()  # the drum's radius is not given to the flat road
+    loads = flat.load_parameter
+    assert (loads.max("sample") == loads.min("sample")).all()  # the same case three times
+    on_drum = dataset.sel(surface="drum").load_parameter.isel(deflection=slice(1, None))
+    assert (on_drum.std("sample") > 0).all()  # a patch (not a point) feels the drum's radius
     for index in (
         {"deflection": 1, "surface": 1, "sample": 2},
         {"deflection": 3, "surface": 1, "sample": 0},

@@ -89,7 +89,13 @@ class ParsedCommand:
 
     @contextmanager
     def refusals(self) -> Iterator[None]:
-        """Turn the library's errors into :class:`CommandRefusedError`, naming the options."""
+        """Turn the library's errors into :class:`CommandRefusedError`, naming the options.
+
+        Yields
+        ------
+        None
+            The block runs inside.
+        """
         prefix = f"tireshell {self.args.command}: error:"
         try:
             yield

@@ -46,6 +46,7 @@ __all__ = [
     "profile_errors",
     "speed",
     "surface_from",
+    "surface_options_left_out",
 ]
 
 SURFACES = ("flat", "drum", "cleat", "profile", "step", "cleats", "drum-cleat")
@@ -586,6 +587,30 @@ def _surface_kind(args: argparse.Namespace) -> str:
             valid = f"used only with --surface {users}, not --surface {kind}"
         raise ParameterError(option_name(dest), getattr(args, dest), valid)
     return kind
+
+
+def surface_options_left_out(kind: str) -> frozenset[str]:
+    """The destinations of the surface options that surface ``kind`` does not take.
+
+    A study over surfaces gives each case only its own surface's options.
+
+    Parameters
+    ----------
+    kind : str
+        One of :data:`SURFACES`.
+
+    Returns
+    -------
+    frozenset of str
+        The other surfaces' options (``drum_radius`` for ``"flat"``).
+
+    Examples
+    --------
+    >>> sorted(surface_options_left_out("drum"))[:3]
+    ['cleat_angle', 'cleat_height', 'cleat_position']
+    """
+    every = {d for dests in (*_SURFACE_OPTIONS.values(), *_SHARED_OPTIONS.values()) for d in dests}
+    return frozenset(every - set(_surface_takes(kind)))
 
 
 def _surface_takes(kind: str) -> tuple[str, ...]:

@@ -31,9 +31,27 @@ Progress = Callable[[int, int], None]
 class Writable(Protocol):
     """What a store offers the runner (:mod:`tireshell.studies.store`)."""
 
-    def done(self) -> dict[int, int]: ...
+    def done(self) -> dict[int, int]:
+        """The chunks written before.
 
-    def write(self, index: int, result: ChunkResult) -> None: ...
+        Returns
+        -------
+        dict of int to int
+            Chunk -> its failed cases.
+        """
+        ...
+
+    def write(self, index: int, result: ChunkResult) -> None:
+        """Write the results of chunk ``index`` and mark it done.
+
+        Parameters
+        ----------
+        index : int
+            The chunk.
+        result : ChunkResult
+            Its results.
+        """
+        ...
 
 
 @dataclass(frozen=True)

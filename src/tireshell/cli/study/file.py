@@ -79,8 +79,8 @@ class Study:
     ----------
     command : str
         The tireshell command of every case.
-    inputs : tuple of str
-        The fixed part of each case's command line (after the command).
+    inputs : tuple of (str, str)
+        The fixed part of each case's command line: each option's destination and token.
     design : Design
         The cases: grid axes and draws.
     flags : frozenset of str
@@ -92,7 +92,7 @@ class Study:
     """
 
     command: str
-    inputs: tuple[str, ...]
+    inputs: tuple[tuple[str, str], ...]
     design: Design
     flags: frozenset[str]
     output: Path | None
@@ -186,11 +186,11 @@ class _Reader:
         axes = tuple(self._axis(key, spec) for key, spec in grid.items())
         sample = self._sample(sample_table) if sample_table else None
         varied = {a.name for a in axes} | {d.name for d in (sample.draws if sample else ())}
-        inputs: list[str] = []
+        inputs: list[tuple[str, str]] = []
         for key, value in self._table("inputs").items():
             action = self._action("[inputs]", key)
             if action.dest not in varied:  # a grid entry or a draw overrides the input
-                inputs += self._input_tokens(key, action, value)
+                inputs += [(action.dest, t) for t in self._input_tokens(key, action, value)]
         design = self._design(axes, sample)
         flags = frozenset(a.name for a in axes if self._is_flag(self.actions[a.name]))
         study = Study(

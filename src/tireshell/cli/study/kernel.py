@@ -25,6 +25,7 @@ import numpy as np
 from ...common.errors import ParameterError
 from ...studies.results import OK, ChunkResult
 from ..invoke import CommandRefusedError, command_payload, parse_command
+from ..options import SURFACES, surface_options_left_out
 from ..output import unit_of_key
 from ..parser import COMMANDS, build_parser
 
@@ -101,8 +102,8 @@ class CommandKernel:
     ----------
     command : str
         The tireshell command.
-    inputs : tuple of str
-        The fixed part of each command line.
+    inputs : tuple of (str, str)
+        The fixed part of each command line: each option's destination and its token.
     options : dict of str to str
         Input name -> its option, for every input that varies.
     flags : frozenset of str
@@ -113,13 +114,16 @@ class CommandKernel:
     """
 
     command: str
-    inputs: tuple[str, ...]
+    inputs: tuple[tuple[str, str], ...]
     options: dict[str, str]
     flags: frozenset[str]
     coordinates: frozenset[str] = frozenset()
 
     def tokens(self, case: Mapping[str, Any]) -> list[str]:
         """The command line of one case.
+
+        A case on a surface (``--surface``) is given only that surface's options: a study
+        over surfaces can name the options of each.
 
         Parameters
         ----------
@@ -133,12 +137,18 @@ class CommandKernel:
 
         Examples
         --------
-        >>> k = CommandKernel("patch", ("--K=336",), {"deflection": "--deflection"}, frozenset())
+        >>> k = CommandKernel("patch", (("K", "--K=336"),), {"deflection": "--deflection"},
+        ...                   frozenset())
         >>> k.tokens({"deflection": 0.0254})
         ['patch', '--K=336', '--deflection=0.0254']
         """
-        tokens = [self.command, *self.inputs]
+        fixed = dict(self.inputs)
+        surface = case.get("surface", fixed.get("surface", "=").partition("=")[2])
+        left_out = surface_options_left_out(surface) if surface in SURFACES else frozenset()
+        tokens = [self.command, *(t for dest, t in self.inputs if dest not in left_out)]
         for name, value in case.items():
+            if name in left_out:
+                continue
             if name in self.flags:
                 tokens += [self.options[name]] if bool(value) else []
             else:
