@@ -410,3 +410,51 @@ def test_ctrl_c_keeps_the_chunks_and_says_how_to_go_on(capsys, tmp_path, monkeyp
     monkeypatch.setattr(runner, "_size", original)
     code, summary, _ = cli(capsys, ["sweep", "c.toml", "--workers", "1", "--resume"])
     assert code == 0 and 0 < summary["resumed_cases"] < 6 and summary["failed"] == 0
+
+
+hypothesis = pytest.importorskip("hypothesis")
+st = hypothesis.strategies
+
+_ANY_VALUE = st.one_of(
+    st.none(),
+    st.booleans(),
+    st.integers(-(10**12), 10**12),
+    st.floats(allow_nan=True, allow_infinity=True),
+    st.sampled_from(["1in", "-2in", "3psi", "flat", "drum", "1e400m", "", "x", "0.5in", "12"]),
+    st.lists(st.sampled_from([1, "1in", "flat", True, 2.5]), max_size=4),
+)
+_SPEC = st.one_of(
+    _ANY_VALUE,
+    st.dictionaries(
+        st.sampled_from(["values", "linspace", "logspace", "geomspace", "uniform", "normal"]),
+        _ANY_VALUE,
+        max_size=2,
+    ),
+)
+_KEYS = st.sampled_from(
+    ["radius", "deflection", "K", "surface", "drum-radius", "nodes", "json", "plot", "tire", "x"]
+)
+
+
+@hypothesis.given(
+    command=st.sampled_from(["patch", "contact", "stress", "modes", "sweep", "nope", 3]),
+    inputs=st.dictionaries(_KEYS, _ANY_VALUE, max_size=4),
+    grid=st.dictionaries(_KEYS, _SPEC, max_size=3),
+    sample=st.one_of(
+        st.none(),
+        st.dictionaries(st.sampled_from(["n", "seed", "method", "K", "radius"]), _SPEC, max_size=4),
+    ),
+)
+@hypothesis.settings(max_examples=300)
+def test_any_study_is_read_or_refused_by_name(command, inputs, grid, sample):
+    from tireshell.cli.contact_options import CommandError
+
+    study = {"command": command, "inputs": inputs, "grid": grid}
+    if sample is not None:
+        study["sample"] = sample
+    try:
+        loaded = load_study(study)
+    except (ParameterError, CommandError) as exc:
+        assert str(exc).startswith("study")
+        return
+    assert 1 <= loaded.design.size <= 10**8

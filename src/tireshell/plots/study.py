@@ -114,6 +114,7 @@ def study_figure(
         others = [str(d) for d in dataset.dims if d != x_dim]
         raise ParameterError("hue", hue, f"another dimension of the study ({', '.join(others)})")
     data = select_at(dataset[[y]], dict(at or {}))
+    data.attrs["at"] = ", ".join(f"{k} = {v}" for k, v in (at or {}).items())
     free = [str(d) for d in data[y].dims if d not in (x_dim, hue) and data.sizes[d] > 1]
     data = data.squeeze([d for d in data[y].dims if d not in (x_dim, hue) and data.sizes[d] == 1])
     if x_dim != x:
@@ -135,9 +136,10 @@ def _too_many(free: list[str]) -> ParameterError:
     )
 
 
-def _title(dataset: Any, y: str) -> str:
+def _title(dataset: Any, data: Any, y: str) -> str:
     command = dataset.attrs.get("command", "")
-    return f"{y} of the {command} study" if command else y
+    title = f"{y} of the {command} study" if command else y
+    return f"{title} ({data.attrs['at']})" if data.attrs.get("at") else title
 
 
 def _text(value: Any, units: str) -> str:
@@ -147,7 +149,7 @@ def _text(value: Any, units: str) -> str:
 
 
 def _lines(dataset: Any, data: Any, x: str, y: str, hue: str | None) -> Figure:
-    fig, ax = new_figure(_title(dataset, y))
+    fig, ax = new_figure(_title(dataset, data, y))
     values = data[y].transpose(x, *([hue] if hue else []))
     xs = _positions(ax, dataset[x])
     if hue is None:
@@ -191,7 +193,7 @@ def _positions(ax: Any, coordinate: Any, axis: str = "x") -> np.ndarray:
 
 
 def _heatmap(dataset: Any, data: Any, x: str, other: str, y: str) -> Figure:
-    fig, ax = new_figure(_title(dataset, y))
+    fig, ax = new_figure(_title(dataset, data, y))
     values = np.asarray(data[y].transpose(other, x).values, dtype=float)
     xs = _positions(ax, dataset[x])
     ys = _positions(ax, dataset[other], "y")
@@ -212,7 +214,7 @@ def _heatmap(dataset: Any, data: Any, x: str, other: str, y: str) -> Figure:
 
 
 def _scatter(dataset: Any, data: Any, x: str, y: str, hue: str | None) -> Figure:
-    fig, ax = new_figure(_title(dataset, y))
+    fig, ax = new_figure(_title(dataset, data, y))
     xs = np.asarray(dataset[x].values, dtype=float)
     values = data[y]
     if hue is None:

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import logging
 import os
+import re
 from collections.abc import Iterator, Mapping
 from contextlib import contextmanager
 from dataclasses import dataclass
@@ -145,11 +146,10 @@ def run_sweep(
     StudyInterrupted
         On Ctrl-C: the chunks done are kept in the output.
     """
+    _check_arguments(study, workers, scheduler, resume, progress)
     study = study if isinstance(study, Study) else load_study(study)
     shape = study.design.shape
     chunking = Chunking(shape, chunk_shape(shape, chunk_target(study)))
-    if workers is not None and (isinstance(workers, bool) or workers < 1):
-        raise ParameterError("workers", workers, "a whole number >= 1")
     store = _store(study, chunking, resume)
     wanted = min(workers or os.cpu_count() or 1, chunking.count)
     try:
@@ -166,6 +166,28 @@ def run_sweep(
         ) from None
     dataset = _finish(study, store)
     return SweepResult(dataset, run, study.output, threads, chunking.count)
+
+
+#: A Dask scheduler's address: ``tcp://host:port`` (or another of its protocols), ``host:port``.
+_ADDRESS = re.compile(r"((tcp|tls|ucx|ws|wss|inproc)://\S+|[\w.\-]+:\d{1,5})")
+
+
+def _check_arguments(study: Any, workers: Any, scheduler: Any, resume: Any, progress: Any) -> None:
+    """Refuse arguments of the wrong kind before any work, naming them."""
+    if not isinstance(study, str | os.PathLike | Mapping | Study):
+        raise ParameterError("study", study, "a study file's path or a dict of the same shape")
+    if workers is not None and (
+        isinstance(workers, bool) or not isinstance(workers, int) or workers < 1
+    ):
+        raise ParameterError("workers", workers, "a whole number >= 1")
+    if scheduler is not None and (
+        not isinstance(scheduler, str) or not _ADDRESS.fullmatch(scheduler)
+    ):
+        raise ParameterError("scheduler", scheduler, "a Dask scheduler's address, tcp://host:port")
+    if not isinstance(resume, bool):
+        raise ParameterError("resume", resume, "True or False")
+    if progress is not None and not callable(progress):
+        raise ParameterError("progress", progress, "a function of (cases done, cases) or None")
 
 
 def _store(study: Study, chunking: Chunking, resume: bool) -> MemoryStore | ZarrStore:
