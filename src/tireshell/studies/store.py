@@ -163,6 +163,7 @@ class ZarrStore(_Store):
         super().__init__(design, chunking, description)
         self.path = Path(path)
         self._group: Any = None
+        self._handles: dict[str, Any] | None = None
 
     @classmethod
     def create(
@@ -287,11 +288,11 @@ class ZarrStore(_Store):
         """
         region = self.chunking.region(index)
         block = tuple(s.stop - s.start for s in region)
-        group = self.group
+        arrays = self._arrays()
         with _quiet():
             for name, values in result.values.items():
-                if name not in group:
-                    group.create_array(
+                if name not in arrays:
+                    arrays[name] = self.group.create_array(
                         name,
                         shape=self.design.shape,
                         chunks=self.chunking.chunks,
@@ -300,9 +301,18 @@ class ZarrStore(_Store):
                         dimension_names=self.design.dims,
                         attributes={"units": result.units.get(name, "1")},
                     )
-                group[name][region] = values.reshape(block)
-            group["status"][region] = result.status.reshape(block)
-            group[f"{_PROGRESS}/{_DONE}"][index] = 1 + result.failed
+                arrays[name][region] = values.reshape(block)
+            arrays["status"][region] = result.status.reshape(block)
+            arrays[_DONE][index] = 1 + result.failed
+
+    def _arrays(self) -> dict[str, Any]:
+        """The store's arrays by name (the done marks as ``done``), opened once."""
+        if self._handles is None:
+            with _quiet():
+                group = self.group
+                self._handles = {str(n): a for n, a in group.arrays()}
+                self._handles[_DONE] = group[f"{_PROGRESS}/{_DONE}"]
+        return self._handles
 
     def consolidate(self) -> None:
         """Gather the metadata of every array in one place, so that readers open it at once.
