@@ -9,6 +9,7 @@ the ``sample`` dimension), a scatter.  The other inputs must be fixed, by their 
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from typing import TYPE_CHECKING, Any
 
@@ -61,9 +62,9 @@ def select_at(dataset: Any, at: Mapping[str, str]) -> Any:
             try:
                 value = float(text)
             except ValueError:
-                raise ParameterError(
-                    "at", f"{name}={text}", "a bare number (SI) for this input"
-                ) from None
+                value = math.nan
+            if not math.isfinite(value):
+                raise ParameterError("at", f"{name}={text}", "a bare number (SI) for this input")
             dataset = dataset.sel({name: value}, method="nearest")
         else:
             held = [str(v) for v in coordinate.values]

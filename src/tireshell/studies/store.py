@@ -68,9 +68,12 @@ class _Store:
         self.description = dict(description)
 
     def _attributes(self) -> dict[str, Any]:
+        from .. import __version__
+
         return {
             STUDY_ATTRIBUTE: json.dumps(self.description, sort_keys=True),
             "command": str(self.description.get("command", "")),
+            "tireshell_version": __version__,
         }
 
 
@@ -250,6 +253,12 @@ class ZarrStore(_Store):
                 str(path),
                 "a store of the same study to resume (this one holds another: remove it, or "
                 "name another output)",
+            )
+        if tuple(getattr(group["status"], "chunks", ())) != tuple(chunking.chunks):
+            raise ParameterError(
+                "output",
+                str(path),
+                "a store chunked as this version of tireshell chunks the study (remove it)",
             )
         store._group = group
         return store

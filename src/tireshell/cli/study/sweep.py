@@ -151,7 +151,7 @@ def run_sweep(
     shape = study.design.shape
     chunking = Chunking(shape, chunk_shape(shape, chunk_target(study)))
     store = _store(study, chunking, resume)
-    wanted = min(workers or os.cpu_count() or 1, chunking.count)
+    wanted = min(workers or _cores(), chunking.count)
     try:
         with _client(wanted if scheduler is None else None, scheduler) as client:
             threads = 1 if client is None else max(sum(client.nthreads().values()), 1)
@@ -160,7 +160,8 @@ def run_sweep(
             finally:
                 store.consolidate()
     except KeyboardInterrupt:
-        where = "nothing is kept" if study.output is None else f"kept in {study.output}"
+        kept = getattr(store, "path", None)
+        where = "nothing is kept" if kept is None else f"kept in {kept}"
         raise StudyInterrupted(
             f"the chunks finished are {where}; run again with --resume to go on"
         ) from None
@@ -188,6 +189,14 @@ def _check_arguments(study: Any, workers: Any, scheduler: Any, resume: Any, prog
         raise ParameterError("resume", resume, "True or False")
     if progress is not None and not callable(progress):
         raise ParameterError("progress", progress, "a function of (cases done, cases) or None")
+
+
+def _cores() -> int:
+    """The cores this process may run on (its affinity, as a batch system sets it)."""
+    try:
+        return max(len(os.sched_getaffinity(0)), 1)
+    except AttributeError:  # pragma: no cover - not on Linux
+        return os.cpu_count() or 1
 
 
 def _store(study: Study, chunking: Chunking, resume: bool) -> MemoryStore | ZarrStore:
