@@ -458,3 +458,41 @@ def test_any_study_is_read_or_refused_by_name(command, inputs, grid, sample):
         assert str(exc).startswith("study")
         return
     assert 1 <= loaded.design.size <= 10**8
+
+
+def test_the_command_line_names_a_bad_study_file_scheduler_or_store(capsys, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    code, _, err = cli(capsys, ["sweep", "missing.toml"])
+    assert code == 2 and err.startswith("tireshell sweep: error: study = 'missing.toml'")
+    Path("bad.toml").write_text('command = "patch"\n[grid\n')
+    code, _, err = cli(capsys, ["sweep", "bad.toml"])
+    assert code == 2 and "valid TOML" in err
+    Path("unit.toml").write_text(
+        'command = "patch"\n[inputs]\nradius = "14.43in"\nK = 336\n'
+        '[grid]\ndeflection = { values = ["1psi"] }\n'
+    )
+    code, _, err = cli(capsys, ["sweep", "unit.toml", "--workers", "1"])
+    assert code == 2 and err.startswith(
+        "tireshell sweep: error: unit.toml [grid] deflection values"
+    )
+    Path("good.toml").write_text(
+        'command = "patch"\n[inputs]\nradius = "14.43in"\nK = 336\n'
+        '[grid]\ndeflection = { values = ["1in"] }\n'
+    )
+    code, _, err = cli(capsys, ["sweep", "good.toml", "--scheduler", "not an address"])
+    assert code == 2 and err.startswith("tireshell sweep: error: --scheduler = 'not an address'")
+    assert not Path("good.zarr").exists()  # refused before the store is made
+    code, _, err = cli(capsys, ["plot", "missing.zarr", "--x", "K", "--y", "load_N"])
+    assert code == 2 and "study = 'missing.zarr'" in err
+
+
+def test_a_study_without_output_is_kept_beside_on_the_command_line(capsys, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    Path("lengths.toml").write_text(
+        'command = "patch"\n[inputs]\nradius = "14.43in"\nK = 336\n'
+        '[grid]\ndeflection = { values = ["1in", "2in"] }\n'
+    )
+    code, summary, _ = cli(capsys, ["sweep", "lengths.toml", "--workers", "1"])
+    assert code == 0 and summary["output"] == "lengths.zarr"
+    stored = xr.open_zarr("lengths.zarr")
+    assert stored.patch_length_m.values[0] == pytest.approx(0.2032, rel=2e-4)  # the report's 8 in

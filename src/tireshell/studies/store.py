@@ -382,7 +382,7 @@ def write_netcdf(store: ZarrStore, output: Path) -> None:
     """
     import importlib.util
 
-    dataset = store.dataset().load()
+    dataset = store.dataset()  # written chunk by chunk (netCDF 4), not loaded whole
     engine = next(
         (e for e in ("h5netcdf", "netCDF4") if importlib.util.find_spec(e) is not None), "scipy"
     )

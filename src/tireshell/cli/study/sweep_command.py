@@ -7,6 +7,8 @@ an xarray Dataset in a Zarr store, written chunk by chunk and resumable, or a ne
 from __future__ import annotations
 
 import argparse
+from dataclasses import replace
+from pathlib import Path
 from typing import Any
 
 from ..options import Parser, count
@@ -65,11 +67,15 @@ def run(args: argparse.Namespace) -> Output:
     ParameterError
         For a bad study (naming its key), ``--workers``, ``--scheduler`` or the output.
     """
+    from .file import load_study
     from .sweep import run_sweep
 
+    study = load_study(args.study)
+    if study.output is None:  # the command line keeps its result: beside, named for the study
+        study = replace(study, output=Path(f"{Path(args.study).stem}.zarr"))
     with progress_bar("sweep") as update:
         done = run_sweep(
-            args.study,
+            study,
             args.workers,
             args.scheduler,
             args.resume,
