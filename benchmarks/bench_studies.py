@@ -65,6 +65,18 @@ def patch_study(cases: int, output: str) -> dict:
     }
 
 
+def peak_memory_mb() -> float:
+    """This process's peak resident memory [MB] (Linux ``VmHWM``: ``ru_maxrss`` would carry the
+    peak of the process that started it)."""
+    try:
+        for line in Path("/proc/self/status").read_text().splitlines():
+            if line.startswith("VmHWM:"):
+                return float(line.split()[1]) / 1024
+    except OSError:
+        pass
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+
+
 def run_one(config: dict) -> dict:
     """One study in this (fresh) process: time, counts and peak memory."""
     from tireshell.cli.study.sweep import run_sweep
@@ -82,15 +94,20 @@ def run_one(config: dict) -> dict:
     start = time.perf_counter()
     done = run_sweep(config["study"], workers=workers, scheduler=scheduler)
     seconds = time.perf_counter() - start
+    worker_peak = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024
     if cluster is not None:
+        from distributed import Client
+
+        with Client(cluster) as client:
+            worker_peak = max(client.run(peak_memory_mb).values())
         cluster.close()
     return {
         "seconds": seconds,
         "cases": done.run.cases,
         "failed": done.run.failed,
         "chunks": done.chunks,
-        "peak_self_MB": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
-        "peak_worker_MB": resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024,
+        "peak_self_MB": peak_memory_mb(),
+        "peak_worker_MB": worker_peak,
     }
 
 
@@ -104,35 +121,31 @@ def in_fresh_process(study: dict, where: str) -> dict:
     return json.loads(done.stdout.strip().splitlines()[-1])
 
 
-def contact_loop(study: dict, count: int) -> tuple[float, np.ndarray]:
-    """The user's loop: one ``solve_contact`` per case (C order of the grid), cases/s, loads."""
+def api_loop(study: dict, count: int, case) -> tuple[float, np.ndarray]:
+    """The user's loop: ``case(deflection, K)`` per case of the grid (C order), cases/s, values."""
+    from tireshell.cli.study.file import load_study
+
+    deflections, ks = (a.values for a in load_study(study).design.axes)
+    values = []
+    start = time.perf_counter()
+    for i in range(count):
+        row, column = divmod(i, len(ks))
+        values.append(case(float(deflections[row]), float(ks[column])))
+    return count / (time.perf_counter() - start), np.array(values, dtype=float)
+
+
+def contact_case(deflection: float, K: float) -> float:
+    """``tireshell.solve_contact``: the load parameter."""
     from tireshell import solve_contact
-    from tireshell.cli.study.file import load_study
 
-    design = load_study(study).design
-    h, k = (a.values for a in design.axes)
-    loads = []
-    start = time.perf_counter()
-    for i in range(count):
-        row, column = divmod(i, len(k))
-        loads.append(solve_contact(RADIUS, float(h[row]), float(k[column])).load_parameter)
-    return count / (time.perf_counter() - start), np.array(loads)
+    return solve_contact(RADIUS, deflection, K).load_parameter
 
 
-def patch_loop(study: dict, count: int) -> tuple[float, np.ndarray]:
-    """The user's loop: one ``report_patch_end`` per case, cases/s, patch lengths."""
+def patch_case(deflection: float, K: float) -> float:
+    """``tireshell.report_patch_end``: the patch length [m]."""
     from tireshell import report_patch_end
-    from tireshell.cli.study.file import load_study
 
-    design = load_study(study).design
-    h, k = (a.values for a in design.axes)
-    lengths = []
-    start = time.perf_counter()
-    for i in range(count):
-        row, column = divmod(i, len(k))
-        end = report_patch_end(float(h[row]) / RADIUS, float(k[column]))
-        lengths.append(end.patch_length(RADIUS))
-    return count / (time.perf_counter() - start), np.array(lengths, dtype=float)
+    return float(report_patch_end(deflection / RADIUS, K).patch_length(RADIUS))
 
 
 def check_against_loop(output: str, name: str, expected: np.ndarray) -> float:
@@ -142,22 +155,26 @@ def check_against_loop(output: str, name: str, expected: np.ndarray) -> float:
     return float(np.max(np.abs(values - expected) / np.maximum(np.abs(expected), 1e-300)))
 
 
-def same_datasets(outputs: list[str]) -> bool:
+def same_datasets(outputs: list[str]) -> str:
+    """``identical``, or what differs, variable by variable (one at a time: bounded memory)."""
     import xarray as xr
 
-    first = xr.open_zarr(outputs[0]).load()
-    for other in outputs[1:]:
-        try:
-            xr.testing.assert_identical(first, xr.open_zarr(other).load())
-        except AssertionError:
-            return False
-    return True
+    first = xr.open_zarr(outputs[0])
+    differences = []
+    for other in map(xr.open_zarr, outputs[1:]):
+        if first.attrs != other.attrs or set(first.variables) != set(other.variables):
+            differences.append(f"{other.encoding.get('source', '')}: attributes or variables")
+            continue
+        for name in first.variables:
+            if not first[name].load().identical(other[name].load()):
+                differences.append(f"{name} differs")
+    return "identical" if not differences else "; ".join(differences)
 
 
 def bench(kind: str, cases: int, loop_cases: int, folder: Path) -> None:
     make = contact_study if kind == "contact" else patch_study
     result = "load_parameter" if kind == "contact" else "patch_length_m"
-    loop = contact_loop if kind == "contact" else patch_loop
+    case = contact_case if kind == "contact" else patch_case
     print(f"\n== {kind} study ==")
     rates: dict[str, list[float]] = {}
     for size in (max(cases // 10, 100), cases):
@@ -173,12 +190,12 @@ def bench(kind: str, cases: int, loop_cases: int, folder: Path) -> None:
                 f"{rate:10.0f} cases/s  {run['chunks']:>6} chunks  failed {run['failed']:>6}  "
                 f"peak {run['peak_self_MB']:.0f} MB (largest worker {run['peak_worker_MB']:.0f} MB)"
             )
-        print(f"    the three runs give identical Datasets: {same_datasets(outputs)}")
+        print(f"    the three runs' Datasets: {same_datasets(outputs)}")
     for where, (small, large) in rates.items():
         growth = math.log(large / small) / math.log(10)
         print(f"    {where:<9}: time grows as cases^{growth:.2f} (from {cases // 10} to {cases})")
     study = make(cases, str(folder / f"{kind}-{cases}-here.zarr"))
-    rate, expected = loop(study, loop_cases)
+    rate, expected = api_loop(study, loop_cases, case)
     worst = check_against_loop(study["output"], result, expected)
     print(
         f"    plain loop over the API ({loop_cases} cases): {rate:.0f} cases/s; the study's "
@@ -192,6 +209,7 @@ def main() -> None:
     parser.add_argument("--patch-cases", type=int, default=10_000_000)
     parser.add_argument("--loop-cases", type=int, default=2000)
     parser.add_argument("--quick", action="store_true", help="10^4 and 10^6 cases")
+    parser.add_argument("--only", choices=("patch", "contact"), help="one of the two studies")
     parser.add_argument("--one", help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.one:
@@ -201,8 +219,10 @@ def main() -> None:
         args.contact_cases, args.patch_cases = 10_000, 1_000_000
     print(f"{os.cpu_count()} cores; each study in a fresh process")
     with tempfile.TemporaryDirectory() as folder:
-        bench("patch", args.patch_cases, args.loop_cases * 10, Path(folder))
-        bench("contact", args.contact_cases, args.loop_cases, Path(folder))
+        if args.only in (None, "patch"):
+            bench("patch", args.patch_cases, args.loop_cases * 10, Path(folder))
+        if args.only in (None, "contact"):
+            bench("contact", args.contact_cases, args.loop_cases, Path(folder))
 
 
 if __name__ == "__main__":

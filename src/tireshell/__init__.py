@@ -73,49 +73,13 @@ from .report.stresses import (
 __version__ = "0.2.0"
 
 
-def sweep(
-    study: Any,
-    workers: int | None = None,
-    scheduler: str | None = None,
-    resume: bool = False,
-    progress: Any = None,
-) -> Any:
-    """Run a study (a command over a grid of options and random draws) into an xarray Dataset.
+def __getattr__(name: str) -> Any:
+    """``tireshell.sweep``, imported on first use (it brings xarray, Dask and Zarr)."""
+    if name == "sweep":
+        from .cli.study.sweep import sweep
 
-    The study is a TOML file or a dict of the same shape (``command``, ``output``,
-    ``[inputs]``, ``[grid]``, ``[sample]``; README, "Studies"); xarray, Dask and Zarr are
-    imported only here.
-
-    Parameters
-    ----------
-    study : str, pathlib.Path or mapping
-        The study file, or a dict (``output`` optional: without it the result stays in memory).
-    workers : int, optional
-        Worker processes of a local Dask cluster (1 runs here); default: the machine's cores.
-    scheduler : str, optional
-        Address of a Dask distributed scheduler (``tcp://host:8786``) to run on instead.
-    resume : bool
-        Continue the study in ``output`` where an interrupted run stopped.
-    progress : callable, optional
-        ``progress(cases_done, cases_total)`` after each chunk.
-
-    Returns
-    -------
-    xarray.Dataset
-        Coordinates named for the options (SI, with ``units``), ``status`` (``ok`` or the
-        case's one-line error) and one variable per numeric result of the command's JSON.
-
-    Examples
-    --------
-    >>> ds = sweep({"command": "stress", "inputs": {"radius": "14.43in",
-    ...     "thickness": "0.3in", "modulus": "3e4psi"},
-    ...     "grid": {"deflection": {"values": ["1in", "1.5in"]}}}, workers=1)
-    >>> ds.critical_pressure_Pa.attrs["units"], int(ds.sizes["deflection"])
-    ('Pa', 2)
-    """
-    from .cli.study.sweep import sweep as run
-
-    return run(study, workers, scheduler, resume, progress)
+        return sweep
+    raise AttributeError(f"module 'tireshell' has no attribute {name!r}")
 
 
 __all__ = [

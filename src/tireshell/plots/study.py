@@ -121,7 +121,7 @@ def study_figure(
     if x_dim != x:
         if free:
             raise _too_many(free)
-        return _scatter(dataset, data, x, y, hue), "scatter"
+        return _lines(dataset, data, x, y, hue, dots=True), "scatter"
     if hue is None and len(free) == 1:
         return _heatmap(dataset, data, x, free[0], y), "heatmap"
     if free:
@@ -149,24 +149,24 @@ def _text(value: Any, units: str) -> str:
     return str(value)
 
 
-def _lines(dataset: Any, data: Any, x: str, y: str, hue: str | None) -> Figure:
+def _lines(dataset: Any, data: Any, x: str, y: str, hue: str | None, dots: bool = False) -> Figure:
+    """``y`` against ``x``, one line (or, with ``dots``, one colour of dots) per ``hue``."""
     fig, ax = new_figure(_title(dataset, data, y))
-    values = data[y].transpose(x, *([hue] if hue else []))
-    xs = _positions(ax, dataset[x])
-    if hue is None:
-        ax.plot(xs, values.values, color=BLUE, marker="o", markersize=3)
-    else:
-        units = dataset[hue].attrs.get("units", "")
-        for j, level in enumerate(dataset[hue].values[:_MAX_LINES]):
-            ax.plot(
-                xs,
-                values.isel({hue: j}).values,
-                color=_COLOURS[j % len(_COLOURS)],
-                linestyle=("-", "--", ":", "-.")[(j // len(_COLOURS)) % 4],
-                marker="o",
-                markersize=3,
-                label=f"{hue} = {_text(level, units)}",
-            )
+    values = data[y].transpose(dataset[x].dims[0], *([hue] if hue else []))
+    xs = np.asarray(dataset[x].values, dtype=float) if dots else _positions(ax, dataset[x])
+    levels = [None] if hue is None else list(dataset[hue].values[:_MAX_LINES])
+    units = "" if hue is None else dataset[hue].attrs.get("units", "")
+    for j, level in enumerate(levels):
+        ys = values.values if hue is None else values.isel({hue: j}).values
+        style: dict[str, Any] = {"color": _COLOURS[j % len(_COLOURS)]}
+        if hue is not None:
+            style["label"] = f"{hue} = {_text(level, units)}"
+        if dots:
+            ax.scatter(xs, ys, s=6, alpha=0.6, **style)
+        else:
+            dashes = ("-", "--", ":", "-.")[(j // len(_COLOURS)) % 4]
+            ax.plot(xs, ys, linestyle=dashes, marker="o", markersize=3, **style)
+    if hue is not None:
         legend(ax, fontsize=7.5)
     ax.set_xlabel(_label(dataset, x))
     ax.set_ylabel(_label(dataset, y))
@@ -211,27 +211,4 @@ def _heatmap(dataset: Any, data: Any, x: str, other: str, y: str) -> Figure:
         ax.clabel(lines, fontsize=6.5, fmt="%.3g")
     ax.set_xlabel(_label(dataset, x))
     ax.set_ylabel(_label(dataset, other))
-    return fig
-
-
-def _scatter(dataset: Any, data: Any, x: str, y: str, hue: str | None) -> Figure:
-    fig, ax = new_figure(_title(dataset, data, y))
-    xs = np.asarray(dataset[x].values, dtype=float)
-    values = data[y]
-    if hue is None:
-        ax.scatter(xs, values.values, s=6, color=BLUE, alpha=0.6)
-    else:
-        units = dataset[hue].attrs.get("units", "")
-        for j, level in enumerate(dataset[hue].values[:_MAX_LINES]):
-            ax.scatter(
-                xs,
-                values.isel({hue: j}).values,
-                s=6,
-                alpha=0.6,
-                color=_COLOURS[j % len(_COLOURS)],
-                label=f"{hue} = {_text(level, units)}",
-            )
-        legend(ax, fontsize=7.5)
-    ax.set_xlabel(_label(dataset, x))
-    ax.set_ylabel(_label(dataset, y))
     return fig

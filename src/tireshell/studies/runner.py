@@ -14,44 +14,19 @@ import time
 import uuid
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
-from typing import Any, Protocol
+from typing import Any
 
 from .design import Chunking, Design
 from .results import ChunkResult, Kernel
+from .store import Store
 
-__all__ = ["Progress", "StudyRun", "Writable", "run_study"]
+__all__ = ["Progress", "StudyRun", "run_study"]
 
 #: Tasks in flight per worker thread.
 _IN_FLIGHT_PER_THREAD = 2
 
 #: ``progress(cases_done, cases_total)``.
 Progress = Callable[[int, int], None]
-
-
-class Writable(Protocol):
-    """What a store offers the runner (:mod:`tireshell.studies.store`)."""
-
-    def done(self) -> dict[int, int]:
-        """The chunks written before.
-
-        Returns
-        -------
-        dict of int to int
-            Chunk -> its failed cases.
-        """
-        ...
-
-    def write(self, index: int, result: ChunkResult) -> None:
-        """Write the results of chunk ``index`` and mark it done.
-
-        Parameters
-        ----------
-        index : int
-            The chunk.
-        result : ChunkResult
-            Its results.
-        """
-        ...
 
 
 @dataclass(frozen=True)
@@ -80,7 +55,7 @@ def run_study(
     design: Design,
     chunking: Chunking,
     kernel: Kernel,
-    store: Writable,
+    store: Store,
     client: Any = None,
     progress: Progress | None = None,
 ) -> StudyRun:
@@ -94,7 +69,7 @@ def run_study(
         Its blocks: one task each.
     kernel : Kernel
         Runs a chunk's cases (picklable, to go to a cluster).
-    store : Writable
+    store : Store
         Where the results go; its chunks done are skipped.
     client : distributed.Client, optional
         A Dask client to run the tasks on; None runs them here, one after the other.

@@ -32,6 +32,7 @@ from .results import ChunkResult
 __all__ = [
     "STUDY_ATTRIBUTE",
     "MemoryStore",
+    "Store",
     "ZarrStore",
     "open_study",
     "partial_store",
@@ -59,13 +60,63 @@ def _text(values: np.ndarray) -> np.ndarray:
     return values.astype(np.dtypes.StringDType()) if values.dtype.kind in "OUT" else values
 
 
-class _Store:
-    """What both stores share: the layout of the result."""
+class Store:
+    """Where a study's results go: what :class:`MemoryStore` and :class:`ZarrStore` share.
+
+    Parameters
+    ----------
+    design : Design
+        The cases.
+    chunking : Chunking
+        Its blocks.
+    description : mapping
+        The study as given (kept in the attributes).
+    """
 
     def __init__(self, design: Design, chunking: Chunking, description: Mapping[str, Any]):
         self.design = design
         self.chunking = chunking
         self.description = dict(description)
+
+    def done(self) -> dict[int, int]:
+        """The chunks written in full before, with their failed cases.
+
+        Returns
+        -------
+        dict of int to int
+            Chunk -> the number of its failed cases.
+        """
+        raise NotImplementedError
+
+    def write(self, index: int, result: ChunkResult) -> None:
+        """Write the results of chunk ``index``, then mark it done.
+
+        Parameters
+        ----------
+        index : int
+            The chunk.
+        result : ChunkResult
+            Its results.
+        """
+        raise NotImplementedError
+
+    def consolidate(self) -> None:
+        """Make what was written readable at once; called when a run ends, finished or not."""
+
+    def dataset(self) -> Any:
+        """The result.
+
+        Returns
+        -------
+        xarray.Dataset
+            Coordinates, ``status`` and one variable per result, each with its ``units``.
+        """
+        raise NotImplementedError
+
+    def _place(self, index: int) -> tuple[tuple[slice, ...], tuple[int, ...]]:
+        """Chunk ``index``'s region of the result and its shape."""
+        region = self.chunking.region(index)
+        return region, tuple(s.stop - s.start for s in region)
 
     def _attributes(self) -> dict[str, Any]:
         from .. import __version__
@@ -77,7 +128,7 @@ class _Store:
         }
 
 
-class MemoryStore(_Store):
+class MemoryStore(Store):
     """A study's result kept in memory (a study without an output file).
 
     Parameters
@@ -97,37 +148,17 @@ class MemoryStore(_Store):
         self.units: dict[str, str] = {}
         self.failed = 0
 
-    def done(self) -> dict[int, int]:
-        """The chunks written: none before the study runs.
-
-        Returns
-        -------
-        dict of int to int
-            Chunk -> its failed cases (empty: a memory store is never resumed).
-        """
+    def done(self) -> dict[int, int]:  # a memory store is never resumed
         return {}
 
     def write(self, index: int, result: ChunkResult) -> None:
-        """Keep the results of chunk ``index``.
-
-        Parameters
-        ----------
-        index : int
-            The chunk.
-        result : ChunkResult
-            Its results.
-        """
-        region = self.chunking.region(index)
-        block = tuple(s.stop - s.start for s in region)
+        region, block = self._place(index)
         for name, values in result.values.items():
             if name not in self.values:
                 self.values[name] = np.full(self.design.shape, np.nan)
                 self.units[name] = result.units.get(name, "1")
             self.values[name][region] = values.reshape(block)
         self.status[region] = result.status.reshape(block)
-
-    def consolidate(self) -> None:
-        """Nothing to gather in memory (as :meth:`ZarrStore.consolidate`)."""
 
     def dataset(self) -> Any:
         """The result as an ``xarray.Dataset``.
@@ -154,7 +185,7 @@ def _units(unit: str) -> dict[str, str]:
     return {"units": unit} if unit else {}
 
 
-class ZarrStore(_Store):
+class ZarrStore(Store):
     """A study's result in a Zarr store, written chunk by chunk and resumable.
 
     Use :meth:`create` or :meth:`reopen`.
@@ -274,29 +305,12 @@ class ZarrStore(_Store):
         return self._group
 
     def done(self) -> dict[int, int]:
-        """The chunks written in full, with their failed cases.
-
-        Returns
-        -------
-        dict of int to int
-            Chunk -> the number of its failed cases.
-        """
         with _quiet():
             marks = np.asarray(self.group[f"{_PROGRESS}/{_DONE}"][:])
         return {int(i): int(marks[i]) - 1 for i in np.flatnonzero(marks > 0)}
 
     def write(self, index: int, result: ChunkResult) -> None:
-        """Write the results of chunk ``index``, then mark it done.
-
-        Parameters
-        ----------
-        index : int
-            The chunk.
-        result : ChunkResult
-            Its results.
-        """
-        region = self.chunking.region(index)
-        block = tuple(s.stop - s.start for s in region)
+        region, block = self._place(index)
         arrays = self._arrays()
         with _quiet():
             for name, values in result.values.items():
