@@ -60,6 +60,16 @@ def _text(values: np.ndarray) -> np.ndarray:
     return values.astype(np.dtypes.StringDType()) if values.dtype.kind in "OUT" else values
 
 
+def _version() -> str:
+    """The installed tireshell's version (the package's root imports every layer)."""
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return version("tireshell")
+    except PackageNotFoundError:  # pragma: no cover - run from a source tree not installed
+        return "unknown"
+
+
 class Store:
     """Where a study's results go: what :class:`MemoryStore` and :class:`ZarrStore` share.
 
@@ -119,12 +129,10 @@ class Store:
         return region, tuple(s.stop - s.start for s in region)
 
     def _attributes(self) -> dict[str, Any]:
-        from .. import __version__
-
         return {
             STUDY_ATTRIBUTE: json.dumps(self.description, sort_keys=True),
             "command": str(self.description.get("command", "")),
-            "tireshell_version": __version__,
+            "tireshell_version": _version(),
         }
 
 
