@@ -10,11 +10,30 @@ from __future__ import annotations
 import sys
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
+from contextvars import ContextVar
 
-__all__ = ["progress_bar"]
+__all__ = ["no_bars", "progress_bar"]
 
 #: Steps of the bar: the fraction done is shown in per mille.
 _STEPS = 1000
+#: Whether bars are shown at all: a study's cases run inside its own bar.
+_SHOWN: ContextVar[bool] = ContextVar("tireshell_bars_shown", default=True)
+
+
+@contextmanager
+def no_bars() -> Iterator[None]:
+    """A block in which :func:`progress_bar` shows nothing (the cases of a study).
+
+    Yields
+    ------
+    None
+        The block runs inside.
+    """
+    token = _SHOWN.set(False)
+    try:
+        yield
+    finally:
+        _SHOWN.reset(token)
 
 
 @contextmanager
@@ -43,7 +62,7 @@ def progress_bar(description: str) -> Iterator[Callable[[float], None]]:
         total=_STEPS,
         desc=description,
         file=sys.stderr,
-        disable=None,  # only on a terminal
+        disable=None if _SHOWN.get() else True,  # only on a terminal
         leave=False,
         bar_format="{desc}: {percentage:3.0f}%|{bar}| {elapsed}<{remaining}",
     )

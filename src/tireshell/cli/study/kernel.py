@@ -28,6 +28,7 @@ from ..invoke import CommandRefusedError, command_payload, parse_command
 from ..options import SURFACES, surface_options_left_out
 from ..output import unit_of_key
 from ..parser import COMMANDS, build_parser
+from ..progress import no_bars
 
 __all__ = ["VOLATILE", "CommandKernel", "scalar_results", "value_text"]
 
@@ -171,10 +172,11 @@ class CommandKernel:
         count = len(next(iter(cases.values()))) if cases else 1
         result = ChunkResult(np.full(count, "", dtype=object))
         todo = np.arange(count)
-        if hasattr(COMMANDS[self.command], "arrays"):
-            todo = self._vectorised(cases, result)
-        for i in todo:
-            self._one(int(i), {name: values[i] for name, values in cases.items()}, result)
+        with no_bars():  # the study shows its own
+            if hasattr(COMMANDS[self.command], "arrays"):
+                todo = self._vectorised(cases, result)
+            for i in todo:
+                self._one(int(i), {name: values[i] for name, values in cases.items()}, result)
         return result
 
     def _record(self, result: ChunkResult, i: Any, found: dict[str, tuple[Any, str]]) -> None:
