@@ -496,3 +496,32 @@ def test_a_study_without_output_is_kept_beside_on_the_command_line(capsys, tmp_p
     assert code == 0 and summary["output"] == "lengths.zarr"
     stored = xr.open_zarr("lengths.zarr")
     assert stored.patch_length_m.values[0] == pytest.approx(0.2032, rel=2e-4)  # the report's 8 in
+
+
+def test_hostile_study_files_and_plot_options_are_refused_by_name(capsys, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    Path("binary.toml").write_bytes(b"\xff\xfe\x00garbage")
+    Path("folder.toml").mkdir()
+    Path("huge.toml").write_text("# " + "x" * (1 << 21))
+    for name, expected in (
+        ("binary.toml", "UTF-8"),
+        ("folder.toml", "a TOML file"),
+        ("huge.toml", "at most"),
+    ):
+        code, _, err = cli(capsys, ["sweep", name])
+        assert code == 2 and expected in err and err.count("\n") == 0, err
+    sweep({**PATCH, "output": "p.zarr"}, workers=1)
+    for at, expected in (
+        ("K=abc", "--at = 'K=abc'"),
+        ("K=nan", "--at = 'K=nan'"),
+        ("colour=red", "--at = 'colour'"),
+        ("K", "--at = 'K'"),
+    ):
+        code, _, err = cli(
+            capsys, ["plot", "p.zarr", "--x", "deflection", "--y", "patch_length_m", "--at", at]
+        )
+        assert code == 2 and err.startswith(f"tireshell plot: error: {expected}"), err
+    code, heat, _ = cli(capsys, ["plot", "p.zarr", "--x", "deflection", "--y", "patch_length_m"])
+    assert code == 0 and heat["kind"] == "heatmap"  # K varies too, and no --hue
+    code, _, err = cli(capsys, ["plot", "p.zarr", "--x", "nope", "--y", "patch_length_m"])
+    assert code == 2 and err.startswith("tireshell plot: error: --x = 'nope'")
