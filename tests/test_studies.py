@@ -523,5 +523,13 @@ def test_hostile_study_files_and_plot_options_are_refused_by_name(capsys, tmp_pa
         assert code == 2 and err.startswith(f"tireshell plot: error: {expected}"), err
     code, heat, _ = cli(capsys, ["plot", "p.zarr", "--x", "deflection", "--y", "patch_length_m"])
     assert code == 0 and heat["kind"] == "heatmap"  # K varies too, and no --hue
+    sweep({**CONTACT, "output": "c.zarr"}, workers=1)
+    code, _, err = cli(capsys, ["plot", "c.zarr", "--x", "deflection", "--y", "load_parameter"])
+    assert code == 2 and err.startswith("tireshell plot: error: --at = 'surface, sample varying'")
+    code, dots, _ = cli(
+        capsys, ["plot", "c.zarr", "--x", "drum_radius", "--y", "load_parameter", "--hue",
+                 "deflection", "--at", "surface=drum"],
+    )  # fmt: skip
+    assert code == 0 and dots["kind"] == "scatter"
     code, _, err = cli(capsys, ["plot", "p.zarr", "--x", "nope", "--y", "patch_length_m"])
     assert code == 2 and err.startswith("tireshell plot: error: --x = 'nope'")
