@@ -450,12 +450,6 @@ class _Spectral:
         self.steady_symbol = self.even - 1j * band.gamma * band.spin * slope
         self.even[~order] = 0.0  # zeta_0 = 0: no energy there
 
-    def apply(self, multiplier: NDArray[np.complex128], values: FloatArray) -> FloatArray:
-        return np.fft.irfft(np.fft.rfft(values) * multiplier, n=self.nodes)
-
-    def solve(self, multiplier: NDArray[np.complex128], values: FloatArray) -> FloatArray:
-        return np.fft.irfft(np.fft.rfft(values) / multiplier, n=self.nodes)
-
     def dot(self, x: NDArray[np.complex128], y: NDArray[np.complex128]) -> float:
         return float(np.sum(self.weights * (x.real * y.real + x.imag * y.imag)))
 
@@ -576,7 +570,8 @@ def run_transient(
     spectral = _Spectral(band, step, n, plan)
     check_resolution(n, band.K, band.S)
     try:  # a step spreads a load over (mu/dt^2)^(-1/4): the grid must resolve that too
-        check_resolution(n, step_operator(band, step, plan).K, band.S)
+        stepped = spectral.step if band.model == "report" else step_operator(band, step, plan)
+        check_resolution(n, stepped.K, band.S)
     except ParameterError as exc:
         raise ParameterError(
             "nodes", n, f"{exc.valid} (the step operator of dt = {step:g} s), or a larger dt"
