@@ -277,6 +277,9 @@ def test_a_local_cluster_gives_the_result_of_this_process(cluster, tmp_path):
     xr.testing.assert_identical(there.load().assign_attrs(here.attrs), here)
     vectorised = sweep(PATCH, scheduler=cluster.scheduler_address).load()
     xr.testing.assert_identical(vectorised, sweep(PATCH, workers=1).load())
+    own = run_sweep(CONTACT, workers=2)  # a local cluster of its own, its workers deaf to Ctrl-C
+    assert own.workers == 2
+    xr.testing.assert_identical(own.dataset.load(), here)
 
 
 class KillingKernel:

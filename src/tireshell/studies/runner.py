@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import time
 import uuid
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Generator
 from dataclasses import dataclass
 from typing import Any
 
@@ -94,12 +94,15 @@ def run_study(
         results = _here(design, chunking, kernel, todo)
     else:
         results = _on_cluster(design, chunking, kernel, todo, client)
-    for index, result in results:
-        store.write(index, result)
-        failed += result.failed
-        finished += _size(chunking, index)
-        if progress is not None:
-            progress(finished, count)
+    try:
+        for index, result in results:
+            store.write(index, result)
+            failed += result.failed
+            finished += _size(chunking, index)
+            if progress is not None:
+                progress(finished, count)
+    finally:  # the tasks in flight are cancelled now, while the cluster is there
+        results.close()
     return StudyRun(count, failed, resumed, time.perf_counter() - start)
 
 
@@ -112,14 +115,14 @@ def _size(chunking: Chunking, index: int) -> int:
 
 def _here(
     design: Design, chunking: Chunking, kernel: Kernel, todo: list[int]
-) -> Iterator[tuple[int, ChunkResult]]:
+) -> Generator[tuple[int, ChunkResult], None, None]:
     for index in todo:
         yield index, kernel(design.cases(chunking.region(index)))
 
 
 def _on_cluster(
     design: Design, chunking: Chunking, kernel: Kernel, todo: list[int], client: Any
-) -> Iterator[tuple[int, ChunkResult]]:
+) -> Generator[tuple[int, ChunkResult], None, None]:
     """The chunks' results as the cluster finishes them, a few tasks per worker in flight."""
     from distributed import as_completed
 
@@ -150,4 +153,7 @@ def _on_cluster(
             yield index, result
     finally:
         if chunk_of:
-            client.cancel(list(chunk_of))
+            try:
+                client.cancel(list(chunk_of))
+            except Exception:  # the cluster is going: its tasks go with it
+                pass

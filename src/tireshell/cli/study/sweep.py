@@ -243,6 +243,8 @@ def _client(workers: int | None, scheduler: str | None) -> Iterator[Any]:
         return
     from distributed import Client, LocalCluster
 
+    from .workers import IgnoreInterrupt
+
     quiet = [logging.getLogger(n) for n in ("distributed", "tornado", "bokeh")]
     levels = [log.level for log in quiet]
     for log in quiet:
@@ -267,6 +269,9 @@ def _client(workers: int | None, scheduler: str | None) -> Iterator[Any]:
                 ) as cluster,
                 Client(cluster) as client,
             ):
+                # Ctrl-C reaches the whole process group: this process stops the study, and
+                # its own workers must not stop with a traceback each
+                client.register_plugin(IgnoreInterrupt(), name="tireshell-ignore-sigint")
                 yield client
     finally:
         for log, level in zip(quiet, levels, strict=True):
