@@ -87,7 +87,7 @@ def run_one(config: dict) -> dict:
         from distributed import LocalCluster
 
         cluster = LocalCluster(
-            n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
+            n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0"
         )
         scheduler = cluster.scheduler_address
     workers = {"here": 1, "workers": 2, "scheduler": None}[config["where"]]

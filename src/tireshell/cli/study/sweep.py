@@ -265,7 +265,7 @@ def _client(workers: int | None, scheduler: str | None) -> Iterator[Any]:
                     n_workers=workers,
                     threads_per_worker=1,
                     processes=True,
-                    dashboard_address=None,
+                    dashboard_address=":0",  # any free port: two studies may run at once
                 ) as cluster,
                 Client(cluster) as client,
             ):
