@@ -536,3 +536,18 @@ def test_hostile_study_files_and_plot_options_are_refused_by_name(capsys, tmp_pa
     assert code == 0 and dots["kind"] == "scatter"
     code, _, err = cli(capsys, ["plot", "p.zarr", "--x", "nope", "--y", "patch_length_m"])
     assert code == 2 and err.startswith("tireshell plot: error: --x = 'nope'")
+
+
+def test_a_refused_case_shows_the_value_as_typed_in_the_study(capsys):
+    dataset = sweep(MODES, workers=1)
+    status = str(dataset.status.sel(pressure=-3 * 6894.757293168361, method="nearest")[0].values)
+    code, _, err = cli(capsys, [*_modes_tokens(), "--pressure", "-3psi"])
+    assert code == 2 and status == err  # the single command line typed the same way
+    assert "-3psi (-20684.3 Pa)" in status
+
+
+def _modes_tokens() -> list[str]:
+    tokens = ["modes", "--K", "10.0"]
+    for key, value in MODES["inputs"].items():
+        tokens += [f"--{key}", str(value)]
+    return tokens

@@ -33,7 +33,7 @@ import copy
 import math
 import tomllib
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -69,6 +69,8 @@ MAX_STUDY_FILE = 1 << 20
 _TOP_KEYS = ("command", "output", "inputs", "grid", "sample")
 _SPACINGS = ("values", "linspace", "logspace", "geomspace")
 _OUTPUT_SUFFIXES = (".zarr", ".nc")
+#: The longest ``values`` list whose texts as typed go to the cases (a longer one: SI numbers).
+_MAX_TYPED = 1000
 
 
 @dataclass(frozen=True)
@@ -89,6 +91,9 @@ class Study:
         The ``.zarr`` store or ``.nc`` file; None keeps the result in memory.
     description : dict
         The study as given, without its output (a resumed store must hold the same).
+    typed : dict of str to dict of float to str
+        For a grid entry of numbers given as ``values``: each value's text as typed
+        (``"24psi"``), given to the cases so that an error shows it.
     """
 
     command: str
@@ -97,6 +102,7 @@ class Study:
     flags: frozenset[str]
     output: Path | None
     description: dict[str, Any]
+    typed: dict[str, dict[float, str]] = field(default_factory=dict)
 
     def kernel(self) -> CommandKernel:
         """The kernel that runs this study's cases.
@@ -108,7 +114,7 @@ class Study:
         """
         coordinates = frozenset(name for name, *_ in self.design.coordinates())
         return CommandKernel(
-            self.command, self.inputs, self.design.options, self.flags, coordinates
+            self.command, self.inputs, self.design.options, self.flags, coordinates, self.typed
         )
 
 
@@ -166,6 +172,7 @@ class _Reader:
         self.raw = raw
         self.command = ""
         self.actions: dict[str, argparse.Action] = {}
+        self.typed: dict[str, dict[float, str]] = {}
 
     def fail(self, where: str, value: Any, valid: str) -> ParameterError:
         return ParameterError(f"{self.name} {where}".strip(), value, valid)
@@ -194,7 +201,13 @@ class _Reader:
         design = self._design(axes, sample)
         flags = frozenset(a.name for a in axes if self._is_flag(self.actions[a.name]))
         study = Study(
-            self.command, tuple(inputs), design, flags, self._output(), self._description()
+            self.command,
+            tuple(inputs),
+            design,
+            flags,
+            self._output(),
+            self._description(),
+            self.typed,
         )
         self._check_command_line(study)
         return study
@@ -282,6 +295,10 @@ class _Reader:
         kind, entry = given[0], spec[given[0]]
         if kind == "values":
             values = self._values(f"{where} values", action, entry)
+            if values.dtype.kind == "f" and len(entry) <= _MAX_TYPED:
+                self.typed[action.dest] = {
+                    float(v): str(t) for v, t in zip(values, entry, strict=True)
+                }
         else:
             values = self._spaced(f"{where} {kind}", action, kind, entry)
         unit = option_unit(action) if values.dtype.kind in "fiu" else None

@@ -17,7 +17,7 @@ import argparse
 import copy
 import warnings
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -112,6 +112,9 @@ class CommandKernel:
     coordinates : frozenset of str
         Names of the study's coordinates: a result of the same name (an input echoed) is not
         kept, the coordinate holds it.
+    typed : dict of str to dict of float to str
+        Input name -> its values' texts as typed (``"24psi"``): the option reads them back to
+        the same values, and an error shows them; other values go as SI numbers.
     """
 
     command: str
@@ -119,6 +122,7 @@ class CommandKernel:
     options: dict[str, str]
     flags: frozenset[str]
     coordinates: frozenset[str] = frozenset()
+    typed: dict[str, dict[float, str]] = field(default_factory=dict)
 
     def tokens(self, case: Mapping[str, Any]) -> list[str]:
         """The command line of one case.
@@ -152,8 +156,10 @@ class CommandKernel:
                 continue
             if name in self.flags:
                 tokens += [self.options[name]] if bool(value) else []
-            else:
-                tokens.append(f"{self.options[name]}={value_text(value)}")
+                continue
+            typed = self.typed.get(name, {})
+            text = typed.get(float(value), value_text(value)) if typed else value_text(value)
+            tokens.append(f"{self.options[name]}={text}")
         return tokens
 
     def __call__(self, cases: dict[str, np.ndarray]) -> ChunkResult:
