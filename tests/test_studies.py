@@ -551,3 +551,11 @@ def _modes_tokens() -> list[str]:
     for key, value in MODES["inputs"].items():
         tokens += [f"--{key}", str(value)]
     return tokens
+
+
+def test_a_scheduler_that_does_not_answer_leaves_no_store(capsys, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    study = {**PATCH, "output": "s.zarr"}
+    with pytest.raises(ParameterError, match="scheduler"):
+        sweep(study, scheduler="tcp://127.0.0.1:9")  # the discard port: nobody listens
+    assert not Path("s.zarr").exists()

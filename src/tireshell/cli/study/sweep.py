@@ -10,6 +10,7 @@ from __future__ import annotations
 import logging
 import os
 import re
+import shutil
 from collections.abc import Iterator, Mapping
 from contextlib import contextmanager
 from dataclasses import dataclass
@@ -151,9 +152,13 @@ def run_sweep(
     shape = study.design.shape
     chunking = Chunking(shape, chunk_shape(shape, chunk_target(study)))
     store = _store(study, chunking, resume)
+    fresh = isinstance(store, ZarrStore) and not store.done()
     wanted = min(workers or _cores(), chunking.count)
     try:
-        with _client(wanted if scheduler is None else None, scheduler) as client:
+        with (
+            _started(store, fresh),
+            _client(wanted if scheduler is None else None, scheduler) as client,
+        ):
             threads = 1 if client is None else max(sum(client.nthreads().values()), 1)
             try:
                 run = run_study(study.design, chunking, study.kernel(), store, client, progress)
@@ -167,6 +172,18 @@ def run_sweep(
         ) from None
     dataset = _finish(study, store)
     return SweepResult(dataset, run, study.output, threads, chunking.count)
+
+
+@contextmanager
+def _started(store: MemoryStore | ZarrStore, fresh: bool) -> Iterator[None]:
+    """Remove a store made for this run if the run fails before its first chunk (a scheduler
+    that does not answer): a failed command leaves nothing behind."""
+    try:
+        yield
+    except ParameterError:
+        if fresh and isinstance(store, ZarrStore) and not store.done():
+            shutil.rmtree(store.path, ignore_errors=True)
+        raise
 
 
 #: A Dask scheduler's address: ``tcp://host:port`` (or another of its protocols), ``host:port``.
