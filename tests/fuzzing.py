@@ -367,6 +367,41 @@ DATA_FILES: dict[str, Callable[[str], bytes]] = {
     "header_mismatch": lambda t: b"a [in],b [in]\n1,2\n",
     "huge": lambda t: _huge(t),
 }
+_GOOD_STUDY = (
+    'command = "patch"\noutput = "s.zarr"\n[inputs]\nradius = "14.43in"\nK = 336\n'
+    '[grid]\ndeflection = { linspace = ["0.2in", "2in", 5] }\nK = { logspace = [2, 4, 3] }\n'
+)
+#: Content of a study file (``tireshell sweep``), by the name of its flaw.
+STUDY_FILES: dict[str, bytes] = {
+    "valid": _GOOD_STUDY.encode(),
+    "valid_sample": (
+        b'command = "contact"\noutput = "s.nc"\n[inputs]\nradius = "14.43in"\nK = 336\n'
+        b'nodes = 512\n[grid]\ndeflection = { values = ["0.5in", "1in"] }\n'
+        b'surface = { values = ["flat", "drum"] }\n'
+        b'[sample]\nn = 2\nseed = 3\ndrum-radius = { uniform = ["0.8m", "1.7m"] }\n'
+    ),
+    "valid_refused_cases": _GOOD_STUDY.replace('"2in", 5', '"30in", 5').encode(),
+    "unknown_command": _GOOD_STUDY.replace('"patch"', '"transmogrify"').encode(),
+    "study_command": _GOOD_STUDY.replace('"patch"', '"sweep"').encode(),
+    "unknown_option": _GOOD_STUDY.replace("K = 336", "wobble = 3").encode(),
+    "empty_grid": _GOOD_STUDY.split("[grid]")[0].encode(),
+    "empty_values": _GOOD_STUDY.replace("{ logspace = [2, 4, 3] }", "{ values = [] }").encode(),
+    "wrong_unit": _GOOD_STUDY.replace('"2in", 5', '"2psi", 5').encode(),
+    "too_large": _GOOD_STUDY.replace('"2in", 5', '"2in", 9999999')
+    .replace(", 3]", ", 50]")
+    .encode(),
+    "bad_spacing": _GOOD_STUDY.replace("linspace", "lattice").encode(),
+    "plot_input": _GOOD_STUDY.replace("K = 336", 'plot = "x.png"').encode(),
+    "bad_output": _GOOD_STUDY.replace("s.zarr", "s.csv").encode(),
+    "output_in_missing_folder": _GOOD_STUDY.replace("s.zarr", "missing/s.zarr").encode(),
+    "missing_required": _GOOD_STUDY.replace('radius = "14.43in"\n', "").encode(),
+    "bad_sample": (_GOOD_STUDY + "[sample]\nn = 0\nradius = { normal = [1, -1] }\n").encode(),
+    "bad_toml": b'command = "patch"\n[grid\n',
+    "utf16": _GOOD_STUDY.encode("utf-16"),
+    "binary": random.Random("study").randbytes(512),
+    "empty": b"",
+    "nan": _GOOD_STUDY.replace("K = 336", "K = nan").encode(),
+}
 #: Paths that are not ordinary data files (no fixture needed).
 SPECIAL_INPUTS = (
     "/dev/zero",
@@ -754,6 +789,26 @@ def _tir_family(rng: random.Random) -> _Draft:
     return draft
 
 
+def _sweep_family(rng: random.Random) -> _Draft:
+    """``sweep`` of a study file (valid, or with one flaw) and ``plot`` of its store."""
+    flaw = rng.choice(sorted(STUDY_FILES))
+    draft = _Draft("sweep")
+    path = rng.choice(("study.toml", "study.toml", "missing.toml", "/dev/null", "adir"))
+    if path == "study.toml":
+        draft.fixtures[path] = f"study:{flaw}"
+    elif path == "adir":
+        draft.fixtures[path] = "dir"
+    draft.options.append([path, None])
+    draft.set("--workers", rng.choice(("1", "1", "1", "0", "-1", "abc", "1.5")))
+    if rng.random() < 0.2:
+        draft.set("--resume", None)
+    if rng.random() < 0.1:
+        draft.drop("--workers")
+        draft.set("--scheduler", rng.choice(("nonsense", "tcp://", "host:99999")))
+    _json(rng, draft)
+    return draft
+
+
 FAMILIES: tuple[tuple[Callable[[random.Random], _Draft], float], ...] = (
     (_report_family, 0.28),
     (_calibrate_load_family, 0.1),
@@ -764,6 +819,7 @@ FAMILIES: tuple[tuple[Callable[[random.Random], _Draft], float], ...] = (
     (_fit_family, 0.05),
     (_tir_family, 0.03),
     (_transient_family, 0.08),
+    (_sweep_family, 0.04),
 )
 
 # Mutations: each makes a valid draft hostile in one way and returns what it did.
@@ -973,6 +1029,8 @@ def make_fixtures(case: Case, folder: Path) -> None:
             target.chmod(0o555)
         elif maker == "sentinel":
             target.write_text("sentinel: must survive a failed run\n")
+        elif maker.startswith("study:"):
+            target.write_bytes(STUDY_FILES[maker.split(":", 1)[1]])
         else:
             _, flaw, table = maker.split(":")
             target.write_bytes(DATA_FILES[flaw](table))
@@ -1084,9 +1142,10 @@ def _file_values(argv: Sequence[str]) -> set[str]:
 
 @functools.cache
 def _command_options(command: str) -> set[str]:
-    from tireshell.cli.parser import build_parser
+    from tireshell.cli.parser import COMMANDS, build_parser
+    from tireshell.cli.study import STUDY_COMMANDS
 
-    _, subparsers = build_parser()
+    _, subparsers = build_parser(commands={**COMMANDS, **STUDY_COMMANDS})
     positional = {a.dest for a in subparsers[command]._actions if not a.option_strings}
     return set(subparsers[command].options.values()) | {"--help"} | positional
 

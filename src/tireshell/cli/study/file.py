@@ -94,6 +94,8 @@ class Study:
     typed : dict of str to dict of float to str
         For a grid entry of numbers given as ``values``: each value's text as typed
         (``"24psi"``), given to the cases so that an error shows it.
+    label : str
+        How errors name the study (its file's name).
     """
 
     command: str
@@ -103,6 +105,7 @@ class Study:
     output: Path | None
     description: dict[str, Any]
     typed: dict[str, dict[float, str]] = field(default_factory=dict)
+    label: str = "study"
 
     def kernel(self) -> CommandKernel:
         """The kernel that runs this study's cases.
@@ -208,6 +211,7 @@ class _Reader:
             self._output(),
             self._description(),
             self.typed,
+            self.name,
         )
         self._check_command_line(study)
         return study

@@ -18,7 +18,7 @@ from pathlib import Path
 from typing import Any
 
 from ...common.errors import ParameterError
-from ...studies.design import Chunking, chunk_shape
+from ...studies.design import Chunking, Design, chunk_shape
 from ...studies.runner import Progress, StudyRun, run_study
 from ...studies.store import MemoryStore, ZarrStore, partial_store, write_netcdf
 from ..parser import COMMANDS
@@ -223,7 +223,16 @@ def _store(study: Study, chunking: Chunking, resume: bool) -> MemoryStore | Zarr
         if resume:
             raise ParameterError("resume", True, "given with an output to resume")
         return MemoryStore(design, chunking, description)
-    path = study.output
+    try:
+        return _zarr_store(study.output, design, chunking, description, resume)
+    except ParameterError as exc:  # named as the study file names it
+        raise exc.renamed(f"{study.label} output") from None
+
+
+def _zarr_store(
+    output: Path, design: Design, chunking: Chunking, description: dict[str, Any], resume: bool
+) -> ZarrStore:
+    path = output
     if path.suffix == ".nc":
         if path.exists():
             raise ParameterError("output", str(path), "a file that does not exist yet")
