@@ -559,3 +559,129 @@ def test_a_scheduler_that_does_not_answer_leaves_no_store(capsys, tmp_path, monk
     with pytest.raises(ParameterError, match="scheduler"):
         sweep(study, scheduler="tcp://127.0.0.1:9")  # the discard port: nobody listens
     assert not Path("s.zarr").exists()
+
+
+# The review's findings: each a case that once went wrong.
+
+
+def test_a_tire_file_study_gives_each_case_its_own_derived_values(capsys, tmp_path, monkeypatch):
+    import shutil
+
+    monkeypatch.chdir(tmp_path)
+    shutil.copy(Path(__file__).parents[1] / "examples" / "passenger.toml", "passenger.toml")
+    study = {
+        "command": "patch",
+        "inputs": {"tire": "passenger.toml", "deflection": "20mm"},
+        "grid": {"radius": {"values": ["300mm", "316mm", "400mm"]}},
+    }
+    dataset = sweep(study, workers=1)
+    for i, radius in enumerate(("300mm", "316mm", "400mm")):
+        _, single, _ = cli(
+            capsys,
+            ["patch", "--tire", "passenger.toml", "--deflection", "20mm", "--radius", radius],
+        )
+        assert float(dataset.patch_length_m[i]) == single["patch_length_m"]  # K from each radius
+
+
+def test_input_files_are_found_from_another_working_folder(tmp_path, monkeypatch):
+    import shutil
+
+    here, elsewhere = tmp_path / "here", tmp_path / "elsewhere"
+    here.mkdir()
+    elsewhere.mkdir()
+    shutil.copy(Path(__file__).parents[1] / "examples" / "passenger.toml", here / "a.toml")
+    monkeypatch.chdir(here)
+    study = load_study(
+        {
+            "command": "patch",
+            "inputs": {"deflection": "20mm"},
+            "grid": {"tire": {"values": ["a.toml"]}, "radius": {"values": ["300mm"]}},
+        }
+    )
+    monkeypatch.chdir(elsewhere)  # a worker of a cluster runs in a folder of its own
+    cases = study.design.cases((slice(0, 1), slice(0, 1)))
+    assert (study.kernel()(cases).status == OK).all()
+
+
+@pytest.mark.parametrize(
+    "table",
+    [
+        {"grid": {"max-order": {"values": [2, 3]}, "max_order": {"values": [4]}}},
+        {"inputs": {**MODES["inputs"], "max_order": 3}, "grid": {"K": {"values": [336]}}},
+    ],
+)
+def test_two_keys_of_one_option_are_refused(table):
+    with pytest.raises(ParameterError, match="given once"):
+        load_study({**MODES, **table})
+
+
+def test_a_list_option_takes_values_not_a_spacing_or_draw():
+    study = {
+        "command": "contact",
+        "inputs": {"radius": "14.43in", "K": 336, "deflection": "1in", "cleat-height": "5mm"},
+        "grid": {"cleat-positions": {"linspace": ["10cm", "20cm", 3]}},
+    }
+    with pytest.raises(ParameterError, match="takes a list"):
+        load_study(study)
+    listed = {**study, "grid": {"cleat-positions": {"values": ["10cm,30cm", "20cm"]}}}
+    assert load_study(listed).design.size == 2
+
+
+def test_a_store_of_other_cases_or_another_version_is_not_resumed(tmp_path, monkeypatch):
+    import tireshell.studies.store as store
+
+    study = {**CONTACT, "output": str(tmp_path / "c.zarr")}
+    with pytest.raises(StudyInterrupted):
+        run_sweep(study, workers=1, progress=_interrupt_after(3))
+    monkeypatch.setattr(store, "_version", lambda: "9.9.9")
+    with pytest.raises(ParameterError, match=r"9\.9\.9"):
+        sweep(study, workers=1, resume=True)
+    monkeypatch.undo()
+    original = Sample.values
+    monkeypatch.setattr(
+        Sample, "values", lambda self: {k: v * 1.001 for k, v in original(self).items()}
+    )
+    with pytest.raises(ParameterError, match="coordinates differ"):
+        sweep(study, workers=1, resume=True)  # another SciPy drawing other samples
+
+
+def test_a_plot_fixes_no_input_it_draws(tmp_path):
+    sweep({**PATCH, "output": str(tmp_path / "p.zarr")}, workers=1)
+    from tireshell.plots.study import study_figure
+    from tireshell.studies.store import open_study
+
+    dataset = open_study(tmp_path / "p.zarr")
+    for at in ({"deflection": "0.02"}, {"K": "100"}):
+        with pytest.raises(ParameterError, match="not on the plot"):
+            study_figure(dataset, "deflection", "patch_length_m", hue="K", at=at)
+
+
+def test_an_output_that_cannot_be_written_is_named(tmp_path):
+    with pytest.raises(ParameterError, match="study output"):
+        sweep({**PATCH, "output": str(tmp_path / ("n" * 300 + ".zarr"))}, workers=1)
+    with pytest.raises(ParameterError, match="study output"):
+        load_study({**PATCH, "output": ".nc"})
+
+
+def test_a_finished_netcdf_study_resumes_to_itself(tmp_path):
+    study = {**PATCH, "output": str(tmp_path / "p.nc")}
+    first = sweep(study, workers=1).load()
+    again = run_sweep(study, workers=1, resume=True)
+    assert again.run.resumed == again.run.cases and again.run.seconds == 0.0
+    xr.testing.assert_identical(again.dataset.load(), first)
+
+
+def test_a_modes_study_sizes_its_chunks_by_the_orders():
+    from tireshell.cli.study.sweep import chunk_target
+
+    few = load_study(MODES)
+    many = load_study({**MODES, "inputs": {**MODES["inputs"], "max-order": 4095}})
+    assert chunk_target(few) == 65536 // 7 and chunk_target(many) == 16
+    rotating = load_study(
+        {
+            **MODES,
+            "inputs": {**MODES["inputs"], "model": "rotating"},
+            "grid": {"K": {"values": [336]}},
+        }
+    )
+    assert rotating.vector_cost is None and chunk_target(rotating) == 1  # case by case

@@ -65,10 +65,12 @@ def _internal(command: str, exc: Exception) -> int:
     """A bug: one line, not a traceback, unless asked for."""
     if os.environ.get("TIRESHELL_TRACEBACK"):
         raise exc
+    kept = "nothing was written"
+    if command == "sweep":  # a study keeps its finished chunks
+        kept = "the chunks finished are kept in its output"
     print(
-        f"tireshell {command}: internal error ({type(exc).__name__}: {exc}); nothing "
-        "was written. Please report it with the command line (TIRESHELL_TRACEBACK=1 shows "
-        "the traceback)",
+        f"tireshell {command}: internal error ({type(exc).__name__}: {exc}); {kept}. Please "
+        "report it with the command line (TIRESHELL_TRACEBACK=1 shows the traceback)",
         file=sys.stderr,
     )
     return EXIT_INTERNAL

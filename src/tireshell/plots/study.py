@@ -114,6 +114,9 @@ def study_figure(
     if hue is not None and (hue not in dataset.dims or hue == x_dim):
         others = [str(d) for d in dataset.dims if d != x_dim]
         raise ParameterError("hue", hue, f"another dimension of the study ({', '.join(others)})")
+    for name in at or {}:
+        if name in (x_dim, hue):
+            raise ParameterError("at", name, "an input not on the plot (not --x's or --hue's)")
     data = select_at(dataset[[y]], dict(at or {}))
     data.attrs["at"] = ", ".join(f"{k} = {v}" for k, v in (at or {}).items())
     free = [str(d) for d in data[y].dims if d not in (x_dim, hue) and data.sizes[d] > 1]

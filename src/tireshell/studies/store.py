@@ -42,6 +42,8 @@ __all__ = [
 #: The attribute of the result that holds the study's description (JSON).
 STUDY_ATTRIBUTE = "tireshell_study"
 _PROGRESS = "progress"
+#: Done marks per chunk of their array (one file each: a study of 10^6 chunks reads 977).
+_MARKS_PER_CHUNK = 1024
 _DONE = "done"
 
 
@@ -228,14 +230,32 @@ class ZarrStore(Store):
         -------
         ZarrStore
             The store, its ``status`` empty and no chunk done.
+
+        Raises
+        ------
+        ParameterError
+            Naming ``output`` if the store cannot be written there.
         """
+        store = cls(path, design, chunking, description)
+        coords = {n: (d, _text(v), _units(u)) for n, d, v, u in design.coordinates()}
+        try:
+            store._lay_out(coords)
+        except (OSError, ValueError) as exc:
+            shutil.rmtree(path, ignore_errors=True)
+            reason = getattr(exc, "strerror", None) or str(exc)
+            raise ParameterError(
+                "output", str(path), f"a store that can be written ({reason})"
+            ) from None
+        return store
+
+    def _lay_out(self, coords: dict[str, Any]) -> None:
+        """Write the coordinates, the empty ``status`` and the done marks."""
         import xarray as xr
         import zarr
 
-        store = cls(path, design, chunking, description)
-        coords = {n: (d, _text(v), _units(u)) for n, d, v, u in design.coordinates()}
+        path, design, chunking = self.path, self.design, self.chunking
         with _quiet():
-            xr.Dataset(coords=coords, attrs=store._attributes()).to_zarr(
+            xr.Dataset(coords=coords, attrs=self._attributes()).to_zarr(
                 path, mode="w-", consolidated=False
             )
             group = zarr.open_group(path, mode="r+", use_consolidated=False)
@@ -248,10 +268,13 @@ class ZarrStore(Store):
                 dimension_names=design.dims,
                 attributes={"description": _STATUS_TEXT},
             )
-            group.create_group(_PROGRESS).create_array(
-                _DONE, shape=(chunking.count,), chunks=(1,), dtype="int64", fill_value=0
+            group.create_group(_PROGRESS).create_array(  # a mark rewrites its chunk, atomically
+                _DONE,
+                shape=(chunking.count,),
+                chunks=(min(chunking.count, _MARKS_PER_CHUNK),),
+                dtype="int64",
+                fill_value=0,
             )
-        return store
 
     @classmethod
     def reopen(
@@ -292,6 +315,19 @@ class ZarrStore(Store):
                 str(path),
                 "a store of the same study to resume (this one holds another: remove it, or "
                 "name another output)",
+            )
+        if str(group.attrs.get("tireshell_version", "")) != _version():
+            raise ParameterError(
+                "output",
+                str(path),
+                f"a store written by this tireshell ({_version()}), not "
+                f"{group.attrs.get('tireshell_version', 'another')}: remove it, or run that one",
+            )
+        if not _same_coordinates(group, design):
+            raise ParameterError(
+                "output",
+                str(path),
+                "a store of the same cases (its coordinates differ: the draws of another SciPy?)",
             )
         if tuple(getattr(group["status"], "chunks", ())) != tuple(chunking.chunks):
             raise ParameterError(
@@ -367,6 +403,23 @@ class ZarrStore(Store):
 
         with _quiet():
             return xr.open_zarr(self.path)
+
+
+def _same_coordinates(group: Any, design: Design) -> bool:
+    """Whether the stored coordinates are the design's, value for value."""
+    for name, _, values, _ in design.coordinates():
+        if name not in group:
+            return False
+        held = np.asarray(group[name][:])
+        mine = np.asarray(values)
+        if held.shape != mine.shape:
+            return False
+        if mine.dtype.kind in "OUT" or held.dtype.kind in "OUT":
+            if [str(v) for v in held] != [str(v) for v in mine]:
+                return False
+        elif not np.array_equal(held, mine):
+            return False
+    return True
 
 
 def partial_store(output: Path) -> Path:

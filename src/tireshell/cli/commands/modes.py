@@ -23,7 +23,7 @@ from ..dynamics_options import (
 from ..options import Parser, count, group_errors, number, speed
 from ..output import Output, Row, Text
 
-__all__ = ["ALIASES", "HELP", "arrays", "configure", "run"]
+__all__ = ["ALIASES", "HELP", "arrays", "configure", "run", "vector_cost"]
 
 HELP = "Natural frequencies of the band (axle fixed) and its standing-wave speed"
 
@@ -90,6 +90,22 @@ def arrays(args: argparse.Namespace) -> dict[str, Any]:
         raise NotImplementedError("the spinning band is solved case by case")
     n, f, zeta, band = _at_rest(args)
     return _payload(args, n, f, zeta, critical_speed(model=args.model, **band))
+
+
+def vector_cost(args: argparse.Namespace) -> int | None:
+    """Numbers per case of a vectorised call (:func:`arrays`): one per order.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed options.
+
+    Returns
+    -------
+    int or None
+        ``--max-order + 1``; None for ``--model rotating`` (solved case by case).
+    """
+    return None if args.model == "rotating" else int(args.max_order) + 1
 
 
 def run(args: argparse.Namespace) -> Output:

@@ -31,9 +31,10 @@ from __future__ import annotations
 import argparse
 import copy
 import math
+import os
 import tomllib
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -54,9 +55,17 @@ from ..contact_options import CommandError
 from ..options import UsageError, option_unit
 from ..parser import COMMANDS, build_parser
 from ..tire_options import apply_tire_file
-from .kernel import CommandKernel, value_text
+from .kernel import CommandKernel, value_text, vector_cost
 
-__all__ = ["MAX_STUDY_FILE", "MAX_VALUES", "NOT_SWEPT", "Study", "load_study"]
+__all__ = [
+    "MAX_STUDY_FILE",
+    "MAX_VALUES",
+    "NOT_SWEPT",
+    "PATH_OPTIONS",
+    "Study",
+    "absolute",
+    "load_study",
+]
 
 #: Commands a study cannot run: itself, the plot of a study, and those with no numbers to sweep.
 NOT_SWEPT = ("sweep", "plot", "reproduce", "figures")
@@ -69,6 +78,8 @@ MAX_STUDY_FILE = 1 << 20
 _TOP_KEYS = ("command", "output", "inputs", "grid", "sample")
 _SPACINGS = ("values", "linspace", "logspace", "geomspace")
 _OUTPUT_SUFFIXES = (".zarr", ".nc")
+#: Options that name an input file: a relative path is made absolute for the cases.
+PATH_OPTIONS = ("--tire", "--profile", "--data", "--loads", "--axle-motion")
 #: The longest ``values`` list whose texts as typed go to the cases (a longer one: SI numbers).
 _MAX_TYPED = 1000
 
@@ -91,9 +102,10 @@ class Study:
         The ``.zarr`` store or ``.nc`` file; None keeps the result in memory.
     description : dict
         The study as given, without its output (a resumed store must hold the same).
-    typed : dict of str to dict of float to str
-        For a grid entry of numbers given as ``values``: each value's text as typed
-        (``"24psi"``), given to the cases so that an error shows it.
+    typed : dict of str to dict
+        For a grid entry of numbers given as ``values``: each value -> its text as typed
+        (``"24psi"``), given to the cases so that an error shows it; for a grid of input files,
+        each path -> the path as this folder sees it.
     label : str
         How errors name the study (its file's name).
     """
@@ -104,7 +116,7 @@ class Study:
     flags: frozenset[str]
     output: Path | None
     description: dict[str, Any]
-    typed: dict[str, dict[float, str]] = field(default_factory=dict)
+    typed: dict[str, dict[Any, str]] = field(default_factory=dict)
     label: str = "study"
 
     def kernel(self) -> CommandKernel:
@@ -113,12 +125,48 @@ class Study:
         Returns
         -------
         CommandKernel
-            The command, the fixed inputs and the options of the inputs that vary.
+            The command, the fixed inputs and the options of the inputs that vary; vectorised
+            where :attr:`vector_cost` is not None.
         """
+        kernel = self._case_kernel()
+        return replace(kernel, vectorise=self.vector_cost is not None)
+
+    @property
+    def vector_cost(self) -> int | None:
+        """Numbers a vectorised call holds per case (:func:`~.kernel.vector_cost`), or None."""
+        first = self.design.cases(tuple(slice(0, 1) for _ in self.design.shape))
+        varied = {a.name: a.values for a in self.design.axes}
+        if self.design.sample is not None:
+            varied |= {d.name: np.zeros(1) for d in self.design.sample.draws}
+        kernel = self._case_kernel()
+        return vector_cost(self.command, kernel, {n: v[0] for n, v in first.items()}, varied)
+
+    def _case_kernel(self) -> CommandKernel:
         coordinates = frozenset(name for name, *_ in self.design.coordinates())
         return CommandKernel(
             self.command, self.inputs, self.design.options, self.flags, coordinates, self.typed
         )
+
+
+def absolute(path: str) -> str:
+    """A path as the working directory sees it (``~`` not expanded, as the shell did not).
+
+    Parameters
+    ----------
+    path : str
+        A path, relative or absolute.
+
+    Returns
+    -------
+    str
+        The absolute path (unchanged if empty or already absolute).
+
+    Examples
+    --------
+    >>> absolute("/data/tire.toml")
+    '/data/tire.toml'
+    """
+    return path if not path or os.path.isabs(path) else os.path.abspath(path)
 
 
 def load_study(source: str | Path | Mapping[str, Any], label: str | None = None) -> Study:
@@ -175,7 +223,7 @@ class _Reader:
         self.raw = raw
         self.command = ""
         self.actions: dict[str, argparse.Action] = {}
-        self.typed: dict[str, dict[float, str]] = {}
+        self.typed: dict[str, dict[Any, str]] = {}
 
     def fail(self, where: str, value: Any, valid: str) -> ParameterError:
         return ParameterError(f"{self.name} {where}".strip(), value, valid)
@@ -193,6 +241,8 @@ class _Reader:
             raise self.fail("[grid]", grid, "at least one entry (or a [sample])")
         if any(k.replace("-", "_") == SAMPLE_DIM for k in grid):
             raise self.fail("[grid] sample", SAMPLE_DIM, "absent: `sample` is the draws' dimension")
+        for table, entries in (("[inputs]", self._table("inputs")), ("[grid]", grid)):
+            self._distinct(table, entries)
         axes = tuple(self._axis(key, spec) for key, spec in grid.items())
         sample = self._sample(sample_table) if sample_table else None
         varied = {a.name for a in axes} | {d.name for d in (sample.draws if sample else ())}
@@ -216,6 +266,18 @@ class _Reader:
         self._check_command_line(study)
         return study
 
+    def _distinct(self, table: str, entries: Mapping[Any, Any]) -> None:
+        """Refuse a key that is not text, or two keys of one option (``max-order``,
+        ``max_order``)."""
+        seen: dict[str, str] = {}
+        for key in entries:
+            if not isinstance(key, str):
+                raise self.fail(table, key, "keys that are option names (text)")
+            dest = key.replace("-", "_")
+            if dest in seen:
+                raise self.fail(f"{table} {key}", key, f"given once (also as {seen[dest]!r})")
+            seen[dest] = key
+
     def _command(self) -> str:
         command = self.raw.get("command")
         allowed = [c for c in COMMANDS if c not in NOT_SWEPT]
@@ -233,7 +295,11 @@ class _Reader:
         output = self.raw.get("output")
         if output is None:
             return None
-        if not isinstance(output, str) or not output.endswith(_OUTPUT_SUFFIXES):
+        if (
+            not isinstance(output, str)
+            or Path(output).suffix not in _OUTPUT_SUFFIXES
+            or "\0" in output
+        ):
             raise self.fail("output", output, "a path ending in .zarr (resumable) or .nc")
         return Path(output)
 
@@ -281,6 +347,13 @@ class _Reader:
             raise self.fail(where, value, str(exc).split("must be ", 1)[-1]) from None
         return parsed if isinstance(parsed, int | float) else text
 
+    def _number(self, where: str, action: argparse.Action, value: Any) -> float:
+        """A value as one number (an option that takes a list of them takes no spacing)."""
+        parsed = self._parse(where, action, value)
+        if isinstance(parsed, bool) or not isinstance(parsed, int | float):
+            raise self.fail(where, value, "values = [...]: the option takes a list, not a number")
+        return float(parsed)
+
     def _input_tokens(self, key: str, action: argparse.Action, value: Any) -> list[str]:
         if isinstance(value, list) and isinstance(action, argparse._AppendAction):
             return [t for v in value for t in self._input_tokens(key, action, v)]
@@ -288,6 +361,8 @@ class _Reader:
         option = action.option_strings[-1]
         if self._is_flag(action):
             return [option] if parsed else []
+        if option in PATH_OPTIONS:  # as the study's own folder sees it: workers run elsewhere
+            return [f"{option}={absolute(value_text(value))}"]
         return [f"{option}={value_text(value)}"]
 
     def _axis(self, key: str, spec: Any) -> Axis:
@@ -303,6 +378,8 @@ class _Reader:
                 self.typed[action.dest] = {
                     float(v): str(t) for v, t in zip(values, entry, strict=True)
                 }
+            elif action.option_strings[-1] in PATH_OPTIONS:  # files as this folder sees them
+                self.typed[action.dest] = {str(v): absolute(str(v)) for v in values}
         else:
             values = self._spaced(f"{where} {kind}", action, kind, entry)
         unit = option_unit(action) if values.dtype.kind in "fiu" else None
@@ -336,7 +413,7 @@ class _Reader:
             ends = [self._exponent(where, e) for e in (start, stop)]
             values = np.logspace(ends[0], ends[1], count)
         else:
-            ends = [float(self._parse(where, action, e)) for e in (start, stop)]
+            ends = [self._number(where, action, e) for e in (start, stop)]
             if kind == "geomspace" and min(ends) <= 0:
                 raise self.fail(where, entry, "two positive ends for a geometric spacing")
             spacing = np.linspace if kind == "linspace" else np.geomspace
@@ -381,9 +458,9 @@ class _Reader:
         kind, entry = given[0], spec[given[0]]
         if not isinstance(entry, list) or len(entry) != 2:
             raise self.fail(f"{where} {kind}", entry, f"[{DISTRIBUTIONS[kind]}]")
-        p, q = (float(self._parse(f"{where} {kind}", action, v)) for v in entry)
-        if kind == "uniform" and not p < q:
-            raise self.fail(f"{where} {kind}", entry, "a lower bound below the upper")
+        p, q = (self._number(f"{where} {kind}", action, v) for v in entry)
+        if kind == "uniform" and not (p < q and math.isfinite(q - p)):
+            raise self.fail(f"{where} {kind}", entry, "a lower bound below the upper, finite apart")
         if kind == "normal" and not q > 0:
             raise self.fail(f"{where} {kind}", entry, "a standard deviation > 0")
         return Draw(action.dest, action.option_strings[-1], kind, (p, q), unit)

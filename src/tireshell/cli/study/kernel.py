@@ -30,7 +30,7 @@ from ..output import unit_of_key
 from ..parser import COMMANDS, build_parser
 from ..progress import no_bars
 
-__all__ = ["VOLATILE", "CommandKernel", "scalar_results", "value_text"]
+__all__ = ["VOLATILE", "CommandKernel", "scalar_results", "value_text", "vector_cost"]
 
 #: Results that differ from run to run (wall time): not kept, so a study repeats exactly.
 VOLATILE = frozenset({"solve_seconds"})
@@ -112,9 +112,10 @@ class CommandKernel:
     coordinates : frozenset of str
         Names of the study's coordinates: a result of the same name (an input echoed) is not
         kept, the coordinate holds it.
-    typed : dict of str to dict of float to str
+    typed : dict of str to dict
         Input name -> its values' texts as typed (``"24psi"``): the option reads them back to
-        the same values, and an error shows them; other values go as SI numbers.
+        the same values, and an error shows them; other values go as SI numbers.  For input
+        files, the path as the study's folder sees it.
     """
 
     command: str
@@ -122,7 +123,8 @@ class CommandKernel:
     options: dict[str, str]
     flags: frozenset[str]
     coordinates: frozenset[str] = frozenset()
-    typed: dict[str, dict[float, str]] = field(default_factory=dict)
+    typed: dict[str, dict[Any, str]] = field(default_factory=dict)
+    vectorise: bool = False
 
     def tokens(self, case: Mapping[str, Any]) -> list[str]:
         """The command line of one case.
@@ -158,7 +160,8 @@ class CommandKernel:
                 tokens += [self.options[name]] if bool(value) else []
                 continue
             typed = self.typed.get(name, {})
-            text = typed.get(float(value), value_text(value)) if typed else value_text(value)
+            key = str(value) if isinstance(value, str) else float(value)
+            text = typed.get(key, value_text(value)) if typed else value_text(value)
             tokens.append(f"{self.options[name]}={text}")
         return tokens
 
@@ -179,7 +182,7 @@ class CommandKernel:
         result = ChunkResult(np.full(count, "", dtype=object))
         todo = np.arange(count)
         with no_bars():  # the study shows its own
-            if hasattr(COMMANDS[self.command], "arrays"):
+            if self.vectorise:
                 todo = self._vectorised(cases, result)
             for i in todo:
                 self._one(int(i), {name: values[i] for name, values in cases.items()}, result)
@@ -213,8 +216,6 @@ class CommandKernel:
     def _vectorised(self, cases: dict[str, np.ndarray], result: ChunkResult) -> np.ndarray:
         """Run the chunk in vectorised calls; the cases they cannot answer, to run one by one."""
         everything = np.arange(len(result.status))
-        if any(n in self.flags or v.dtype.kind != "f" for n, v in cases.items()):
-            return everything  # a flag, a count or a choice changes the command's path
         first = self.tokens({name: values[0] for name, values in cases.items()})
         try:
             parsed = parse_command(first, _parsers(first))
@@ -236,7 +237,7 @@ class CommandKernel:
                 payload = COMMANDS[self.command].arrays(args)
         except NotImplementedError:
             return which
-        except (ParameterError, ValueError, ArithmeticError):
+        except (ParameterError, ValueError, ArithmeticError, MemoryError):
             if len(which) <= _FEWEST_IN_A_CALL:
                 return which
             half = len(which) // 2
@@ -255,6 +256,50 @@ class CommandKernel:
             result, which[finite], {n: (c[finite], unit) for n, (c, unit) in columns.items()}
         )
         return which[~finite]
+
+
+def vector_cost(
+    command: str, kernel: CommandKernel, first_case: Mapping[str, Any], varied: Mapping[str, Any]
+) -> int | None:
+    """Numbers a vectorised call holds per case, or None where the chunk runs case by case.
+
+    A chunk runs in vectorised calls when the command has ``arrays(args)``, every input that
+    varies is a number (a flag, a count or a choice changes the command's path), and no tire
+    file is given (its values are computed from the first case's options, once).  The command's
+    ``vector_cost(args)`` (``modes``: the orders) sizes the chunks; None from it: case by case.
+
+    Parameters
+    ----------
+    command : str
+        The command.
+    kernel : CommandKernel
+        The study's kernel (its fixed inputs).
+    first_case : mapping
+        The first case's inputs.
+    varied : mapping of str to numpy.ndarray
+        Each varying input's values (their kind).
+
+    Returns
+    -------
+    int or None
+        Numbers per case, or None.
+    """
+    module = COMMANDS[command]
+    if not hasattr(module, "arrays") or any(d == "tire" for d, _ in kernel.inputs):
+        return None
+    if "tire" in varied or any(
+        n in kernel.flags or np.asarray(v).dtype.kind != "f" for n, v in varied.items()
+    ):
+        return None
+    if not hasattr(module, "vector_cost"):
+        return 1
+    tokens = kernel.tokens(first_case)
+    try:
+        parsed = parse_command(tokens, _parsers(tokens))
+    except CommandRefusedError:
+        return None
+    cost = module.vector_cost(parsed.args)
+    return None if cost is None else max(int(cost), 1)
 
 
 def value_text(value: Any) -> str:

@@ -7,7 +7,9 @@ scheduler instead.  The result is the same in each (the chunks do not depend on 
 
 from __future__ import annotations
 
+import json
 import logging
+import numbers
 import os
 import re
 import shutil
@@ -20,8 +22,13 @@ from typing import Any
 from ...common.errors import ParameterError
 from ...studies.design import Chunking, Design, chunk_shape
 from ...studies.runner import Progress, StudyRun, run_study
-from ...studies.store import MemoryStore, ZarrStore, partial_store, write_netcdf
-from ..parser import COMMANDS
+from ...studies.store import (
+    STUDY_ATTRIBUTE,
+    MemoryStore,
+    ZarrStore,
+    partial_store,
+    write_netcdf,
+)
 from .file import Study, load_study
 
 __all__ = ["StudyInterrupted", "SweepResult", "chunk_target", "run_sweep", "sweep"]
@@ -76,8 +83,9 @@ def chunk_target(study: Study) -> int:
         The wanted cases per chunk (the chunks depend on the study only, never on the
         workers, so that a run resumed elsewhere writes the same chunks).
     """
-    if hasattr(COMMANDS[study.command], "arrays"):
-        return VECTORISED_CHUNK
+    cost = study.vector_cost
+    if cost is not None:  # the memory of a call: about VECTORISED_CHUNK numbers per result
+        return max(1, VECTORISED_CHUNK // cost)
     return max(1, min(CASE_CHUNK, -(-study.design.size // _CHUNKS_WANTED)))
 
 
@@ -151,9 +159,13 @@ def run_sweep(
     study = study if isinstance(study, Study) else load_study(study)
     shape = study.design.shape
     chunking = Chunking(shape, chunk_shape(shape, chunk_target(study)))
+    if resume and study.output is not None and study.output.suffix == ".nc":
+        if study.output.is_file() and not partial_store(study.output).exists():
+            return _finished(study, chunking)  # the study was done: nothing to resume
     store = _store(study, chunking, resume)
-    fresh = isinstance(store, ZarrStore) and not store.done()
-    wanted = min(workers or _cores(), chunking.count)
+    done = store.done()
+    fresh = isinstance(store, ZarrStore) and not done
+    wanted = min(int(workers or _cores()), max(chunking.count - len(done), 1))
     try:
         with (
             _started(store, fresh),
@@ -195,7 +207,7 @@ def _check_arguments(study: Any, workers: Any, scheduler: Any, resume: Any, prog
     if not isinstance(study, str | os.PathLike | Mapping | Study):
         raise ParameterError("study", study, "a study file's path or a dict of the same shape")
     if workers is not None and (
-        isinstance(workers, bool) or not isinstance(workers, int) or workers < 1
+        isinstance(workers, bool) or not isinstance(workers, numbers.Integral) or workers < 1
     ):
         raise ParameterError("workers", workers, "a whole number >= 1")
     if scheduler is not None and (
@@ -227,6 +239,10 @@ def _store(study: Study, chunking: Chunking, resume: bool) -> MemoryStore | Zarr
         return _zarr_store(study.output, design, chunking, description, resume)
     except ParameterError as exc:  # named as the study file names it
         raise exc.renamed(f"{study.label} output") from None
+    except OSError as exc:  # a name too long, a folder that cannot be read
+        raise ParameterError(
+            f"{study.label} output", str(study.output), f"a path that can be used ({exc.strerror})"
+        ) from None
 
 
 def _zarr_store(
@@ -248,6 +264,25 @@ def _zarr_store(
     if not path.parent.is_dir():
         raise ParameterError("output", str(path), "a path in a folder that exists")
     return ZarrStore.create(path, design, chunking, description)
+
+
+def _finished(study: Study, chunking: Chunking) -> SweepResult:
+    """A study whose netCDF file is written: its result, nothing run."""
+    import numpy as np
+    import xarray as xr
+
+    assert study.output is not None
+    dataset = xr.open_dataset(study.output)
+    held = json.loads(str(dataset.attrs.get(STUDY_ATTRIBUTE, "null")))
+    if held != json.loads(json.dumps(study.description, sort_keys=True)):
+        raise ParameterError(
+            f"{study.label} output",
+            str(study.output),
+            "the file of the same study to resume (this one holds another: remove it)",
+        )
+    failed = int(np.count_nonzero(dataset["status"].values != "ok"))
+    size = study.design.size
+    return SweepResult(dataset, StudyRun(size, failed, size, 0.0), study.output, 1, chunking.count)
 
 
 def _finish(study: Study, store: MemoryStore | ZarrStore) -> Any:
