@@ -139,17 +139,8 @@ class Store:
 
 
 class MemoryStore(Store):
-    """A study's result kept in memory (a study without an output file).
-
-    Parameters
-    ----------
-    design : Design
-        The cases.
-    chunking : Chunking
-        Its blocks.
-    description : mapping
-        The study as given (kept in the attributes).
-    """
+    """A study's result kept in memory (a study without an output file); made as a
+    :class:`Store` is."""
 
     def __init__(self, design: Design, chunking: Chunking, description: Mapping[str, Any]):
         super().__init__(design, chunking, description)
