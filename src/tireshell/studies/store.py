@@ -34,6 +34,7 @@ __all__ = [
     "MemoryStore",
     "Store",
     "ZarrStore",
+    "holds_study",
     "open_study",
     "partial_store",
     "write_netcdf",
@@ -70,6 +71,32 @@ def _version() -> str:
         return version("tireshell")
     except PackageNotFoundError:  # pragma: no cover - run from a source tree not installed
         return "unknown"
+
+
+def holds_study(held: str, description: Mapping[str, Any]) -> bool:
+    """Whether a result's ``tireshell_study`` attribute (JSON) describes this study.
+
+    Parameters
+    ----------
+    held : str
+        The attribute's text.
+    description : mapping
+        The study as given.
+
+    Returns
+    -------
+    bool
+        True if they are the same study.
+
+    Examples
+    --------
+    >>> holds_study('{"command": "patch"}', {"command": "patch"})
+    True
+    """
+    try:
+        return bool(json.loads(held) == json.loads(json.dumps(dict(description), sort_keys=True)))
+    except ValueError:
+        return False
 
 
 class Store:
@@ -294,13 +321,13 @@ class ZarrStore(Store):
         try:
             with _quiet():
                 group = zarr.open_group(path, mode="r+", use_consolidated=False)
-                held = json.loads(str(group.attrs[STUDY_ATTRIBUTE]))
+                held = str(group.attrs[STUDY_ATTRIBUTE])
                 group[f"{_PROGRESS}/{_DONE}"]
         except Exception:
             raise ParameterError(
                 "output", str(path), "a store written by tireshell sweep, to resume"
             ) from None
-        if held != json.loads(json.dumps(dict(description), sort_keys=True)):
+        if not holds_study(held, description):
             raise ParameterError(
                 "output",
                 str(path),

@@ -35,6 +35,7 @@ import os
 import tomllib
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
+from functools import cached_property
 from pathlib import Path
 from typing import Any
 
@@ -131,15 +132,24 @@ class Study:
         kernel = self._case_kernel()
         return replace(kernel, vectorise=self.vector_cost is not None)
 
-    @property
+    @cached_property
     def vector_cost(self) -> int | None:
         """Numbers a vectorised call holds per case (:func:`~.kernel.vector_cost`), or None."""
-        first = self.design.cases(tuple(slice(0, 1) for _ in self.design.shape))
         varied = {a.name: a.values for a in self.design.axes}
         if self.design.sample is not None:
             varied |= {d.name: np.zeros(1) for d in self.design.sample.draws}
-        kernel = self._case_kernel()
-        return vector_cost(self.command, kernel, {n: v[0] for n, v in first.items()}, varied)
+        return vector_cost(self.command, self._case_kernel(), self.first_case(), varied)
+
+    def first_case(self) -> dict[str, Any]:
+        """The first case's inputs.
+
+        Returns
+        -------
+        dict
+            Input name -> its value in the first case.
+        """
+        first = self.design.cases(tuple(slice(0, 1) for _ in self.design.shape))
+        return {name: values[0] for name, values in first.items()}
 
     def _case_kernel(self) -> CommandKernel:
         coordinates = frozenset(name for name, *_ in self.design.coordinates())
@@ -474,8 +484,7 @@ class _Reader:
 
     def _check_command_line(self, study: Study) -> None:
         """Parse the first case's command line: a required option missing is refused here."""
-        first = study.design.cases(tuple(slice(0, 1) for _ in study.design.shape))
-        tokens = study.kernel().tokens({name: values[0] for name, values in first.items()})
+        tokens = study._case_kernel().tokens(study.first_case())
         parser, subparsers = build_parser(raise_usage_errors=True)
         try:
             apply_tire_file(tokens, subparsers)

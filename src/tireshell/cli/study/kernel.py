@@ -13,7 +13,6 @@ chunk's results and errors are those of the single command lines.
 
 from __future__ import annotations
 
-import argparse
 import copy
 import warnings
 from collections.abc import Mapping, Sequence
@@ -211,7 +210,7 @@ class CommandKernel:
                 f"tireshell {self.command}: internal error ({type(exc).__name__}: {exc})"
             )
             return
-        self._record(result, i, dict(scalar_results(payload).items()))
+        self._record(result, i, scalar_results(payload))
 
     def _vectorised(self, cases: dict[str, np.ndarray], result: ChunkResult) -> np.ndarray:
         """Run the chunk in vectorised calls; the cases they cannot answer, to run one by one."""
@@ -230,7 +229,7 @@ class CommandKernel:
         call), each half again, down to a few cases, which are left to run one by one."""
         args = copy.copy(parsed.args)
         for name, values in cases.items():
-            setattr(args, _dest(parsed.args, self.options[name]), values[which])
+            setattr(args, name, values[which])  # an input's name is its option's destination
         try:
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore", RuntimeWarning)
@@ -325,10 +324,3 @@ def value_text(value: Any) -> str:
     if isinstance(value, int | np.integer):
         return str(int(value))
     return str(value)
-
-
-def _dest(args: argparse.Namespace, option: str) -> str:
-    dest = option.lstrip("-").replace("-", "_")
-    if not hasattr(args, dest):  # pragma: no cover - every option's dest is its name
-        raise KeyError(option)
-    return dest

@@ -7,7 +7,6 @@ scheduler instead.  The result is the same in each (the chunks do not depend on 
 
 from __future__ import annotations
 
-import json
 import logging
 import numbers
 import os
@@ -26,6 +25,7 @@ from ...studies.store import (
     STUDY_ATTRIBUTE,
     MemoryStore,
     ZarrStore,
+    holds_study,
     partial_store,
     write_netcdf,
 )
@@ -273,8 +273,7 @@ def _finished(study: Study, chunking: Chunking) -> SweepResult:
 
     assert study.output is not None
     dataset = xr.open_dataset(study.output)
-    held = json.loads(str(dataset.attrs.get(STUDY_ATTRIBUTE, "null")))
-    if held != json.loads(json.dumps(study.description, sort_keys=True)):
+    if not holds_study(str(dataset.attrs.get(STUDY_ATTRIBUTE, "")), study.description):
         raise ParameterError(
             f"{study.label} output",
             str(study.output),
