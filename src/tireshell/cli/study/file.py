@@ -44,7 +44,6 @@ import numpy as np
 from ...common.errors import ParameterError
 from ...studies.design import (
     DISTRIBUTIONS,
-    MAX_CASES,
     SAMPLE_DIM,
     SAMPLING_METHODS,
     Axis,
@@ -476,11 +475,10 @@ class _Reader:
         return Draw(action.dest, action.option_strings[-1], kind, (p, q), unit)
 
     def _design(self, axes: Sequence[Axis], sample: Sample | None) -> Design:
-        sizes = [len(a.values) for a in axes] + ([sample.n] if sample else [])
-        if math.prod(sizes) > MAX_CASES:
-            shown = " x ".join(map(str, sizes))
-            raise self.fail("[grid]", f"{shown} = {math.prod(sizes)} cases", f"<= {MAX_CASES}")
-        return Design(tuple(axes), sample)
+        try:  # the design checks its size before it draws the sample
+            return Design(tuple(axes), sample)
+        except ParameterError as exc:
+            raise exc.renamed(f"{self.name} [grid]") from None
 
     def _check_command_line(self, study: Study) -> None:
         """Parse the first case's command line: a required option missing is refused here."""
