@@ -227,6 +227,26 @@ class Chunking:
             for b, c, s in zip(where, self.chunks, self.shape, strict=True)
         )
 
+    def block_shape(self, index: int) -> tuple[int, ...]:
+        """The shape of block ``index`` (a last block of a dimension may be shorter).
+
+        Parameters
+        ----------
+        index : int
+            The block, 0 to ``count - 1``.
+
+        Returns
+        -------
+        tuple of int
+            Its length along each dimension.
+
+        Examples
+        --------
+        >>> Chunking((3, 5), (1, 4)).block_shape(1)
+        (1, 1)
+        """
+        return tuple(s.stop - s.start for s in self.region(index))
+
 
 @dataclass(frozen=True)
 class Design:

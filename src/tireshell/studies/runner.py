@@ -10,6 +10,7 @@ killed more often than Dask retries it) stops the study: the chunks written so f
 
 from __future__ import annotations
 
+import math
 import time
 import uuid
 from collections.abc import Callable, Generator
@@ -107,10 +108,7 @@ def run_study(
 
 
 def _size(chunking: Chunking, index: int) -> int:
-    size = 1
-    for s in chunking.region(index):
-        size *= s.stop - s.start
-    return size
+    return math.prod(chunking.block_shape(index))
 
 
 def _here(

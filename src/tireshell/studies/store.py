@@ -154,8 +154,7 @@ class Store:
 
     def _place(self, index: int) -> tuple[tuple[slice, ...], tuple[int, ...]]:
         """Chunk ``index``'s region of the result and its shape."""
-        region = self.chunking.region(index)
-        return region, tuple(s.stop - s.start for s in region)
+        return self.chunking.region(index), self.chunking.block_shape(index)
 
     def _attributes(self) -> dict[str, Any]:
         return {
